@@ -1,0 +1,1 @@
+//! Lab / Grid / Parameters XML and micromouse text: parsing with located diagnostics, writing.

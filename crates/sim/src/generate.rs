@@ -1,0 +1,1 @@
+//! Random maze generation (perfect maze plus an optional share of loops).

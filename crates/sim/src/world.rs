@@ -1,0 +1,1 @@
+//! The simulated world: robots, motors, collisions, sensors, scoring.

@@ -1,0 +1,44 @@
+//! The agent contract: what every robot brain implements, whatever drives it (the in-process
+//! session, the CiberRato UDP client, a replay test).
+
+use crate::actions::Actions;
+use crate::debug::AgentDebug;
+use crate::measures::Measures;
+use crate::params::SimParams;
+use crate::NUM_IR_SENSORS;
+
+/// How a robot registers with the simulator (CiberRato's `<Robot>` registration).
+#[derive(Debug, Clone, PartialEq)]
+pub struct RobotSpec {
+    /// Robot name.
+    pub name: String,
+    /// IR sensor angles in degrees, CCW from the robot's heading; CiberRato's default order is
+    /// 0, 60, −60, 180.
+    pub ir_angles_deg: [f64; NUM_IR_SENSORS],
+}
+
+impl Default for RobotSpec {
+    fn default() -> Self {
+        Self { name: "rato".into(), ir_angles_deg: [0.0, 60.0, -60.0, 180.0] }
+    }
+}
+
+/// A robot brain. It sees only [`Measures`], never the simulator's truth.
+///
+/// Implementations must be deterministic: the same sequence of `Measures` gives the same
+/// sequence of `Actions` (no clocks, no global RNG, no `HashMap` iteration).
+pub trait Agent {
+    /// How this agent registers (name, IR sensor angles).
+    fn spec(&self) -> RobotSpec;
+
+    /// Called once with the parameters the simulator replied with at registration.
+    fn start(&mut self, params: &SimParams);
+
+    /// One cycle: read the measures of cycle `m.time`, return the actions for the next cycle.
+    fn step(&mut self, m: &Measures) -> Actions;
+
+    /// The agent's read-only debug view, if it has one (for renderers and tests).
+    fn debug(&self) -> Option<AgentDebug> {
+        None
+    }
+}

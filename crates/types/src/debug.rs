@@ -1,0 +1,61 @@
+//! The agent's read-only debug view: what it believes, for renderers, panels and tests.
+
+use serde::{Deserialize, Serialize};
+
+use crate::geometry::{Point, Pose};
+
+/// State of one occupancy-map cell.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[repr(u8)]
+pub enum CellState {
+    /// Never observed.
+    #[default]
+    Unknown = 0,
+    /// Observed free.
+    Ground = 1,
+    /// Observed wall.
+    Wall = 2,
+}
+
+/// A snapshot of the agent's occupancy grid, in the lab frame.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct OccupancyView {
+    /// Lab coordinates of the grid's bottom-left corner (cell (0, 0)'s corner).
+    pub origin: Point,
+    /// Side of one cell in lab units (0.25 for the seed agent: 4 cells per unit).
+    pub cell_size: f64,
+    /// Columns (x).
+    pub width: usize,
+    /// Rows (y).
+    pub height: usize,
+    /// `width * height` cell states, row-major from the bottom row (index = y * width + x).
+    pub cells: Vec<CellState>,
+}
+
+/// Everything an agent exposes for observation. All positions are the agent's own estimates,
+/// expressed in the lab frame.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct AgentDebug {
+    /// Name of the current state, e.g. `EXPLORING_OBJECTIVE`.
+    pub state: String,
+    /// Names of all states of this agent, in display order.
+    pub states: Vec<String>,
+    /// Estimated pose.
+    pub estimated_pose: Pose,
+    /// The occupancy map.
+    pub occupancy: Option<OccupancyView>,
+    /// Flood-fill path to the nearest unknown cell (exploration).
+    pub exploration_path: Vec<Point>,
+    /// A* path over known free cells.
+    pub known_path: Vec<Point>,
+    /// A* path over known free + unknown cells (optimistic).
+    pub unknown_path: Vec<Point>,
+    /// Planned return path.
+    pub return_path: Vec<Point>,
+    /// Believed target position, once found.
+    pub target: Option<Point>,
+    /// Start position.
+    pub start: Option<Point>,
+    /// Why the agent last replanned.
+    pub last_replan_reason: String,
+}

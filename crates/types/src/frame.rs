@@ -1,0 +1,66 @@
+//! The render `Frame`: one snapshot of a session for renderers and panels. Drawing a frame never
+//! changes the session.
+
+use serde::{Deserialize, Serialize};
+
+use crate::debug::OccupancyView;
+use crate::geometry::{Point, Pose};
+use crate::lab::Lab;
+
+/// A snapshot of everything a renderer may draw. Built by `rato-session`, drawn by `rato-render`.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct Frame {
+    /// Current cycle.
+    pub cycle: u32,
+    /// The lab (walls, targets, beacons).
+    pub lab: Lab,
+    /// Start positions of the grid.
+    pub starts: Vec<Pose>,
+    /// Robots, robot 1 first.
+    pub robots: Vec<RobotView>,
+    /// The first agent's occupancy map, if it has one.
+    pub occupancy: Option<OccupancyView>,
+    /// Planned paths of the first agent.
+    pub paths: Vec<PathView>,
+}
+
+/// One robot as drawn.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct RobotView {
+    /// True pose (simulator ground truth).
+    pub pose: Pose,
+    /// The agent's estimated pose, if it reports one.
+    pub estimated: Option<Pose>,
+    /// Collided in the last cycle.
+    pub collided: bool,
+    /// IR sensor angles in radians relative to the heading.
+    pub ir_angles: Vec<f64>,
+    /// Last IR readings (1/d).
+    pub ir_values: Vec<f64>,
+    /// Recent true positions, oldest first.
+    pub trail: Vec<Point>,
+}
+
+/// Which planned path a polyline is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum PathKind {
+    /// Flood-fill exploration path (drawn red).
+    Exploration,
+    /// A* over known cells (orange).
+    Known,
+    /// A* over known + unknown cells (purple).
+    Unknown,
+    /// Return path (green).
+    Return,
+    /// Shortest disc path from the simulator (validation / editor).
+    Shortest,
+}
+
+/// A polyline of one kind.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PathView {
+    /// Which path.
+    pub kind: PathKind,
+    /// Its points, in lab units.
+    pub points: Vec<Point>,
+}
