@@ -2,7 +2,7 @@
 //! session, the CiberRato UDP client, a replay test).
 
 use crate::actions::Actions;
-use crate::debug::AgentDebug;
+use crate::debug::{AgentDebug, AgentStatus};
 use crate::measures::Measures;
 use crate::params::SimParams;
 use crate::NUM_IR_SENSORS;
@@ -40,5 +40,12 @@ pub trait Agent {
     /// The agent's read-only debug view, if it has one (for renderers and tests).
     fn debug(&self) -> Option<AgentDebug> {
         None
+    }
+
+    /// A cheap status (state name, estimated pose, replan count), asked for every cycle by the
+    /// session for its event trace. The default derives it from [`Agent::debug`]; agents with a
+    /// large map should override it.
+    fn status(&self) -> Option<AgentStatus> {
+        self.debug().as_ref().map(AgentStatus::from)
     }
 }

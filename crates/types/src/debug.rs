@@ -59,3 +59,30 @@ pub struct AgentDebug {
     /// Why the agent last replanned.
     pub last_replan_reason: String,
 }
+
+/// A cheap per-cycle status of an agent, for event traces and panels (no map, no paths).
+///
+/// The session asks for it every cycle, so an agent with a large map should override
+/// [`crate::Agent::status`] instead of relying on the default, which clones [`AgentDebug`].
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct AgentStatus {
+    /// Name of the current state, e.g. `EXPLORING_OBJECTIVE`.
+    pub state: String,
+    /// Estimated pose in the lab frame, if the agent keeps one.
+    pub estimated_pose: Option<Pose>,
+    /// How many times the agent has replanned so far (0 if it does not count).
+    pub replans: u64,
+    /// Why the agent last replanned (empty if never or not tracked).
+    pub last_replan_reason: String,
+}
+
+impl From<&AgentDebug> for AgentStatus {
+    fn from(d: &AgentDebug) -> Self {
+        Self {
+            state: d.state.clone(),
+            estimated_pose: Some(d.estimated_pose),
+            replans: 0,
+            last_replan_reason: d.last_replan_reason.clone(),
+        }
+    }
+}

@@ -24,7 +24,7 @@ pub mod params;
 
 pub use actions::Actions;
 pub use agent::{Agent, RobotSpec};
-pub use debug::{AgentDebug, CellState, OccupancyView};
+pub use debug::{AgentDebug, AgentStatus, CellState, OccupancyView};
 pub use frame::{Frame, PathKind, PathView, RobotView};
 pub use geometry::{Point, Pose};
 pub use lab::{Beacon, Grid, GridPosition, Lab, Target, Wall};
