@@ -1,0 +1,248 @@
+//! Every constant of the pathfinder agent in one [`AgentConfig`], with named profiles.
+//!
+//! The default profile, `paper`, holds the values of the seed paper's author's final code
+//! (`shared/spec/seed-agent.md` §1.1), plus the documented fixes that make it run reliably (fast
+//! planners, the post-visit trap guard). Further profiles switch on improvements; `paper`
+//! stays reproducible. Pure data: no dependency beyond `rato-types`.
+
+/// Position-correction (side-wall centring) thresholds (spec §1.7, paper §VII-C).
+#[derive(Debug, Clone, PartialEq)]
+pub struct CorrectionConfig {
+    /// Whether the correction runs at all. Default true.
+    pub enabled: bool,
+    /// The heading must be within this many degrees of an axis. Code 2°, paper 3°.
+    pub angle_tolerance_deg: f64,
+    /// |left − right| filtered distance must be below this (units). Code 0.1, paper 0.05.
+    pub max_side_difference: f64,
+    /// Expected left + right distance when centred in a corridor (units). 0.93.
+    pub expected_side_sum: f64,
+    /// Tolerance on the sum (units). Code 0.05; the paper checks the sum without a stated margin.
+    pub side_sum_tolerance: f64,
+    /// Consecutive cycles the conditions must hold (fires once per streak). Code 4, paper 3.
+    pub cycles: u32,
+    /// Snap only if the coordinate is within this distance of a cell centre line (units). 0.5.
+    pub max_snap_distance: f64,
+}
+
+impl CorrectionConfig {
+    /// The final code's thresholds (the default).
+    pub fn code() -> Self {
+        Self {
+            enabled: true,
+            angle_tolerance_deg: 2.0,
+            max_side_difference: 0.1,
+            expected_side_sum: 0.93,
+            side_sum_tolerance: 0.05,
+            cycles: 4,
+            max_snap_distance: 0.5,
+        }
+    }
+
+    /// The thresholds printed in the paper (3°, 0.05, three times in a row).
+    pub fn paper_text() -> Self {
+        Self { angle_tolerance_deg: 3.0, max_side_difference: 0.05, cycles: 3, ..Self::code() }
+    }
+}
+
+/// All constants of the pathfinder agent. Lengths in robot units (diameter 1) unless a name says
+/// `cells` (occupancy-grid cells) or `squares` (maze cells); angles in degrees; times in cycles.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AgentConfig {
+    /// Profile name this config came from (for reports).
+    pub name: String,
+    /// IR sensor angles in degrees, CCW from the heading; index 0 left (+60), 1 front (0),
+    /// 2 right (−60), 3 back (180), as the paper registers them.
+    pub ir_angles_deg: [f64; 4],
+    /// Mean-filter window per IR sensor, in samples. Default 3 each.
+    pub ir_filter_sizes: [usize; 4],
+    /// Distance used for a reading ≤ 0 ("infinite"), units. Default 2.5.
+    pub ir_infinite_distance: f64,
+    /// Occupancy cells per robot unit. Default 4 (0.25-unit cells).
+    pub cells_per_unit: usize,
+    /// Half-width of the occupancy grid around the start, units. Default 132: any lab up to
+    /// 64 × 64 maze cells (128 units) fits whatever the start position.
+    pub grid_half_width_units: f64,
+    /// Half-height of the occupancy grid around the start, units. Default 132.
+    pub grid_half_height_units: f64,
+    /// A cell is WALL if wall_counter > this × ground_counter. Default 0.15.
+    pub wall_margin: f64,
+    /// Sub-ray offsets per sensor, degrees. Default −30, 0, +30.
+    pub ray_offsets_deg: [f64; 3],
+    /// Points sampled along each sub-ray. Default 100.
+    pub ray_points: usize,
+    /// Mapping range of a sub-ray from the sensor, units. Default 1.0.
+    pub ray_range: f64,
+    /// Sensor distance from the robot centre, units. Default 0.5.
+    pub sensor_offset: f64,
+    /// Also mark every cell under the robot's body as visited (improvement). Paper: false (only
+    /// the centre cell).
+    pub mark_footprint: bool,
+    /// Maze-cell side, units. Default 2.0.
+    pub square_size: f64,
+    /// Flood fill ignores UNKNOWN cells nearer than this many grid cells. Default 10.
+    pub explore_min_cost_cells: u32,
+    /// Clearance radii (cells) the flood fill tries in order, largest first: a cell is usable if
+    /// its (2r+1)² neighbourhood holds no WALL. Paper text: robot diameter first (2), then the
+    /// minimal size (0). (The author's final code used only 0.)
+    pub flood_clearance_cells: Vec<usize>,
+    /// Clearance radii A* tries in order. Paper: 0 only (A* never had a clearance check).
+    pub astar_clearance_cells: Vec<usize>,
+    /// Waypoint reached within this distance, units. Default 0.2.
+    pub waypoint_reached: f64,
+    /// Home reached within this distance of the start, units. Default 0.1.
+    pub home_reached: f64,
+    /// Cycles to stand still once the best path is confirmed. Default 10.
+    pub settle_cycles: u32,
+    /// Cycles allowed per maze square in the time-left check. Default 25.
+    pub cycles_per_square: f64,
+    /// Forward power of the point follower. Default 0.13.
+    pub base_speed: f64,
+    /// Motor clip, ±. Default 0.15.
+    pub max_speed: f64,
+    /// Heading error (degrees) is divided by this. Default 20.
+    pub norm_factor: f64,
+    /// Proportional gain. Default 0.2.
+    pub kp: f64,
+    /// Integral gain. Default 0.
+    pub ki: f64,
+    /// Derivative gain. Default 0.2.
+    pub kd: f64,
+    /// Upper integral clip (the original's lower clip was −0.28 through a macro quirk; KI = 0).
+    pub integral_clip: f64,
+    /// Reset the PD derivative memory when the waypoint or state changes (spec §4 guard).
+    /// Paper: false (the original shares it across waypoints and states).
+    pub reset_derivative: bool,
+    /// In-place rotation gain, motor power per degree of error. Default 0.15/90.
+    pub rotate_gain: f64,
+    /// In-place rotation is done when |error| ≤ this, degrees. Default 2.
+    pub rotate_tolerance_deg: f64,
+    /// Replan when the filtered front distance is below this, units. Default 0.4.
+    pub obstacle_limit: f64,
+    /// Reverse reflex when the front distance is ≤ this (or bumped), units. Default 0.2.
+    pub reverse_distance: f64,
+    /// Power of the reverse reflex (both motors). Default −0.1.
+    pub reverse_power: f64,
+    /// Side-wall position correction.
+    pub correction: CorrectionConfig,
+    /// Cycles an unreachable-looking exploration goal is probed by rotating in place before it is
+    /// given up (the fix for the post-visit trap; 0 disables the guard). Default 24.
+    pub probe_cycles: u32,
+    /// Maximum replans per cycle-window before the "front < limit" trigger is ignored for the
+    /// rest of the window (anti flip-flop). 0 = the paper's replan-every-cycle. Default 0.
+    pub replan_cooldown_cycles: u32,
+}
+
+impl Default for AgentConfig {
+    fn default() -> Self {
+        Self::paper()
+    }
+}
+
+/// Names accepted by [`AgentConfig::profile`].
+pub const PROFILES: &[&str] = &["paper", "paper-text", "tuned"];
+
+impl AgentConfig {
+    /// The seed paper's author's final values (the default profile).
+    pub fn paper() -> Self {
+        Self {
+            name: "paper".into(),
+            ir_angles_deg: [60.0, 0.0, -60.0, 180.0],
+            ir_filter_sizes: [3; 4],
+            ir_infinite_distance: 2.5,
+            cells_per_unit: 4,
+            grid_half_width_units: 132.0,
+            grid_half_height_units: 132.0,
+            wall_margin: 0.15,
+            ray_offsets_deg: [-30.0, 0.0, 30.0],
+            ray_points: 100,
+            ray_range: 1.0,
+            sensor_offset: 0.5,
+            mark_footprint: false,
+            square_size: 2.0,
+            explore_min_cost_cells: 10,
+            flood_clearance_cells: vec![2, 0],
+            astar_clearance_cells: vec![0],
+            waypoint_reached: 0.2,
+            home_reached: 0.1,
+            settle_cycles: 10,
+            cycles_per_square: 25.0,
+            base_speed: 0.13,
+            max_speed: 0.15,
+            norm_factor: 20.0,
+            kp: 0.2,
+            ki: 0.0,
+            kd: 0.2,
+            integral_clip: 0.02,
+            reset_derivative: false,
+            rotate_gain: 0.15 / 90.0,
+            rotate_tolerance_deg: 2.0,
+            obstacle_limit: 0.4,
+            reverse_distance: 0.2,
+            reverse_power: -0.1,
+            correction: CorrectionConfig::code(),
+            probe_cycles: 24,
+            replan_cooldown_cycles: 0,
+        }
+    }
+
+    /// The paper's printed thresholds where they differ from the code (position correction).
+    pub fn paper_text() -> Self {
+        Self { name: "paper-text".into(), correction: CorrectionConfig::paper_text(), ..Self::paper() }
+    }
+
+    /// Improvements beyond the paper: footprint marking, derivative reset, clearance-aware A*.
+    pub fn tuned() -> Self {
+        Self {
+            name: "tuned".into(),
+            mark_footprint: true,
+            reset_derivative: true,
+            astar_clearance_cells: vec![2, 0],
+            replan_cooldown_cycles: 0,
+            ..Self::paper()
+        }
+    }
+
+    /// A named profile (see [`PROFILES`]), or `None` for an unknown name.
+    pub fn profile(name: &str) -> Option<Self> {
+        match name {
+            "paper" => Some(Self::paper()),
+            "paper-text" => Some(Self::paper_text()),
+            "tuned" => Some(Self::tuned()),
+            _ => None,
+        }
+    }
+
+    /// Occupancy cells per maze square (8 by default).
+    pub fn cells_per_square(&self) -> f64 {
+        self.square_size * self.cells_per_unit as f64
+    }
+
+    /// Side of one occupancy cell, units (0.25 by default).
+    pub fn cell_size(&self) -> f64 {
+        1.0 / self.cells_per_unit.max(1) as f64
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_listed_profile_resolves_and_unknown_does_not() {
+        for name in PROFILES {
+            let c = AgentConfig::profile(name).expect("listed profile");
+            assert_eq!(&c.name, name);
+        }
+        assert!(AgentConfig::profile("nope").is_none());
+    }
+
+    #[test]
+    fn paper_holds_the_final_code_constants() {
+        let c = AgentConfig::paper();
+        assert_eq!((c.kp, c.ki, c.kd, c.base_speed, c.max_speed), (0.2, 0.0, 0.2, 0.13, 0.15));
+        assert_eq!(c.ir_angles_deg, [60.0, 0.0, -60.0, 180.0]);
+        assert_eq!(c.cells_per_square(), 8.0);
+        assert_eq!(c.correction.cycles, 4);
+        assert_eq!(AgentConfig::paper_text().correction.cycles, 3);
+    }
+}
