@@ -1,1 +1,15 @@
-//! placeholder
+//! `rato-net`: the CiberRato UDP/XML network protocol (spec §8), both ways.
+//!
+//! - [`codec`]: Measures, Actions, registrations, Reply/Parameters and viewer messages — parsed
+//!   with `roxmltree`, written by hand in the official simulator's exact layout ([`gfmt`] is C's
+//!   `%g`).
+//! - [`server`]: `ratolab serve`, a drop-in CiberRato simulator (receptionist socket, one socket
+//!   per client, real-time or lock-step cycles, viewers).
+//! - [`client`]: `ratolab connect`, RatoLab's agent as a CiberRato client.
+//! - [`stats`]: the run statistics written at the end of a served run.
+//!
+//! Only `std::net::UdpSocket` (no async runtime); loopback by default. Never panics on network
+//! input. Must not depend on `rato-render`, `rato-wasm` or any GPU crate.
+
+pub mod codec;
+pub mod gfmt;
