@@ -1,1 +1,28 @@
-//! placeholder
+//! `rato-render`: the wgpu view of a RatoLab [`Frame`](rato_types::Frame).
+//!
+//! Scene building ([`scene::build`]: a frame → a coloured triangle [`Mesh`] in clip space) is
+//! plain CPU code with unit tests; the GPU part ([`gpu`], [`surface`]) only uploads and draws
+//! the mesh. The lab is fitted into the canvas with its aspect ratio kept ([`view::LabView`]),
+//! line widths are in CSS pixels times the device-pixel ratio, so drawings stay crisp on
+//! high-DPI screens. Rendering reads a snapshot and never changes the session.
+//!
+//! Depends on `rato-types` and `wgpu` only; must not depend on sim, agent or session.
+#![warn(missing_docs)]
+
+pub mod gpu;
+pub mod layers;
+pub mod mesh;
+pub mod palette;
+pub mod sample;
+pub mod scene;
+pub mod surface;
+pub mod triangulate;
+pub mod view;
+
+pub use gpu::{init, Gpu, Painter};
+pub use layers::Layers;
+pub use mesh::{Mesh, Vertex};
+pub use palette::Rgba;
+pub use surface::SurfaceTarget;
+pub use view::{LabView, Viewport};
+pub use wgpu;

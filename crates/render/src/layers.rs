@@ -1,0 +1,73 @@
+//! Which parts of a frame are drawn. The web UI's layer toggles map onto these bits.
+
+/// A set of drawable layers (bit flags; see the associated constants).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Layers(pub u32);
+
+impl Layers {
+    /// The true walls (and zero-height floor lines).
+    pub const WALLS: u32 = 1 << 0;
+    /// The agent's occupancy map.
+    pub const OCCUPANCY: u32 = 1 << 1;
+    /// The flood-fill exploration path (red).
+    pub const EXPLORATION_PATH: u32 = 1 << 2;
+    /// The A* path over known cells (orange).
+    pub const KNOWN_PATH: u32 = 1 << 3;
+    /// The A* path over known + unknown cells (purple).
+    pub const UNKNOWN_PATH: u32 = 1 << 4;
+    /// The return path (green).
+    pub const RETURN_PATH: u32 = 1 << 5;
+    /// The robot's trail.
+    pub const TRAIL: u32 = 1 << 6;
+    /// The four IR sensor cones.
+    pub const IR_CONES: u32 = 1 << 7;
+    /// The estimated robot (ghost outline).
+    pub const ESTIMATE: u32 = 1 << 8;
+    /// The simulator's shortest disc path.
+    pub const SHORTEST_PATH: u32 = 1 << 9;
+    /// Every layer.
+    pub const ALL: u32 = (1 << 10) - 1;
+
+    /// Whether every bit of `flag` is set.
+    pub fn has(self, flag: u32) -> bool {
+        self.0 & flag == flag
+    }
+
+    /// The layer names and bits in display order, for UIs.
+    pub const NAMES: [(&'static str, u32); 10] = [
+        ("walls", Self::WALLS),
+        ("occupancy", Self::OCCUPANCY),
+        ("exploration", Self::EXPLORATION_PATH),
+        ("known", Self::KNOWN_PATH),
+        ("unknown", Self::UNKNOWN_PATH),
+        ("return", Self::RETURN_PATH),
+        ("shortest", Self::SHORTEST_PATH),
+        ("trail", Self::TRAIL),
+        ("ir", Self::IR_CONES),
+        ("estimate", Self::ESTIMATE),
+    ];
+}
+
+impl Default for Layers {
+    /// Everything drawn.
+    fn default() -> Self {
+        Self(Self::ALL)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bits_are_distinct_and_all_covers_them() {
+        let mut seen = 0u32;
+        for (_, b) in Layers::NAMES {
+            assert_eq!(seen & b, 0, "duplicate bit");
+            seen |= b;
+        }
+        assert_eq!(seen, Layers::ALL);
+        assert!(Layers::default().has(Layers::TRAIL));
+        assert!(!Layers(Layers::WALLS).has(Layers::TRAIL));
+    }
+}

@@ -1,0 +1,228 @@
+//! A coloured triangle list in clip space, plus the primitive shapes the scene is made of
+//! (polygons, discs, rings, wedges, thick polylines), all specified in lab units.
+
+use rato_types::Point;
+
+use crate::palette::Rgba;
+use crate::triangulate::triangulate;
+use crate::view::LabView;
+
+/// One vertex as the GPU reads it: clip-space position and sRGB colour (straight alpha).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[repr(C)]
+pub struct Vertex {
+    /// Clip-space x, y.
+    pub pos: [f32; 2],
+    /// sRGB colour, straight alpha, 0..=1.
+    pub color: [f32; 4],
+}
+
+impl Vertex {
+    /// Size of one vertex in bytes.
+    pub const SIZE: usize = 24;
+
+    fn write(&self, out: &mut Vec<u8>) {
+        for f in self.pos.iter().chain(self.color.iter()) {
+            out.extend_from_slice(&f.to_le_bytes());
+        }
+    }
+}
+
+/// A triangle list being built for one [`LabView`]. Later triangles paint over earlier ones.
+#[derive(Debug, Clone)]
+pub struct Mesh {
+    view: LabView,
+    vertices: Vec<Vertex>,
+    /// Lab-space corners of each triangle plus its colour (kept for inspection and tests).
+    lab_tris: Vec<([Point; 3], Rgba)>,
+}
+
+/// Segments used for a full circle.
+const CIRCLE_SEGMENTS: usize = 32;
+
+impl Mesh {
+    /// An empty mesh for `view`.
+    pub fn new(view: LabView) -> Self {
+        Self {
+            view,
+            vertices: Vec::new(),
+            lab_tris: Vec::new(),
+        }
+    }
+
+    /// The transform this mesh was built for.
+    pub fn view(&self) -> &LabView {
+        &self.view
+    }
+
+    /// The vertices, three per triangle.
+    pub fn vertices(&self) -> &[Vertex] {
+        &self.vertices
+    }
+
+    /// Number of triangles.
+    pub fn triangle_count(&self) -> usize {
+        self.lab_tris.len()
+    }
+
+    /// The vertices as little-endian bytes, ready for a vertex buffer.
+    pub fn to_bytes(&self) -> Vec<u8> {
+        let mut out = Vec::with_capacity(self.vertices.len() * Vertex::SIZE);
+        self.vertices.iter().for_each(|v| v.write(&mut out));
+        out
+    }
+
+    /// The colour of the topmost triangle covering lab point `p` (no blending), if any: what a
+    /// test expects to see there when that triangle is opaque.
+    pub fn topmost_at(&self, p: Point) -> Option<Rgba> {
+        self.lab_tris
+            .iter()
+            .rev()
+            .find(|(t, _)| covers(t, p))
+            .map(|(_, c)| *c)
+    }
+
+    /// One triangle.
+    pub fn triangle(&mut self, a: Point, b: Point, c: Point, color: Rgba) {
+        if color.0[3] == 0 {
+            return;
+        }
+        let col = color.to_f32();
+        for p in [a, b, c] {
+            self.vertices.push(Vertex {
+                pos: self.view.to_clip(p),
+                color: col,
+            });
+        }
+        self.lab_tris.push(([a, b, c], color));
+    }
+
+    /// An axis-aligned rectangle from `min` to `max`.
+    pub fn rect(&mut self, min: Point, max: Point, color: Rgba) {
+        let (a, b) = (Point::new(max.x, min.y), Point::new(min.x, max.y));
+        self.triangle(min, a, max, color);
+        self.triangle(min, max, b, color);
+    }
+
+    /// A filled simple polygon (any orientation, convex or concave).
+    pub fn polygon(&mut self, corners: &[Point], color: Rgba) {
+        for [i, j, k] in triangulate(corners) {
+            self.triangle(corners[i], corners[j], corners[k], color);
+        }
+    }
+
+    /// A filled disc.
+    pub fn disc(&mut self, c: Point, r: f64, color: Rgba) {
+        self.wedge(c, r, 0.0, std::f64::consts::TAU, color);
+    }
+
+    /// A filled circular sector from angle `from` spanning `span` radians (CCW, lab frame).
+    pub fn wedge(&mut self, c: Point, r: f64, from: f64, span: f64, color: Rgba) {
+        let n =
+            ((CIRCLE_SEGMENTS as f64 * span.abs() / std::f64::consts::TAU).ceil() as usize).max(2);
+        let at = |i: usize| {
+            let a = from + span * i as f64 / n as f64;
+            Point::new(c.x + r * a.cos(), c.y + r * a.sin())
+        };
+        for i in 0..n {
+            self.triangle(c, at(i), at(i + 1), color);
+        }
+    }
+
+    /// A circle outline of radius `r` (centre of the stroke) and stroke `width`, in lab units.
+    pub fn ring(&mut self, c: Point, r: f64, width: f64, color: Rgba) {
+        let (ri, ro) = ((r - width / 2.0).max(0.0), r + width / 2.0);
+        let at = |i: usize, rr: f64| {
+            let a = std::f64::consts::TAU * i as f64 / CIRCLE_SEGMENTS as f64;
+            Point::new(c.x + rr * a.cos(), c.y + rr * a.sin())
+        };
+        for i in 0..CIRCLE_SEGMENTS {
+            let (a, b, cc, d) = (at(i, ri), at(i, ro), at(i + 1, ro), at(i + 1, ri));
+            self.triangle(a, b, cc, color);
+            self.triangle(a, cc, d, color);
+        }
+    }
+
+    /// A straight segment of `width` lab units with square ends.
+    pub fn segment(&mut self, a: Point, b: Point, width: f64, color: Rgba) {
+        let (dx, dy) = (b.x - a.x, b.y - a.y);
+        let len = (dx * dx + dy * dy).sqrt();
+        if len < 1e-12 {
+            return;
+        }
+        let (nx, ny) = (-dy / len * width / 2.0, dx / len * width / 2.0);
+        let (ux, uy) = (dx / len * width / 2.0, dy / len * width / 2.0);
+        let p = |q: Point, s: f64, e: f64| Point::new(q.x + s * nx + e * ux, q.y + s * ny + e * uy);
+        let (p0, p1, p2, p3) = (
+            p(a, 1.0, -1.0),
+            p(a, -1.0, -1.0),
+            p(b, -1.0, 1.0),
+            p(b, 1.0, 1.0),
+        );
+        self.triangle(p0, p1, p2, color);
+        self.triangle(p0, p2, p3, color);
+    }
+
+    /// A polyline of `width` lab units; joints are covered by small discs so turns look solid.
+    pub fn polyline(&mut self, pts: &[Point], width: f64, color: Rgba) {
+        for w in pts.windows(2) {
+            self.segment(w[0], w[1], width, color);
+        }
+        if color.0[3] == 255 {
+            for p in pts.iter().skip(1).take(pts.len().saturating_sub(2)) {
+                self.disc(*p, width / 2.0, color);
+            }
+        }
+    }
+}
+
+fn covers(t: &[Point; 3], p: Point) -> bool {
+    let cr = |o: Point, a: Point| (a.x - o.x) * (p.y - o.y) - (a.y - o.y) * (p.x - o.x);
+    let (d0, d1, d2) = (cr(t[0], t[1]), cr(t[1], t[2]), cr(t[2], t[0]));
+    let neg = d0 < 0.0 || d1 < 0.0 || d2 < 0.0;
+    let pos = d0 > 0.0 || d1 > 0.0 || d2 > 0.0;
+    !(neg && pos)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::view::Viewport;
+
+    fn mesh() -> Mesh {
+        Mesh::new(LabView::fit(Viewport::new(100, 100, 1.0), 10.0, 10.0))
+    }
+
+    #[test]
+    fn later_shapes_paint_over_earlier_ones() {
+        let mut m = mesh();
+        let (red, blue) = (Rgba::rgb(255, 0, 0), Rgba::rgb(0, 0, 255));
+        m.rect(Point::new(0.0, 0.0), Point::new(10.0, 10.0), red);
+        m.disc(Point::new(5.0, 5.0), 1.0, blue);
+        assert_eq!(m.topmost_at(Point::new(5.0, 5.0)), Some(blue));
+        assert_eq!(m.topmost_at(Point::new(1.0, 1.0)), Some(red));
+        assert_eq!(m.topmost_at(Point::new(-1.0, 1.0)), None);
+        assert_eq!(m.vertices().len(), 3 * m.triangle_count());
+        assert_eq!(m.to_bytes().len(), m.vertices().len() * Vertex::SIZE);
+    }
+
+    #[test]
+    fn ring_and_segment_cover_only_their_stroke() {
+        let mut m = mesh();
+        let c = Rgba::rgb(1, 2, 3);
+        m.ring(Point::new(5.0, 5.0), 2.0, 0.2, c);
+        assert_eq!(m.topmost_at(Point::new(7.0, 5.0)), Some(c));
+        assert_eq!(m.topmost_at(Point::new(5.0, 5.0)), None);
+        let mut m = mesh();
+        m.segment(Point::new(1.0, 1.0), Point::new(9.0, 1.0), 0.5, c);
+        assert_eq!(m.topmost_at(Point::new(5.0, 1.2)), Some(c));
+        assert_eq!(m.topmost_at(Point::new(5.0, 1.3)), None);
+    }
+
+    #[test]
+    fn transparent_shapes_are_skipped() {
+        let mut m = mesh();
+        m.disc(Point::new(1.0, 1.0), 1.0, Rgba::rgb(1, 1, 1).with_alpha(0));
+        assert_eq!(m.triangle_count(), 0);
+    }
+}

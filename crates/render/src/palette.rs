@@ -1,0 +1,116 @@
+//! The colours of the scene, as sRGB bytes with straight alpha (the paper's figure colours for
+//! the paths). The GPU part converts them for linear or sRGB surfaces; tests compare these bytes
+//! with canvas pixels.
+
+/// A colour: sRGB red, green, blue and straight (non-premultiplied) alpha, 0–255 each.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Rgba(pub [u8; 4]);
+
+impl Rgba {
+    /// An opaque colour from its sRGB bytes.
+    pub const fn rgb(r: u8, g: u8, b: u8) -> Self {
+        Self([r, g, b, 255])
+    }
+
+    /// The same colour with alpha `a` (0–255).
+    pub const fn with_alpha(self, a: u8) -> Self {
+        Self([self.0[0], self.0[1], self.0[2], a])
+    }
+
+    /// The colour as four floats in 0..=1 (still sRGB-encoded, straight alpha).
+    pub fn to_f32(self) -> [f32; 4] {
+        self.0.map(|c| f32::from(c) / 255.0)
+    }
+
+    /// The colour as linear-light floats (for clear colours on an sRGB surface).
+    pub fn to_linear_f64(self) -> [f64; 4] {
+        let [r, g, b, a] = self.0.map(|c| f64::from(c) / 255.0);
+        [srgb_to_linear(r), srgb_to_linear(g), srgb_to_linear(b), a]
+    }
+
+    /// `#rrggbb` (CSS) form, for the legend.
+    pub fn css(self) -> String {
+        let [r, g, b, a] = self.0;
+        if a == 255 {
+            format!("#{r:02x}{g:02x}{b:02x}")
+        } else {
+            format!("rgba({r},{g},{b},{:.2})", f64::from(a) / 255.0)
+        }
+    }
+}
+
+/// The sRGB transfer function, inverted (one channel, 0..=1).
+pub fn srgb_to_linear(c: f64) -> f64 {
+    if c <= 0.04045 {
+        c / 12.92
+    } else {
+        ((c + 0.055) / 1.055).powf(2.4)
+    }
+}
+
+/// Outside the lab.
+pub const BACKGROUND: Rgba = Rgba::rgb(0x22, 0x24, 0x2c);
+/// The lab floor.
+pub const FLOOR: Rgba = Rgba::rgb(0xf4, 0xf1, 0xe8);
+/// The lab's border line.
+pub const BORDER: Rgba = Rgba::rgb(0x10, 0x12, 0x18);
+/// A wall (height > 0).
+pub const WALL: Rgba = Rgba::rgb(0x2b, 0x4c, 0x7e);
+/// A zero-height floor line (iris labs): neither blocks nor reflects.
+pub const FLOOR_LINE: Rgba = Rgba::rgb(0x9a, 0xa8, 0xbd);
+/// Target areas.
+pub const TARGET: Rgba = Rgba::rgb(0xe8, 0xb9, 0x3a).with_alpha(200);
+/// A target area's rim.
+pub const TARGET_RIM: Rgba = Rgba::rgb(0xb0, 0x80, 0x10);
+/// Beacons.
+pub const BEACON: Rgba = Rgba::rgb(0xff, 0x6b, 0x00);
+/// Start positions.
+pub const START: Rgba = Rgba::rgb(0x2f, 0x9e, 0x44).with_alpha(170);
+/// Occupancy map: unknown cell.
+pub const MAP_UNKNOWN: Rgba = Rgba::rgb(0x6c, 0x6f, 0x7a).with_alpha(90);
+/// Occupancy map: observed free cell.
+pub const MAP_GROUND: Rgba = Rgba::rgb(0xb8, 0xe9, 0xc4).with_alpha(110);
+/// Occupancy map: observed wall cell.
+pub const MAP_WALL: Rgba = Rgba::rgb(0xc9, 0x2a, 0x2a).with_alpha(150);
+/// The flood-fill exploration path (red, as in the paper).
+pub const PATH_EXPLORATION: Rgba = Rgba::rgb(0xe0, 0x31, 0x31);
+/// The A* path over known cells (orange).
+pub const PATH_KNOWN: Rgba = Rgba::rgb(0xf0, 0x8c, 0x00);
+/// The A* path over known + unknown cells (purple).
+pub const PATH_UNKNOWN: Rgba = Rgba::rgb(0x9c, 0x36, 0xb5);
+/// The return path (green).
+pub const PATH_RETURN: Rgba = Rgba::rgb(0x2f, 0x9e, 0x44);
+/// The simulator's shortest disc path (cyan).
+pub const PATH_SHORTEST: Rgba = Rgba::rgb(0x10, 0x98, 0xad);
+/// The robot's trail.
+pub const TRAIL: Rgba = Rgba::rgb(0x1c, 0x7e, 0xd6).with_alpha(140);
+/// The robot body.
+pub const ROBOT: Rgba = Rgba::rgb(0x1c, 0x7e, 0xd6);
+/// Robots after the first.
+pub const ROBOT_OTHER: Rgba = Rgba::rgb(0x7a, 0x5a, 0xc8);
+/// The heading mark on the robot.
+pub const HEADING: Rgba = Rgba::rgb(0xff, 0xff, 0xff);
+/// IR sensor cones.
+pub const IR_CONE: Rgba = Rgba::rgb(0xff, 0xd4, 0x3b).with_alpha(90);
+/// The collision flash.
+pub const COLLISION: Rgba = Rgba::rgb(0xff, 0x1f, 0x1f);
+/// The estimated robot (ghost outline).
+pub const GHOST: Rgba = Rgba::rgb(0x11, 0x11, 0x11).with_alpha(200);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn linear_conversion_matches_known_values() {
+        let [r, g, b, a] = Rgba::rgb(255, 0, 128).to_linear_f64();
+        assert!((r - 1.0).abs() < 1e-12 && g == 0.0 && a == 1.0);
+        assert!((b - 0.2158605).abs() < 1e-6, "{b}");
+    }
+
+    #[test]
+    fn css_forms() {
+        assert_eq!(WALL.css(), "#2b4c7e");
+        assert_eq!(Rgba::rgb(1, 2, 3).with_alpha(51).css(), "rgba(1,2,3,0.20)");
+    }
+}

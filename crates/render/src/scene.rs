@@ -1,0 +1,219 @@
+//! Scene building: a [`Frame`] becomes a [`Mesh`] (CPU only, unit-tested). Drawing order, bottom
+//! to top: floor, occupancy map, targets, starts, walls, border, trail, paths, beacons, robots
+//! (IR cones, ghost of the estimate, body, heading, collision flash).
+
+use rato_types::{
+    CellState, Frame, OccupancyView, PathKind, Point, Pose, RobotView, Wall, ROBOT_RADIUS,
+};
+
+use crate::layers::Layers;
+use crate::mesh::Mesh;
+use crate::palette::{self, Rgba};
+use crate::view::{LabView, Viewport};
+
+/// Longest IR cone drawn, in lab units (a reading of 0 means "nothing in range").
+pub const IR_MAX_RANGE: f64 = 2.5;
+/// IR sensor half aperture, radians (CiberRato's IR sensors see ±30°).
+pub const IR_HALF_APERTURE: f64 = std::f64::consts::PI / 6.0;
+/// The ghost is drawn when the estimate is off by more than this (lab units).
+pub const GHOST_MIN_OFFSET: f64 = 0.02;
+/// … or its heading by more than this (radians).
+pub const GHOST_MIN_HEADING: f64 = 0.01;
+
+/// Builds the mesh of `frame` for `viewport` with `layers` shown. Never changes the frame.
+pub fn build(frame: &Frame, layers: Layers, viewport: Viewport) -> Mesh {
+    let view = LabView::fit(viewport, frame.lab.width, frame.lab.height);
+    let mut m = Mesh::new(view);
+    let (w, h) = (frame.lab.width.max(0.0), frame.lab.height.max(0.0));
+    let px = |css: f64| view.units_for_css_px(css);
+
+    m.rect(Point::new(0.0, 0.0), Point::new(w, h), palette::FLOOR);
+    if layers.has(Layers::OCCUPANCY) {
+        if let Some(occ) = &frame.occupancy {
+            occupancy(&mut m, occ, w, h);
+        }
+    }
+    for t in &frame.lab.targets {
+        m.disc(t.center, t.radius, palette::TARGET);
+        m.ring(t.center, t.radius, px(1.5), palette::TARGET_RIM);
+    }
+    for s in &frame.starts {
+        start_marker(&mut m, *s, px(1.5));
+    }
+    if layers.has(Layers::WALLS) {
+        for wall in &frame.lab.walls {
+            wall_shape(&mut m, wall);
+        }
+    }
+    let corners = [
+        Point::new(0.0, 0.0),
+        Point::new(w, 0.0),
+        Point::new(w, h),
+        Point::new(0.0, h),
+    ];
+    for i in 0..4 {
+        m.segment(corners[i], corners[(i + 1) % 4], px(2.0), palette::BORDER);
+    }
+    if layers.has(Layers::TRAIL) {
+        for r in &frame.robots {
+            m.polyline(&r.trail, px(2.0), palette::TRAIL);
+        }
+    }
+    for kind in [
+        PathKind::Unknown,
+        PathKind::Known,
+        PathKind::Return,
+        PathKind::Exploration,
+        PathKind::Shortest,
+    ] {
+        let (bit, color) = path_style(kind);
+        if !layers.has(bit) {
+            continue;
+        }
+        for p in frame.paths.iter().filter(|p| p.kind == kind) {
+            m.polyline(&p.points, px(3.0), color);
+        }
+    }
+    for b in &frame.lab.beacons {
+        m.disc(b.position, 0.25, palette::BEACON);
+        m.ring(b.position, 0.4, px(1.5), palette::BEACON);
+    }
+    for (i, r) in frame.robots.iter().enumerate() {
+        robot(&mut m, r, i == 0, layers, px(1.0));
+    }
+    m
+}
+
+/// The bit and colour of a path kind.
+pub fn path_style(kind: PathKind) -> (u32, Rgba) {
+    match kind {
+        PathKind::Exploration => (Layers::EXPLORATION_PATH, palette::PATH_EXPLORATION),
+        PathKind::Known => (Layers::KNOWN_PATH, palette::PATH_KNOWN),
+        PathKind::Unknown => (Layers::UNKNOWN_PATH, palette::PATH_UNKNOWN),
+        PathKind::Return => (Layers::RETURN_PATH, palette::PATH_RETURN),
+        PathKind::Shortest => (Layers::SHORTEST_PATH, palette::PATH_SHORTEST),
+    }
+}
+
+/// The colour of an occupancy cell.
+pub fn cell_color(s: CellState) -> Rgba {
+    match s {
+        CellState::Unknown => palette::MAP_UNKNOWN,
+        CellState::Ground => palette::MAP_GROUND,
+        CellState::Wall => palette::MAP_WALL,
+    }
+}
+
+/// Occupancy cells clipped to the lab, one rectangle per run of equal cells in a row.
+fn occupancy(m: &mut Mesh, occ: &OccupancyView, lab_w: f64, lab_h: f64) {
+    if occ.cell_size <= 0.0 || occ.cells.len() < occ.width * occ.height {
+        return;
+    }
+    let cs = occ.cell_size;
+    for y in 0..occ.height {
+        let row = &occ.cells[y * occ.width..(y + 1) * occ.width];
+        let y0 = (occ.origin.y + y as f64 * cs).max(0.0);
+        let y1 = (occ.origin.y + (y + 1) as f64 * cs).min(lab_h);
+        if y1 <= y0 {
+            continue;
+        }
+        let mut x = 0;
+        while x < row.len() {
+            let run = row[x..].iter().take_while(|&&c| c == row[x]).count();
+            let x0 = (occ.origin.x + x as f64 * cs).max(0.0);
+            let x1 = (occ.origin.x + (x + run) as f64 * cs).min(lab_w);
+            if x1 > x0 {
+                m.rect(Point::new(x0, y0), Point::new(x1, y1), cell_color(row[x]));
+            }
+            x += run;
+        }
+    }
+}
+
+fn wall_shape(m: &mut Mesh, wall: &Wall) {
+    let color = if wall.height > 0.0 {
+        palette::WALL
+    } else {
+        palette::FLOOR_LINE
+    };
+    match wall.corners.len() {
+        0 | 1 => {}
+        2 => m.segment(wall.corners[0], wall.corners[1], 0.1, color),
+        _ => m.polygon(&wall.corners, color),
+    }
+}
+
+fn start_marker(m: &mut Mesh, s: Pose, stroke: f64) {
+    m.ring(s.position(), ROBOT_RADIUS, stroke, palette::START);
+    let tip = along(s.position(), s.heading, ROBOT_RADIUS);
+    let l = along(s.position(), s.heading + 2.5, ROBOT_RADIUS * 0.6);
+    let r = along(s.position(), s.heading - 2.5, ROBOT_RADIUS * 0.6);
+    m.triangle(r, tip, l, palette::START);
+}
+
+fn robot(m: &mut Mesh, r: &RobotView, first: bool, layers: Layers, px: f64) {
+    let c = r.pose.position();
+    if layers.has(Layers::IR_CONES) {
+        for (i, a) in r.ir_angles.iter().enumerate() {
+            let dir = r.pose.heading + a;
+            let apex = along(c, dir, ROBOT_RADIUS);
+            let range = match r.ir_values.get(i) {
+                Some(&v) if v > 0.0 => (1.0 / v).min(IR_MAX_RANGE),
+                _ => IR_MAX_RANGE,
+            };
+            m.wedge(
+                apex,
+                range,
+                dir - IR_HALF_APERTURE,
+                2.0 * IR_HALF_APERTURE,
+                palette::IR_CONE,
+            );
+        }
+    }
+    if layers.has(Layers::ESTIMATE) && first {
+        if let Some(e) = r.estimated.filter(|e| ghost_visible(r.pose, *e)) {
+            m.ring(e.position(), ROBOT_RADIUS, 2.0 * px, palette::GHOST);
+            m.segment(
+                e.position(),
+                along(e.position(), e.heading, ROBOT_RADIUS),
+                2.0 * px,
+                palette::GHOST,
+            );
+        }
+    }
+    m.disc(
+        c,
+        ROBOT_RADIUS,
+        if first {
+            palette::ROBOT
+        } else {
+            palette::ROBOT_OTHER
+        },
+    );
+    m.segment(
+        c,
+        along(c, r.pose.heading, ROBOT_RADIUS * 0.95),
+        0.12,
+        palette::HEADING,
+    );
+    if r.collided {
+        m.ring(c, ROBOT_RADIUS + 3.0 * px, 3.0 * px, palette::COLLISION);
+    }
+}
+
+/// Whether the estimated pose differs enough from the true one to be drawn.
+pub fn ghost_visible(truth: Pose, estimate: Pose) -> bool {
+    let dh = (truth.heading - estimate.heading + std::f64::consts::PI)
+        .rem_euclid(std::f64::consts::TAU)
+        - std::f64::consts::PI;
+    truth.position().distance(estimate.position()) > GHOST_MIN_OFFSET
+        || dh.abs() > GHOST_MIN_HEADING
+}
+
+fn along(p: Point, angle: f64, d: f64) -> Point {
+    Point::new(p.x + d * angle.cos(), p.y + d * angle.sin())
+}
+
+#[cfg(test)]
+#[path = "scene_tests.rs"]
+mod tests;

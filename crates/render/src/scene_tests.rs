@@ -1,0 +1,178 @@
+use super::*;
+use crate::sample;
+use std::f64::consts::PI;
+
+fn vp() -> Viewport {
+    Viewport::new(700, 350, 1.0)
+}
+
+#[test]
+fn walls_floor_and_map_where_expected() {
+    let f = sample::frame();
+    let m = build(&f, Layers::default(), vp());
+    assert_eq!(
+        m.topmost_at(Point::new(5.0, 3.5)),
+        Some(palette::WALL),
+        "square wall"
+    );
+    assert_eq!(
+        m.topmost_at(Point::new(9.5, 2.5)),
+        Some(palette::WALL),
+        "concave L wall"
+    );
+    assert_eq!(
+        m.topmost_at(Point::new(11.0, 3.0)),
+        Some(palette::MAP_UNKNOWN),
+        "the L's notch"
+    );
+    assert_eq!(
+        m.topmost_at(Point::new(8.5, 3.0)),
+        Some(palette::MAP_WALL),
+        "map wall, no true wall"
+    );
+    assert_eq!(
+        m.topmost_at(Point::new(1.0, 6.0)),
+        Some(palette::MAP_GROUND)
+    );
+    assert_eq!(
+        m.topmost_at(Point::new(13.0, 3.0)),
+        Some(palette::MAP_UNKNOWN)
+    );
+    assert_eq!(
+        m.topmost_at(Point::new(-0.5, 3.0)),
+        None,
+        "outside the lab is background"
+    );
+}
+
+#[test]
+fn layers_switch_parts_off() {
+    let f = sample::frame();
+    let only_floor = build(&f, Layers(0), vp());
+    assert_eq!(
+        only_floor.topmost_at(Point::new(1.0, 6.0)),
+        Some(palette::FLOOR)
+    );
+    assert_eq!(
+        only_floor.topmost_at(Point::new(5.0, 3.5)),
+        Some(palette::FLOOR)
+    );
+    let walls = build(&f, Layers(Layers::WALLS), vp());
+    assert_eq!(walls.topmost_at(Point::new(5.0, 3.5)), Some(palette::WALL));
+    assert_eq!(
+        walls.topmost_at(Point::new(11.0, 3.0)),
+        Some(palette::FLOOR)
+    );
+    assert_eq!(walls.topmost_at(Point::new(8.5, 3.0)), Some(palette::FLOOR));
+    assert!(build(&f, Layers::default(), vp()).triangle_count() > walls.triangle_count());
+}
+
+#[test]
+fn paths_have_the_paper_colours() {
+    let f = sample::frame();
+    let m = build(&f, Layers::default(), vp());
+    assert_eq!(
+        m.topmost_at(Point::new(2.0, 4.0)),
+        Some(palette::PATH_EXPLORATION)
+    );
+    assert_eq!(
+        m.topmost_at(Point::new(5.0, 6.5)),
+        Some(palette::PATH_KNOWN)
+    );
+    assert_eq!(
+        m.topmost_at(Point::new(5.0, 6.0)),
+        Some(palette::PATH_UNKNOWN)
+    );
+    assert_eq!(
+        m.topmost_at(Point::new(5.0, 5.5)),
+        Some(palette::PATH_RETURN)
+    );
+    let none = build(&f, Layers(Layers::ALL & !Layers::KNOWN_PATH), vp());
+    assert_ne!(
+        none.topmost_at(Point::new(5.0, 6.5)),
+        Some(palette::PATH_KNOWN)
+    );
+}
+
+#[test]
+fn robot_heading_collision_and_ir() {
+    let f = sample::frame();
+    let m = build(&f, Layers::default(), vp());
+    assert_eq!(
+        m.topmost_at(Point::new(2.0, 0.75)),
+        Some(palette::ROBOT),
+        "body"
+    );
+    assert_eq!(
+        m.topmost_at(Point::new(2.3, 1.0)),
+        Some(palette::HEADING),
+        "heading mark east"
+    );
+    // Flash ring just outside the body (3 css px at 50 px/unit ≈ 0.06 units).
+    let s = m.view().scale;
+    assert_eq!(
+        m.topmost_at(Point::new(2.0, 1.0 - 0.5 - 3.0 / s)),
+        Some(palette::COLLISION)
+    );
+    // Front IR reads 0.5 → cone 2 units long; a point 1.5 units ahead of the rim is in it.
+    assert_eq!(m.topmost_at(Point::new(4.0, 1.0)), Some(palette::IR_CONE));
+    let no_ir = build(&f, Layers(Layers::ALL & !Layers::IR_CONES), vp());
+    assert_ne!(
+        no_ir.topmost_at(Point::new(4.0, 1.0)),
+        Some(palette::IR_CONE)
+    );
+}
+
+#[test]
+fn ghost_only_when_the_estimate_differs() {
+    let p = Pose::new(1.0, 1.0, 0.5);
+    assert!(!ghost_visible(p, p));
+    assert!(ghost_visible(p, Pose::new(1.1, 1.0, 0.5)));
+    assert!(ghost_visible(p, Pose::new(1.0, 1.0, 0.6)));
+    // Headings either side of ±π are close.
+    assert!(!ghost_visible(
+        Pose::new(0.0, 0.0, PI - 0.001),
+        Pose::new(0.0, 0.0, 0.001 - PI)
+    ));
+    let mut f = sample::frame();
+    let with = build(&f, Layers::default(), vp()).triangle_count();
+    f.robots[0].estimated = Some(f.robots[0].pose);
+    assert!(build(&f, Layers::default(), vp()).triangle_count() < with);
+}
+
+#[test]
+fn map_cells_merge_and_clip_to_the_lab() {
+    let mut f = sample::frame();
+    f.lab.walls.clear();
+    f.lab.targets.clear();
+    f.lab.beacons.clear();
+    f.robots.clear();
+    f.paths.clear();
+    f.starts.clear();
+    let base = build(&f, Layers(0), vp()).triangle_count();
+    let m = build(&f, Layers(Layers::OCCUPANCY), vp());
+    // 28 rows × 3 runs × 2 triangles.
+    assert_eq!(m.triangle_count() - base, 28 * 3 * 2);
+    // A map larger than the lab does not spill outside.
+    if let Some(o) = f.occupancy.as_mut() {
+        o.origin = Point::new(-2.0, -2.0);
+    }
+    let m = build(&f, Layers(Layers::OCCUPANCY), vp());
+    assert_eq!(m.topmost_at(Point::new(-0.5, 3.0)), None);
+    // A malformed map (too few cells) is ignored, not a panic.
+    if let Some(o) = f.occupancy.as_mut() {
+        o.cells.truncate(3);
+    }
+    assert_eq!(
+        build(&f, Layers(Layers::OCCUPANCY), vp()).triangle_count(),
+        base
+    );
+}
+
+#[test]
+fn building_does_not_change_the_frame() {
+    let f = sample::frame();
+    let copy = f.clone();
+    let _ = build(&f, Layers::default(), vp());
+    assert_eq!(f, copy);
+}
