@@ -118,6 +118,22 @@ impl Default for SimParams {
 }
 
 impl SimParams {
+    /// These parameters with every noise σ (compass, beacon, IR, motors, GPS) multiplied by
+    /// `factor`: 0 is noiseless, 1 unchanged, 2 the web app's "double" preset. A negative or
+    /// non-finite factor counts as 0.
+    pub fn with_noise_scale(self, factor: f64) -> Self {
+        let k = if factor.is_finite() && factor > 0.0 { factor } else { 0.0 };
+        Self {
+            compass_noise_deg: self.compass_noise_deg * k,
+            beacon_noise_deg: self.beacon_noise_deg * k,
+            obstacle_noise: self.obstacle_noise * k,
+            motors_noise_percent: self.motors_noise_percent * k,
+            gps_lin_noise: self.gps_lin_noise * k,
+            gps_dir_noise_deg: self.gps_dir_noise_deg * k,
+            ..self
+        }
+    }
+
     /// The defaults with every noise source set to zero (exact, repeatable readings).
     pub fn noiseless() -> Self {
         Self {
@@ -129,5 +145,20 @@ impl SimParams {
             gps_dir_noise_deg: 0.0,
             ..Self::default()
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn noise_scale_zero_is_noiseless_and_two_doubles() {
+        assert_eq!(SimParams::default().with_noise_scale(0.0), SimParams::noiseless());
+        assert_eq!(SimParams::default().with_noise_scale(f64::NAN), SimParams::noiseless());
+        let d = SimParams::default().with_noise_scale(2.0);
+        assert_eq!(d.motors_noise_percent, 3.0);
+        assert_eq!(d.obstacle_noise, 0.2);
+        assert_eq!(d.sim_time, 1800);
     }
 }
