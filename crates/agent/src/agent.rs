@@ -1,30 +1,250 @@
-//! [`PathfinderAgent`]: the agent itself (skeleton).
+//! [`PathfinderAgent`]: one cycle of the seed agent (spec §1.3): read and filter the sensors,
+//! update the pose, map, run the state machine, apply the reverse reflex and the position
+//! correction, then drive the motors.
+//!
+//! The agent works in its own frame: the start is the origin and the axes are the lab's (the
+//! compass is absolute). CiberRato never tells it its start pose, so `set_display_origin`
+//! (from `rato_types::Agent`) exists only to express the debug view in the lab frame; it never influences a decision.
 
-use rato_types::{Actions, Agent, Measures, RobotSpec, SimParams};
+use rato_types::{
+    Actions, Agent, AgentDebug, AgentStatus, Measures, Point, Pose, RobotSpec, SimParams,
+};
 
 use crate::config::AgentConfig;
+use crate::controller::{clip, reverse_reflex};
+use crate::correction::Correction;
+use crate::mapping;
+use crate::occupancy::OccupancyGrid;
+use crate::pose::PoseEstimator;
+use crate::search::SearchScratch;
+use crate::sensing::IrFilters;
+use crate::state::AgentState;
+
+/// Index of the left (+60°), front, right (−60°) and back sensors in the paper's order.
+pub(crate) const LEFT: usize = 0;
+pub(crate) const FRONT: usize = 1;
+pub(crate) const RIGHT: usize = 2;
+
+/// An in-place look-around used when an exploration goal lies in the robot's own maze cell.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Probe {
+    pub cycles_left: u32,
+}
 
 /// The seed paper's pathfinder agent.
 #[derive(Debug, Clone)]
 pub struct PathfinderAgent {
-    config: AgentConfig,
+    pub(crate) config: AgentConfig,
+    pub(crate) filters: IrFilters,
+    pub(crate) pose: PoseEstimator,
+    pub(crate) grid: OccupancyGrid,
+    pub(crate) scratch: SearchScratch,
+    pub(crate) pd: crate::controller::Pd,
+    pub(crate) correction: Correction,
+    pub(crate) state: AgentState,
+    pub(crate) sim_time: u32,
+    pub(crate) time: u32,
+    pub(crate) bumped: bool,
+    pub(crate) ground: i32,
+    pub(crate) objective: Option<usize>,
+    pub(crate) objective_point: Option<Point>,
+    pub(crate) start_cell: usize,
+    /// Waypoints being followed (agent frame).
+    pub(crate) waypoints: Vec<Point>,
+    pub(crate) exploration_cells: Vec<usize>,
+    pub(crate) known_cells: Vec<usize>,
+    pub(crate) unknown_cells: Vec<usize>,
+    pub(crate) paths_revision: Option<u64>,
+    pub(crate) to_objective: Option<(u32, usize)>,
+    pub(crate) return_waypoints: Vec<Point>,
+    pub(crate) settle: u32,
+    pub(crate) probe: Option<Probe>,
+    pub(crate) replans: u64,
+    pub(crate) last_replan_reason: String,
+    pub(crate) leds: Leds,
+    display_origin: Point,
+}
+
+/// LED commands of this cycle.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub(crate) struct Leds {
+    pub visiting: Option<bool>,
+    pub returning: Option<bool>,
+    pub end: Option<bool>,
 }
 
 impl PathfinderAgent {
-    /// A fresh agent with the given constants.
+    /// A fresh agent with the given constants, in STOPPED at its own origin.
     pub fn new(config: AgentConfig) -> Self {
-        Self { config }
+        let grid = OccupancyGrid::around_start(
+            config.grid_half_width_units,
+            config.grid_half_height_units,
+            config.cells_per_unit,
+            config.wall_margin,
+        );
+        let start_cell = grid.index_of(Point::new(1e-9, 1e-9)).unwrap_or(0);
+        Self {
+            filters: IrFilters::new(config.ir_filter_sizes, config.ir_infinite_distance),
+            pose: PoseEstimator::new(),
+            grid,
+            scratch: SearchScratch::default(),
+            pd: Default::default(),
+            correction: Correction::default(),
+            state: AgentState::Stopped,
+            sim_time: 0,
+            time: 0,
+            bumped: false,
+            ground: -1,
+            objective: None,
+            objective_point: None,
+            start_cell,
+            waypoints: Vec::new(),
+            exploration_cells: Vec::new(),
+            known_cells: Vec::new(),
+            unknown_cells: Vec::new(),
+            paths_revision: None,
+            to_objective: None,
+            return_waypoints: Vec::new(),
+            settle: 0,
+            probe: None,
+            replans: 0,
+            last_replan_reason: String::new(),
+            leds: Leds::default(),
+            display_origin: Point::default(),
+            config,
+        }
+    }
+
+    /// The constants in use.
+    pub fn config(&self) -> &AgentConfig {
+        &self.config
+    }
+
+    /// The current state.
+    pub fn state(&self) -> AgentState {
+        self.state
+    }
+
+    /// The estimated pose in the agent's own frame (start at the origin).
+    pub fn estimated_pose(&self) -> Pose {
+        self.pose.pose
+    }
+
+    /// The occupancy grid (agent frame).
+    pub fn grid(&self) -> &OccupancyGrid {
+        &self.grid
+    }
+
+    /// The display offset set by [`Agent::set_display_origin`].
+    pub fn display_origin(&self) -> Point {
+        self.display_origin
+    }
+
+    pub(crate) fn front(&self) -> Option<f64> {
+        self.filters.distance(FRONT)
+    }
+
+    pub(crate) fn robot_cell(&self) -> usize {
+        self.grid
+            .index_of(self.pose.pose.position())
+            .unwrap_or(self.start_cell)
+    }
+
+    pub(crate) fn set_state(&mut self, s: AgentState) {
+        if s != self.state {
+            self.state = s;
+            if self.config.reset_derivative {
+                self.pd.reset();
+            }
+        }
+    }
+
+    pub(crate) fn replanned(&mut self, reason: &str) {
+        self.replans += 1;
+        if self.last_replan_reason != reason {
+            self.last_replan_reason.clear();
+            self.last_replan_reason.push_str(reason);
+        }
     }
 }
 
 impl Agent for PathfinderAgent {
     fn spec(&self) -> RobotSpec {
-        RobotSpec { name: "pathfinder".into(), ir_angles_deg: self.config.ir_angles_deg }
+        RobotSpec {
+            name: "pathfinder".into(),
+            ir_angles_deg: self.config.ir_angles_deg,
+        }
     }
 
-    fn start(&mut self, _params: &SimParams) {}
+    fn start(&mut self, params: &SimParams) {
+        self.sim_time = params.sim_time;
+    }
 
-    fn step(&mut self, _m: &Measures) -> Actions {
-        Actions::stop()
+    fn step(&mut self, m: &Measures) -> Actions {
+        self.time = m.time;
+        self.bumped = m.collision == Some(true);
+        self.ground = m.ground.unwrap_or(-1);
+        self.filters.update(&m.ir);
+        self.pose.update(
+            self.bumped,
+            m.compass.filter(|c| c.is_finite()).map(f64::to_radians),
+        );
+        let distances = [0, 1, 2, 3].map(|i| self.filters.distance(i));
+        mapping::integrate(&mut self.grid, self.pose.pose, &distances, &self.config);
+
+        if self.state == AgentState::Stopped && (m.buttons.start || m.time > 0) {
+            self.set_state(AgentState::ExploringObjective);
+        }
+        self.leds = Leds::default();
+        let (mut l, mut r) = self.decide();
+        if self.state.is_moving() && self.probe.is_none() {
+            if let Some(rev) = reverse_reflex(self.front(), self.bumped, &self.config) {
+                (l, r) = rev;
+            }
+        }
+        let (left, right) = (self.filters.distance(LEFT), self.filters.distance(RIGHT));
+        let square = self.config.square_size;
+        self.correction.update(
+            &mut self.pose.pose,
+            left,
+            right,
+            square,
+            &self.config.correction,
+        );
+
+        let max = self.config.max_speed;
+        let (l, r) = (clip(l, max), clip(r, max));
+        self.pose.commanded(l, r, self.state.is_moving());
+        Actions {
+            left_motor: Some(l),
+            right_motor: Some(r),
+            end_led: self.leds.end,
+            returning_led: self.leds.returning,
+            visiting_led: self.leds.visiting,
+            ..Actions::default()
+        }
+    }
+
+    /// Where the agent's origin (its start) lies in the lab, for the debug view **only**: the
+    /// estimated pose, map and paths of [`Agent::debug`] are shifted by it. The heading part is
+    /// ignored (the agent's axes are the lab's, since the compass is absolute). It never
+    /// influences a decision.
+    fn set_display_origin(&mut self, start: Pose) {
+        self.display_origin = start.position();
+    }
+
+    fn debug(&self) -> Option<AgentDebug> {
+        Some(crate::debug_view::build(self, self.display_origin))
+    }
+
+    fn status(&self) -> Option<AgentStatus> {
+        let o = self.display_origin;
+        let p = self.pose.pose;
+        Some(AgentStatus {
+            state: self.state.name().to_string(),
+            estimated_pose: Some(Pose::new(p.x + o.x, p.y + o.y, p.heading)),
+            replans: self.replans,
+            last_replan_reason: self.last_replan_reason.clone(),
+        })
     }
 }

@@ -40,7 +40,12 @@ impl CorrectionConfig {
 
     /// The thresholds printed in the paper (3°, 0.05, three times in a row).
     pub fn paper_text() -> Self {
-        Self { angle_tolerance_deg: 3.0, max_side_difference: 0.05, cycles: 3, ..Self::code() }
+        Self {
+            angle_tolerance_deg: 3.0,
+            max_side_difference: 0.05,
+            cycles: 3,
+            ..Self::code()
+        }
     }
 }
 
@@ -142,6 +147,9 @@ impl Default for AgentConfig {
 pub const PROFILES: &[&str] = &["paper", "paper-text", "tuned"];
 
 impl AgentConfig {
+    /// Names accepted by [`AgentConfig::profile`] (same list as the free [`PROFILES`]).
+    pub const PROFILES: &'static [&'static str] = PROFILES;
+
     /// The seed paper's author's final values (the default profile).
     pub fn paper() -> Self {
         Self {
@@ -187,7 +195,11 @@ impl AgentConfig {
 
     /// The paper's printed thresholds where they differ from the code (position correction).
     pub fn paper_text() -> Self {
-        Self { name: "paper-text".into(), correction: CorrectionConfig::paper_text(), ..Self::paper() }
+        Self {
+            name: "paper-text".into(),
+            correction: CorrectionConfig::paper_text(),
+            ..Self::paper()
+        }
     }
 
     /// Improvements beyond the paper: footprint marking, derivative reset, clearance-aware A*.
@@ -239,7 +251,10 @@ mod tests {
     #[test]
     fn paper_holds_the_final_code_constants() {
         let c = AgentConfig::paper();
-        assert_eq!((c.kp, c.ki, c.kd, c.base_speed, c.max_speed), (0.2, 0.0, 0.2, 0.13, 0.15));
+        assert_eq!(
+            (c.kp, c.ki, c.kd, c.base_speed, c.max_speed),
+            (0.2, 0.0, 0.2, 0.13, 0.15)
+        );
         assert_eq!(c.ir_angles_deg, [60.0, 0.0, -60.0, 180.0]);
         assert_eq!(c.cells_per_square(), 8.0);
         assert_eq!(c.correction.cycles, 4);

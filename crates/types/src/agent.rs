@@ -42,6 +42,11 @@ pub trait Agent {
         None
     }
 
+    /// Tells the agent where its start lies in the lab, **for the debug view only** (map, pose
+    /// and paths of [`Agent::debug`] / [`Agent::status`] in the lab frame). CiberRato gives an
+    /// agent no absolute start pose, so this must never influence a decision. Default: ignored.
+    fn set_display_origin(&mut self, _start: crate::geometry::Pose) {}
+
     /// A cheap status (state name, estimated pose, replan count), asked for every cycle by the
     /// session for its event trace. The default derives it from [`Agent::debug`]; agents with a
     /// large map should override it.

@@ -1,0 +1,72 @@
+//! A* (paper §VII-B.1): 4-connected, unit cost, Manhattan heuristic, over GROUND only (the known
+//! path) or GROUND + UNKNOWN (the optimistic path). Binary heap and flat arrays; tie-break in
+//! [`crate::search`]. The start and goal cells are always enterable.
+
+use crate::occupancy::OccupancyGrid;
+use crate::search::{passable, SearchScratch, Traverse, NEIGHBOURS};
+
+/// The shortest cell path (start first, goal last) or `None`.
+pub fn astar(
+    grid: &OccupancyGrid,
+    start: usize,
+    goal: usize,
+    mode: Traverse,
+    clearance: usize,
+    s: &mut SearchScratch,
+) -> Option<Vec<usize>> {
+    let (w, n) = (grid.width(), grid.width() * grid.height());
+    if start >= n || goal >= n || w == 0 {
+        return None;
+    }
+    let (gx, gy) = ((goal % w) as isize, (goal / w) as isize);
+    let h = |x: isize, y: isize| ((x - gx).unsigned_abs() + (y - gy).unsigned_abs()) as u32;
+    s.begin(n);
+    s.push(
+        start,
+        0,
+        h((start % w) as isize, (start / w) as isize),
+        start,
+    );
+    while let Some(o) = s.heap.pop() {
+        let i = o.idx as usize;
+        if s.is_closed(i) {
+            continue;
+        }
+        s.close(i);
+        s.expanded += 1;
+        if i == goal {
+            return Some(s.path(start, goal));
+        }
+        let g = s.g[i];
+        let (x, y) = ((i % w) as isize, (i / w) as isize);
+        for (dx, dy) in NEIGHBOURS {
+            let (nx, ny) = (x + dx, y + dy);
+            if nx < 0 || ny < 0 || nx as usize >= w || ny as usize >= grid.height() {
+                continue;
+            }
+            let j = ny as usize * w + nx as usize;
+            if j != goal && !passable(grid, nx, ny, mode, clearance) {
+                continue;
+            }
+            if s.is_closed(j) || (s.seen(j) && s.g[j] <= g + 1) {
+                continue;
+            }
+            s.push(j, g + 1, h(nx, ny), i);
+        }
+    }
+    None
+}
+
+/// Tries each clearance in order; the first path found wins.
+pub fn astar_with_fallback(
+    grid: &OccupancyGrid,
+    start: usize,
+    goal: usize,
+    mode: Traverse,
+    clearances: &[usize],
+    s: &mut SearchScratch,
+) -> Option<Vec<usize>> {
+    clearances
+        .iter()
+        .find_map(|&r| astar(grid, start, goal, mode, r, s))
+}

@@ -1,0 +1,324 @@
+//! The state machine (paper §VII-D…J, spec §1.8–1.9): one decision per cycle, returning the
+//! motor powers; LED commands go to `self.leds`.
+//!
+//! Replanning triggers while exploring: the path is empty, the front distance is under the
+//! obstacle limit, or the bumper is on. The known and optimistic paths of EXPLORING_FINAL_PATH
+//! are recomputed only when a map cell changed state (same decisions as every cycle, for a
+//! fraction of the cost).
+
+use rato_types::{CellState, Point};
+
+use crate::agent::{PathfinderAgent, Probe};
+use crate::astar::astar_with_fallback;
+use crate::controller::{rotate_toward, Pd};
+use crate::flood_fill::nearest_unknown_with_fallback;
+use crate::path::{snap, waypoints};
+use crate::search::{moves, Traverse};
+use crate::state::AgentState;
+
+/// Cycles between refreshes of the robot → objective distance used by the time-left check.
+const TIME_CHECK_REFRESH: u32 = 10;
+
+impl PathfinderAgent {
+    /// Runs the current state's logic for one cycle.
+    pub(crate) fn decide(&mut self) -> (f64, f64) {
+        match self.state {
+            AgentState::Stopped => (0.0, 0.0),
+            AgentState::ExploringObjective => self.exploring_objective(),
+            AgentState::ExploringFinalPath => self.exploring_final_path(),
+            AgentState::ReturnToObjective => self.return_to_objective(),
+            AgentState::PrepareToReturn => self.prepare_to_return(),
+            AgentState::ReturnToStart => self.return_to_start(),
+            AgentState::Finished | AgentState::TargetUnreachable => {
+                self.leds.end = Some(true);
+                (0.0, 0.0)
+            }
+        }
+    }
+
+    fn on_target(&self) -> bool {
+        self.ground >= 0
+    }
+
+    fn replan_trigger(&self) -> Option<&'static str> {
+        if self.waypoints.is_empty() {
+            Some("path empty")
+        } else if self.bumped {
+            Some("bumper")
+        } else if self.front().is_some_and(|d| d < self.config.obstacle_limit) {
+            Some("wall ahead")
+        } else {
+            None
+        }
+    }
+
+    fn exploring_objective(&mut self) -> (f64, f64) {
+        if self.on_target() {
+            let cell = self.robot_cell();
+            self.objective = Some(cell);
+            self.objective_point = Some(self.pose.pose.position());
+            self.waypoints.clear();
+            self.probe = None;
+            self.leds.visiting = Some(true);
+            self.set_state(AgentState::ExploringFinalPath);
+            return (0.0, 0.0);
+        }
+        if let Some(out) = self.probing() {
+            return out;
+        }
+        if let Some(reason) = self.replan_trigger() {
+            self.replanned(reason);
+            let c = &self.config;
+            let found = nearest_unknown_with_fallback(
+                &self.grid,
+                self.robot_cell(),
+                c.explore_min_cost_cells,
+                &c.flood_clearance_cells,
+                &|_| true,
+                &mut self.scratch,
+            );
+            match found {
+                None => {
+                    self.waypoints.clear();
+                    self.exploration_cells.clear();
+                    self.replanned("nothing left to explore");
+                    self.set_state(AgentState::TargetUnreachable);
+                    self.leds.end = Some(true);
+                    return (0.0, 0.0);
+                }
+                Some((cells, _)) => self.take_exploration_path(cells),
+            }
+        }
+        self.follow()
+    }
+
+    /// Adopts a fine path to an exploration goal; an empty waypoint list (the goal lies in the
+    /// robot's own maze cell) starts a probe instead of standing still.
+    fn take_exploration_path(&mut self, cells: Vec<usize>) {
+        let robot = self.pose.pose.position();
+        self.waypoints = waypoints(&self.grid, &cells, robot, self.config.square_size);
+        self.exploration_cells = cells;
+        if self.waypoints.is_empty() && self.config.probe_cycles > 0 {
+            self.replanned("goal in own cell: probing");
+            self.probe = Some(Probe {
+                cycles_left: self.config.probe_cycles,
+            });
+        }
+    }
+
+    /// Rotating in place to look at an exploration goal in the robot's own maze cell. When the
+    /// look-around ends, UNKNOWN cells of that maze cell it could not see get a wall observation
+    /// (unobservable from here, so assumed blocked) and planning resumes.
+    fn probing(&mut self) -> Option<(f64, f64)> {
+        let p = self.probe.as_mut()?;
+        if p.cycles_left > 0 {
+            p.cycles_left -= 1;
+            let v = self.config.max_speed;
+            return Some((-v, v));
+        }
+        self.probe = None;
+        let centre = snap(self.pose.pose.position(), self.config.square_size);
+        let half = self.config.square_size / 2.0;
+        let cs = self.grid.cell_size();
+        let n = (self.config.square_size / cs).round() as i32;
+        for j in 0..n {
+            for i in 0..n {
+                let q = Point::new(
+                    centre.x - half + (i as f64 + 0.5) * cs,
+                    centre.y - half + (j as f64 + 0.5) * cs,
+                );
+                if let Some(idx) = self.grid.index_of(q) {
+                    if self.grid.state(idx) == CellState::Unknown {
+                        self.grid.add_wall(idx);
+                    }
+                }
+            }
+        }
+        self.waypoints.clear();
+        Some((0.0, 0.0))
+    }
+
+    /// Recomputes the known and optimistic objective → start paths if the map changed.
+    fn refresh_paths(&mut self) {
+        let Some(obj) = self.objective else { return };
+        if self.paths_revision == Some(self.grid.revision()) {
+            return;
+        }
+        self.paths_revision = Some(self.grid.revision());
+        let cl = &self.config.astar_clearance_cells;
+        let (g, s, start) = (&self.grid, &mut self.scratch, self.start_cell);
+        self.known_cells =
+            astar_with_fallback(g, obj, start, Traverse::Known, cl, s).unwrap_or_default();
+        self.unknown_cells =
+            astar_with_fallback(g, obj, start, Traverse::Optimistic, cl, s).unwrap_or_default();
+    }
+
+    /// Known path from the robot to the objective.
+    fn path_to_objective(&mut self) -> Vec<usize> {
+        let Some(obj) = self.objective else {
+            return Vec::new();
+        };
+        let cl = &self.config.astar_clearance_cells;
+        let from = self.robot_cell();
+        astar_with_fallback(
+            &self.grid,
+            from,
+            obj,
+            Traverse::Known,
+            cl,
+            &mut self.scratch,
+        )
+        .unwrap_or_default()
+    }
+
+    fn out_of_time(&mut self) -> bool {
+        if self.sim_time == 0 {
+            return false;
+        }
+        let stale = self
+            .to_objective
+            .is_none_or(|(t, _)| self.time >= t + TIME_CHECK_REFRESH);
+        if stale {
+            let n = moves(&self.path_to_objective());
+            self.to_objective = Some((self.time, n));
+        }
+        let to_obj = self.to_objective.map_or(0, |(_, n)| n);
+        let required = (moves(&self.known_cells) + to_obj) as f64 / self.config.cells_per_square();
+        let remaining = self.sim_time.saturating_sub(self.time) as f64;
+        remaining / self.config.cycles_per_square < required
+    }
+
+    fn go_to_objective(&mut self, reason: &str) {
+        self.replanned(reason);
+        let cells = self.path_to_objective();
+        let robot = self.pose.pose.position();
+        self.waypoints = waypoints(&self.grid, &cells, robot, self.config.square_size);
+        self.exploration_cells = cells;
+        self.probe = None;
+        self.set_state(AgentState::ReturnToObjective);
+    }
+
+    fn exploring_final_path(&mut self) -> (f64, f64) {
+        self.leds.visiting = Some(false);
+        self.refresh_paths();
+        if self.out_of_time() {
+            self.go_to_objective("out of time");
+            return self.follow();
+        }
+        let best =
+            !self.known_cells.is_empty() && moves(&self.known_cells) <= moves(&self.unknown_cells);
+        if best || (self.known_cells.is_empty() && self.unknown_cells.is_empty()) {
+            self.settle += 1;
+            if self.settle >= self.config.settle_cycles {
+                self.go_to_objective("best path known");
+                return self.follow();
+            }
+            return (0.0, 0.0);
+        }
+        self.settle = 0;
+        if let Some(out) = self.probing() {
+            return out;
+        }
+        if let Some(reason) = self.replan_trigger() {
+            self.replanned(reason);
+            let goal = self
+                .unknown_cells
+                .iter()
+                .copied()
+                .find(|&c| self.grid.state(c) == CellState::Unknown);
+            if let Some(goal) = goal {
+                let cl = &self.config.astar_clearance_cells;
+                let from = self.robot_cell();
+                let found = astar_with_fallback(
+                    &self.grid,
+                    from,
+                    goal,
+                    Traverse::Optimistic,
+                    cl,
+                    &mut self.scratch,
+                );
+                match found {
+                    Some(cells) => self.take_exploration_path(cells),
+                    None => self.waypoints.clear(),
+                }
+            }
+        }
+        self.follow()
+    }
+
+    fn return_to_objective(&mut self) -> (f64, f64) {
+        if self.on_target() {
+            let cl = &self.config.astar_clearance_cells;
+            let obj = self.objective.unwrap_or_else(|| self.robot_cell());
+            let cells = astar_with_fallback(
+                &self.grid,
+                obj,
+                self.start_cell,
+                Traverse::Known,
+                cl,
+                &mut self.scratch,
+            )
+            .unwrap_or_default();
+            let robot = self.pose.pose.position();
+            self.return_waypoints = waypoints(&self.grid, &cells, robot, self.config.square_size);
+            self.known_cells = cells;
+            self.waypoints = self.return_waypoints.clone();
+            self.set_state(AgentState::PrepareToReturn);
+            return self.prepare_to_return();
+        }
+        if self.waypoints.is_empty() {
+            if let Some(p) = self.objective_point {
+                return self.pd.follow(self.pose.pose, p, &self.config);
+            }
+        }
+        self.follow()
+    }
+
+    fn prepare_to_return(&mut self) -> (f64, f64) {
+        let Some(&first) = self.waypoints.first() else {
+            self.leds.returning = Some(true);
+            self.set_state(AgentState::ReturnToStart);
+            return (0.0, 0.0);
+        };
+        let (l, r, done) = rotate_toward(self.pose.pose, first, &self.config);
+        if done {
+            self.leds.returning = Some(true);
+            self.set_state(AgentState::ReturnToStart);
+        }
+        (l, r)
+    }
+
+    fn return_to_start(&mut self) -> (f64, f64) {
+        self.leds.returning = Some(true);
+        let home = Point::new(0.0, 0.0);
+        if self.pose.pose.position().distance(home) < self.config.home_reached {
+            self.waypoints.clear();
+            self.set_state(AgentState::Finished);
+            self.leds.end = Some(true);
+            return (0.0, 0.0);
+        }
+        if self.waypoints.is_empty() {
+            return self.pd.follow(self.pose.pose, home, &self.config);
+        }
+        self.follow()
+    }
+
+    /// Follows the waypoint list with the PD controller, popping reached waypoints.
+    pub(crate) fn follow(&mut self) -> (f64, f64) {
+        let pos = self.pose.pose.position();
+        while let Some(&w) = self.waypoints.first() {
+            if pos.distance(w) < self.config.waypoint_reached {
+                self.waypoints.remove(0);
+                if self.config.reset_derivative {
+                    self.pd = Pd::default();
+                }
+            } else {
+                break;
+            }
+        }
+        match self.waypoints.first() {
+            Some(&w) => self.pd.follow(self.pose.pose, w, &self.config),
+            None => (0.0, 0.0),
+        }
+    }
+}

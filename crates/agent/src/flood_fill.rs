@@ -1,0 +1,66 @@
+//! Exploration planner (paper §VII-B.2, §VII-E): "flood fill" = Dijkstra with h = 0 from the
+//! robot cell, 4-connected, unit cost, through GROUND and UNKNOWN cells, stopping at the first
+//! UNKNOWN cell whose cost is at least `min_cost` (nearer unknown cells are ignored). The caller
+//! tries clearance radii largest first (see [`crate::search::passable`]). Tie-break: see
+//! [`crate::search`].
+
+use crate::occupancy::OccupancyGrid;
+use crate::search::{passable, SearchScratch, Traverse, NEIGHBOURS};
+
+/// The cell path (start first) from `start` to the nearest UNKNOWN cell at cost ≥ `min_cost` for
+/// which `goal_ok` holds, or `None` when no such cell is reachable.
+pub fn nearest_unknown(
+    grid: &OccupancyGrid,
+    start: usize,
+    min_cost: u32,
+    clearance: usize,
+    goal_ok: &dyn Fn(usize) -> bool,
+    s: &mut SearchScratch,
+) -> Option<Vec<usize>> {
+    let (w, n) = (grid.width(), grid.width() * grid.height());
+    if start >= n {
+        return None;
+    }
+    s.begin(n);
+    s.push(start, 0, 0, start);
+    while let Some(o) = s.heap.pop() {
+        let i = o.idx as usize;
+        if s.is_closed(i) {
+            continue;
+        }
+        s.close(i);
+        s.expanded += 1;
+        let g = s.g[i];
+        if g >= min_cost && grid.state(i) == rato_types::CellState::Unknown && goal_ok(i) {
+            return Some(s.path(start, i));
+        }
+        let (x, y) = ((i % w) as isize, (i / w) as isize);
+        for (dx, dy) in NEIGHBOURS {
+            let (nx, ny) = (x + dx, y + dy);
+            if !passable(grid, nx, ny, Traverse::Optimistic, clearance) {
+                continue;
+            }
+            let j = ny as usize * w + nx as usize;
+            if s.is_closed(j) || (s.seen(j) && s.g[j] <= g + 1) {
+                continue;
+            }
+            s.push(j, g + 1, 0, i);
+        }
+    }
+    None
+}
+
+/// Tries each clearance of `clearances` in order and returns the first path found with the
+/// clearance that produced it.
+pub fn nearest_unknown_with_fallback(
+    grid: &OccupancyGrid,
+    start: usize,
+    min_cost: u32,
+    clearances: &[usize],
+    goal_ok: &dyn Fn(usize) -> bool,
+    s: &mut SearchScratch,
+) -> Option<(Vec<usize>, usize)> {
+    clearances
+        .iter()
+        .find_map(|&r| nearest_unknown(grid, start, min_cost, r, goal_ok, s).map(|p| (p, r)))
+}

@@ -1,0 +1,120 @@
+//! Filling the occupancy grid from the IR sensors (paper §VI-B, spec §1.4).
+//!
+//! For each sensor, three sub-rays (bearing −30°, 0°, +30°) start at the sensor, 0.5 from the
+//! robot centre. A filtered distance d under the range (1 unit) adds a wall observation at the
+//! end point and ground observations on the cells before it; a farther reading adds ground only,
+//! up to the range. Each ray samples 100 points and touches each cell at most once. One distance
+//! is applied to all three sub-rays, as in the original. The cell under the robot is visited.
+
+use rato_types::{Point, Pose, NUM_IR_SENSORS};
+
+use crate::config::AgentConfig;
+use crate::occupancy::OccupancyGrid;
+
+/// Integrates one cycle of filtered IR distances (`None` = no reading yet) seen from `pose`.
+pub fn integrate(
+    grid: &mut OccupancyGrid,
+    pose: Pose,
+    distances: &[Option<f64>; NUM_IR_SENSORS],
+    config: &AgentConfig,
+) {
+    let points = config.ray_points.max(2);
+    let mut touched: Vec<usize> = Vec::with_capacity(16);
+    for (i, d) in distances.iter().enumerate() {
+        let Some(d) = d.filter(|d| d.is_finite() && *d >= 0.0) else {
+            continue;
+        };
+        let bearing = pose.heading + config.ir_angles_deg[i].to_radians();
+        let origin = Point::new(
+            pose.x + config.sensor_offset * libm::cos(bearing),
+            pose.y + config.sensor_offset * libm::sin(bearing),
+        );
+        for off in config.ray_offsets_deg {
+            let dir = bearing + off.to_radians();
+            let (c, s) = (libm::cos(dir), libm::sin(dir));
+            let hit = d < config.ray_range;
+            let len = if hit { d } else { config.ray_range };
+            touched.clear();
+            if let Some(end) = grid.index_of(Point::new(origin.x + len * c, origin.y + len * s)) {
+                if hit {
+                    grid.add_wall(end);
+                } else {
+                    grid.add_ground(end);
+                }
+                touched.push(end);
+            }
+            for k in 0..points {
+                let t = len * k as f64 / (points - 1) as f64;
+                let Some(idx) = grid.index_of(Point::new(origin.x + t * c, origin.y + t * s))
+                else {
+                    continue;
+                };
+                if touched.last() == Some(&idx) || touched.contains(&idx) {
+                    continue;
+                }
+                touched.push(idx);
+                grid.add_ground(idx);
+            }
+        }
+    }
+    visit_body(grid, pose, config);
+}
+
+/// Marks the robot-centre cell visited (and, with `mark_footprint`, every cell whose centre lies
+/// within 0.25 of the robot centre: cells the body surely covers).
+pub fn visit_body(grid: &mut OccupancyGrid, pose: Pose, config: &AgentConfig) {
+    if let Some(idx) = grid.index_of(pose.position()) {
+        grid.visit(idx);
+    }
+    if !config.mark_footprint {
+        return;
+    }
+    let r = 0.25;
+    let cs = grid.cell_size();
+    let n = (r / cs).ceil() as i32 + 1;
+    for dy in -n..=n {
+        for dx in -n..=n {
+            let p = Point::new(pose.x + dx as f64 * cs, pose.y + dy as f64 * cs);
+            if let Some(idx) = grid.index_of(p) {
+                if grid.center(idx).distance(pose.position()) <= r {
+                    grid.visit(idx);
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rato_types::CellState;
+
+    #[test]
+    fn a_near_front_reading_paints_wall_ahead_and_ground_before() {
+        let c = AgentConfig::paper();
+        let mut g = OccupancyGrid::around_start(4.0, 4.0, 4, c.wall_margin);
+        // Facing +x, front sensor (index 1) sees a wall 0.4 ahead: face at x = 0.9.
+        integrate(&mut g, Pose::default(), &[None, Some(0.4), None, None], &c);
+        let wall = g.index_of(Point::new(0.91, 0.0)).unwrap();
+        assert_eq!(g.state(wall), CellState::Wall);
+        let free = g.index_of(Point::new(0.7, 0.0)).unwrap();
+        assert_eq!(g.state(free), CellState::Ground);
+        let centre = g.index_of(Point::new(0.01, 0.01)).unwrap();
+        assert_eq!(g.state(centre), CellState::Ground);
+        let behind = g.index_of(Point::new(-1.2, 0.0)).unwrap();
+        assert_eq!(g.state(behind), CellState::Unknown);
+        let beyond = g.index_of(Point::new(1.4, 0.0)).unwrap();
+        assert_eq!(g.state(beyond), CellState::Unknown);
+    }
+
+    #[test]
+    fn a_far_reading_marks_ground_up_to_the_range() {
+        let c = AgentConfig::paper();
+        let mut g = OccupancyGrid::around_start(4.0, 4.0, 4, c.wall_margin);
+        integrate(&mut g, Pose::default(), &[None, Some(2.5), None, None], &c);
+        let end = g.index_of(Point::new(1.45, 0.0)).unwrap();
+        assert_eq!(g.state(end), CellState::Ground);
+        let past = g.index_of(Point::new(1.8, 0.0)).unwrap();
+        assert_eq!(g.state(past), CellState::Unknown);
+    }
+}

@@ -1,0 +1,272 @@
+//! The occupancy grid (paper §VI): per cell a wall counter, a ground counter, a visited counter
+//! and a state UNKNOWN / GROUND / WALL, recomputed whenever one of the cell's counters changes.
+//!
+//! Decision rule: visited ⇒ GROUND; else wall > margin × ground ⇒ WALL; else GROUND; a cell never
+//! touched stays UNKNOWN. Cells outside the grid read as WALL. Coordinates are the agent's own
+//! frame (start at the origin); the grid is sized generously around it because CiberRato never
+//! tells the agent the lab's size.
+
+use rato_types::{CellState, OccupancyView, Point};
+
+/// A fine occupancy grid (0.25-unit cells by default).
+#[derive(Debug, Clone, PartialEq)]
+pub struct OccupancyGrid {
+    width: usize,
+    height: usize,
+    cell_size: f64,
+    origin: Point,
+    wall_margin: f64,
+    wall: Vec<u32>,
+    ground: Vec<u32>,
+    visited: Vec<u32>,
+    state: Vec<CellState>,
+    revision: u64,
+    bbox: Option<(usize, usize, usize, usize)>,
+}
+
+impl OccupancyGrid {
+    /// An all-UNKNOWN grid of `width` × `height` cells of `cell_size` units whose cell (0, 0) has
+    /// its bottom-left corner at `origin` (agent frame).
+    pub fn new(
+        width: usize,
+        height: usize,
+        cell_size: f64,
+        origin: Point,
+        wall_margin: f64,
+    ) -> Self {
+        let n = width * height;
+        Self {
+            width,
+            height,
+            cell_size,
+            origin,
+            wall_margin,
+            wall: vec![0; n],
+            ground: vec![0; n],
+            visited: vec![0; n],
+            state: vec![CellState::Unknown; n],
+            revision: 0,
+            bbox: None,
+        }
+    }
+
+    /// A grid centred on the agent's start: `half_w` × `half_h` units each side of the origin.
+    pub fn around_start(half_w: f64, half_h: f64, cells_per_unit: usize, wall_margin: f64) -> Self {
+        let cpu = cells_per_unit.max(1);
+        let cell = 1.0 / cpu as f64;
+        let hw = (half_w.max(1.0) * cpu as f64).ceil() as usize;
+        let hh = (half_h.max(1.0) * cpu as f64).ceil() as usize;
+        let origin = Point::new(-(hw as f64) * cell, -(hh as f64) * cell);
+        Self::new(2 * hw, 2 * hh, cell, origin, wall_margin)
+    }
+
+    /// A grid with given states (tests and benchmarks); `rows` top row first, `#` WALL,
+    /// `.` GROUND, `?` UNKNOWN.
+    pub fn from_rows(rows: &[&str]) -> Self {
+        let height = rows.len();
+        let width = rows.iter().map(|r| r.len()).max().unwrap_or(0);
+        let mut g = Self::new(width, height, 0.25, Point::default(), 0.15);
+        for (r, row) in rows.iter().enumerate() {
+            let y = height - 1 - r;
+            for (x, c) in row.bytes().enumerate() {
+                let s = match c {
+                    b'#' => CellState::Wall,
+                    b'.' => CellState::Ground,
+                    _ => CellState::Unknown,
+                };
+                g.set_state(y * width + x, s);
+            }
+        }
+        g
+    }
+
+    /// Forces a cell's state (tests and benchmarks; counters are left alone).
+    pub fn set_state(&mut self, idx: usize, s: CellState) {
+        if let Some(c) = self.state.get_mut(idx) {
+            if *c != s {
+                *c = s;
+                self.revision += 1;
+            }
+        }
+    }
+
+    /// Columns.
+    pub fn width(&self) -> usize {
+        self.width
+    }
+
+    /// Rows.
+    pub fn height(&self) -> usize {
+        self.height
+    }
+
+    /// Cell side, units.
+    pub fn cell_size(&self) -> f64 {
+        self.cell_size
+    }
+
+    /// Bumped whenever any cell changes state: planners recompute only when it moved.
+    pub fn revision(&self) -> u64 {
+        self.revision
+    }
+
+    /// All states, row-major from the bottom row.
+    pub fn states(&self) -> &[CellState] {
+        &self.state
+    }
+
+    /// The cell containing agent-frame point `p`, as (column, row).
+    pub fn cell_of(&self, p: Point) -> Option<(usize, usize)> {
+        let fx = (p.x - self.origin.x) / self.cell_size;
+        let fy = (p.y - self.origin.y) / self.cell_size;
+        if !(fx >= 0.0 && fy >= 0.0) {
+            return None;
+        }
+        let (x, y) = (fx as usize, fy as usize);
+        (x < self.width && y < self.height).then_some((x, y))
+    }
+
+    /// Flat index of the cell containing `p`.
+    pub fn index_of(&self, p: Point) -> Option<usize> {
+        self.cell_of(p).map(|(x, y)| y * self.width + x)
+    }
+
+    /// Agent-frame centre of the cell with flat index `idx`.
+    pub fn center(&self, idx: usize) -> Point {
+        let (x, y) = (idx % self.width.max(1), idx / self.width.max(1));
+        Point::new(
+            self.origin.x + (x as f64 + 0.5) * self.cell_size,
+            self.origin.y + (y as f64 + 0.5) * self.cell_size,
+        )
+    }
+
+    /// State of cell `idx`; out of range reads as WALL.
+    pub fn state(&self, idx: usize) -> CellState {
+        self.state.get(idx).copied().unwrap_or(CellState::Wall)
+    }
+
+    /// State at column `x`, row `y` (signed; outside reads as WALL).
+    pub fn state_xy(&self, x: isize, y: isize) -> CellState {
+        if x < 0 || y < 0 || x as usize >= self.width || y as usize >= self.height {
+            CellState::Wall
+        } else {
+            self.state[y as usize * self.width + x as usize]
+        }
+    }
+
+    /// One more wall observation in cell `idx`.
+    pub fn add_wall(&mut self, idx: usize) {
+        if let Some(c) = self.wall.get_mut(idx) {
+            *c = c.saturating_add(1);
+            self.refresh(idx);
+        }
+    }
+
+    /// One more free-space observation in cell `idx`.
+    pub fn add_ground(&mut self, idx: usize) {
+        if let Some(c) = self.ground.get_mut(idx) {
+            *c = c.saturating_add(1);
+            self.refresh(idx);
+        }
+    }
+
+    /// The robot stood in cell `idx`: it is GROUND from now on.
+    pub fn visit(&mut self, idx: usize) {
+        if let Some(c) = self.visited.get_mut(idx) {
+            *c = c.saturating_add(1);
+            self.refresh(idx);
+        }
+    }
+
+    /// Whether the robot has stood in cell `idx`.
+    pub fn is_visited(&self, idx: usize) -> bool {
+        self.visited.get(idx).is_some_and(|&v| v > 0)
+    }
+
+    fn refresh(&mut self, idx: usize) {
+        let s = if self.visited[idx] > 0 {
+            CellState::Ground
+        } else if self.wall[idx] as f64 > self.wall_margin * self.ground[idx] as f64 {
+            CellState::Wall
+        } else {
+            CellState::Ground
+        };
+        if self.state[idx] != s {
+            self.state[idx] = s;
+            self.revision += 1;
+        }
+        let (x, y) = (idx % self.width, idx / self.width);
+        self.bbox = Some(match self.bbox {
+            None => (x, y, x, y),
+            Some((a, b, c, d)) => (a.min(x), b.min(y), c.max(x), d.max(y)),
+        });
+    }
+
+    /// The debug view: the bounding box of every observed cell plus `margin` cells, in the lab
+    /// frame (`offset` = the lab position of the agent's origin; display only).
+    pub fn view(&self, offset: Point, margin: usize) -> OccupancyView {
+        let Some((x0, y0, x1, y1)) = self.bbox else {
+            return OccupancyView {
+                origin: offset,
+                cell_size: self.cell_size,
+                ..Default::default()
+            };
+        };
+        let (x0, y0) = (x0.saturating_sub(margin), y0.saturating_sub(margin));
+        let x1 = (x1 + margin).min(self.width - 1);
+        let y1 = (y1 + margin).min(self.height - 1);
+        let (w, h) = (x1 - x0 + 1, y1 - y0 + 1);
+        let mut cells = Vec::with_capacity(w * h);
+        for y in y0..=y1 {
+            cells.extend_from_slice(&self.state[y * self.width + x0..=y * self.width + x1]);
+        }
+        OccupancyView {
+            origin: Point::new(
+                offset.x + self.origin.x + x0 as f64 * self.cell_size,
+                offset.y + self.origin.y + y0 as f64 * self.cell_size,
+            ),
+            cell_size: self.cell_size,
+            width: w,
+            height: h,
+            cells,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ratio_rule_visited_and_outside() {
+        let mut g = OccupancyGrid::around_start(2.0, 2.0, 4, 0.15);
+        let i = g.index_of(Point::new(0.6, 0.1)).unwrap();
+        assert_eq!(g.state(i), CellState::Unknown);
+        g.add_wall(i);
+        assert_eq!(g.state(i), CellState::Wall);
+        for _ in 0..6 {
+            g.add_ground(i);
+        }
+        assert_eq!(g.state(i), CellState::Wall, "1 > 0.15 × 6");
+        g.add_ground(i);
+        assert_eq!(g.state(i), CellState::Ground, "1 ≤ 0.15 × 7");
+        g.add_wall(i);
+        assert_eq!(g.state(i), CellState::Wall);
+        g.visit(i);
+        g.add_wall(i);
+        assert_eq!(g.state(i), CellState::Ground, "visited is always ground");
+        assert_eq!(g.state_xy(-1, 0), CellState::Wall);
+        assert!(g.index_of(Point::new(5.0, 0.0)).is_none());
+    }
+
+    #[test]
+    fn view_crops_to_observed_cells_in_the_lab_frame() {
+        let mut g = OccupancyGrid::around_start(4.0, 4.0, 4, 0.15);
+        let i = g.index_of(Point::new(0.1, 0.1)).unwrap();
+        g.visit(i);
+        let v = g.view(Point::new(5.0, 7.0), 1);
+        assert_eq!((v.width, v.height), (3, 3));
+        assert_eq!(v.cells[4], CellState::Ground);
+        assert!((v.origin.x - 4.75).abs() < 1e-12 && (v.origin.y - 6.75).abs() < 1e-12);
+    }
+}

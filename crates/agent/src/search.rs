@@ -1,0 +1,154 @@
+//! Shared machinery of the grid planners: flat per-cell arrays reused across searches
+//! (generation stamps instead of clearing), a binary-heap open list, the neighbour order and the
+//! passability rule.
+//!
+//! **Tie-break (documented, reproducible):** the open list pops the smallest `f = g + h`; among
+//! equal `f`, the smallest `h` (the node nearer the goal); among those, the earliest pushed
+//! (FIFO). Neighbours are pushed east (+x), west (−x), south (−y), north (+y) — the original's
+//! order, whose grid y axis pointed south. With `h = 0` (flood fill) this is a breadth-first
+//! search in that neighbour order.
+
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+
+use rato_types::CellState;
+
+use crate::occupancy::OccupancyGrid;
+
+/// Which cells a search may cross.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Traverse {
+    /// GROUND only (the known path).
+    Known,
+    /// GROUND and UNKNOWN (the optimistic path; flood fill).
+    Optimistic,
+}
+
+/// Neighbour offsets in push order: east, west, south, north.
+pub const NEIGHBOURS: [(isize, isize); 4] = [(1, 0), (-1, 0), (0, -1), (0, 1)];
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct Open {
+    pub f: u32,
+    pub h: u32,
+    pub seq: u32,
+    pub idx: u32,
+}
+
+impl Ord for Open {
+    fn cmp(&self, o: &Self) -> Ordering {
+        // BinaryHeap is a max-heap: reverse so the smallest (f, h, seq) pops first.
+        (o.f, o.h, o.seq).cmp(&(self.f, self.h, self.seq))
+    }
+}
+
+impl PartialOrd for Open {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}
+
+/// Reusable search memory for one grid size.
+#[derive(Debug, Clone, Default)]
+pub struct SearchScratch {
+    stamp: Vec<u32>,
+    closed: Vec<u32>,
+    gen: u32,
+    pub(crate) g: Vec<u32>,
+    pub(crate) parent: Vec<u32>,
+    pub(crate) heap: BinaryHeap<Open>,
+    pub(crate) seq: u32,
+    /// Cells expanded by the last search (for tests and benchmarks).
+    pub expanded: usize,
+}
+
+impl SearchScratch {
+    /// Starts a new search over `n` cells.
+    pub(crate) fn begin(&mut self, n: usize) {
+        if self.stamp.len() != n {
+            self.stamp = vec![0; n];
+            self.closed = vec![0; n];
+            self.g = vec![0; n];
+            self.parent = vec![0; n];
+            self.gen = 0;
+        }
+        self.gen = self.gen.wrapping_add(1);
+        if self.gen == 0 {
+            self.stamp.fill(0);
+            self.closed.fill(0);
+            self.gen = 1;
+        }
+        self.heap.clear();
+        self.seq = 0;
+        self.expanded = 0;
+    }
+
+    /// Whether cell `i` was reached in this search.
+    pub(crate) fn seen(&self, i: usize) -> bool {
+        self.stamp[i] == self.gen
+    }
+
+    pub(crate) fn is_closed(&self, i: usize) -> bool {
+        self.closed[i] == self.gen
+    }
+
+    pub(crate) fn close(&mut self, i: usize) {
+        self.closed[i] = self.gen;
+    }
+
+    /// Records `g` and `parent` for cell `i` and pushes it with priority `f`, `h`.
+    pub(crate) fn push(&mut self, i: usize, g: u32, h: u32, parent: usize) {
+        self.stamp[i] = self.gen;
+        self.g[i] = g;
+        self.parent[i] = parent as u32;
+        self.heap.push(Open {
+            f: g + h,
+            h,
+            seq: self.seq,
+            idx: i as u32,
+        });
+        self.seq = self.seq.wrapping_add(1);
+    }
+
+    /// The parent chain from `goal` back to `start`, returned start first.
+    pub(crate) fn path(&self, start: usize, goal: usize) -> Vec<usize> {
+        let mut path = vec![goal];
+        let mut cur = goal;
+        while cur != start {
+            cur = self.parent[cur] as usize;
+            path.push(cur);
+        }
+        path.reverse();
+        path
+    }
+}
+
+/// Whether a search may enter cell (`x`, `y`): its state fits `mode` and no WALL lies within
+/// `clearance` cells (a (2r+1)² square; outside the grid counts as WALL).
+pub fn passable(
+    grid: &OccupancyGrid,
+    x: isize,
+    y: isize,
+    mode: Traverse,
+    clearance: usize,
+) -> bool {
+    match grid.state_xy(x, y) {
+        CellState::Wall => return false,
+        CellState::Unknown if mode == Traverse::Known => return false,
+        _ => {}
+    }
+    let r = clearance as isize;
+    for dy in -r..=r {
+        for dx in -r..=r {
+            if grid.state_xy(x + dx, y + dy) == CellState::Wall {
+                return false;
+            }
+        }
+    }
+    true
+}
+
+/// Number of moves of a cell path (cells − 1; 0 for an empty path).
+pub fn moves(path: &[usize]) -> usize {
+    path.len().saturating_sub(1)
+}
