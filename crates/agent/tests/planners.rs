@@ -1,0 +1,231 @@
+//! Scenario tables for the flood fill and A* (maze, start, goal, expected length), and property
+//! tests: A* length equals BFS length on random grids; no plan crosses a WALL cell.
+
+use proptest::prelude::*;
+use rato_agent::astar::astar;
+use rato_agent::flood_fill::nearest_unknown;
+use rato_agent::search::moves;
+use rato_agent::{OccupancyGrid, SearchScratch, Traverse};
+use rato_types::CellState;
+
+/// Finds the (column, row) of the first `c` in `rows` (top row first) as a flat index.
+fn find(rows: &[&str], c: char) -> usize {
+    let h = rows.len();
+    let w = rows[0].len();
+    for (r, row) in rows.iter().enumerate() {
+        if let Some(x) = row.find(c) {
+            return (h - 1 - r) * w + x;
+        }
+    }
+    panic!("no {c}");
+}
+
+fn grid(rows: &[&str]) -> OccupancyGrid {
+    let clean: Vec<String> = rows.iter().map(|r| r.replace(['S', 'G'], ".")).collect();
+    let refs: Vec<&str> = clean.iter().map(String::as_str).collect();
+    OccupancyGrid::from_rows(&refs)
+}
+
+#[test]
+fn astar_scenarios() {
+    // (maze, mode, clearance, expected moves or None)
+    let table: &[(&[&str], Traverse, usize, Option<usize>)] = &[
+        (&["S...G"], Traverse::Known, 0, Some(4)),
+        (&["S.#.G", "....."], Traverse::Known, 0, Some(6)),
+        (&["S.#.G", "..#..", "..#.."], Traverse::Known, 0, None),
+        (&["S.?.G"], Traverse::Known, 0, None),
+        (&["S.?.G"], Traverse::Optimistic, 0, Some(4)),
+        (
+            &["S.#.G", "..?..", "....."],
+            Traverse::Optimistic,
+            0,
+            Some(6),
+        ),
+        (&["S.#.G", "..?..", "....."], Traverse::Known, 0, Some(8)),
+        (
+            &["S........", "########.", "G........"],
+            Traverse::Known,
+            0,
+            Some(18),
+        ),
+        // Clearance 1: the one-cell gap is too narrow, the wide bottom corridor is taken.
+        (
+            &[
+                "#########",
+                "S...#...G",
+                "#########",
+                ".........",
+                ".........",
+                ".........",
+            ],
+            Traverse::Known,
+            0,
+            None,
+        ),
+        (
+            &[
+                "...........",
+                "...........",
+                "...........",
+                "...#####...",
+                "S..##.##..G",
+                "...#####...",
+                "...........",
+                "...........",
+                "...........",
+            ],
+            Traverse::Known,
+            1,
+            Some(16),
+        ),
+    ];
+    let mut s = SearchScratch::default();
+    for (i, (rows, mode, clearance, expected)) in table.iter().enumerate() {
+        let g = grid(rows);
+        let (a, b) = (find(rows, 'S'), find(rows, 'G'));
+        let got = astar(&g, a, b, *mode, *clearance, &mut s).map(|p| moves(&p));
+        assert_eq!(got, *expected, "scenario {i}: {rows:?}");
+    }
+}
+
+#[test]
+fn flood_fill_scenarios() {
+    // (maze, min cost, clearance, expected moves to the nearest eligible unknown)
+    let table: &[(&[&str], u32, usize, Option<usize>)] = &[
+        (&["S..?"], 0, 0, Some(3)),
+        (&["S?.?"], 2, 0, Some(3)),
+        (&["S..#?"], 0, 0, None),
+        (&["S....", "###.#", "??.??"], 0, 0, Some(5)),
+        (&["S?????????????"], 10, 0, Some(10)),
+        (&["......", "S....?", "......"], 0, 1, None),
+        (&["......", "S....?", "......"], 0, 0, Some(5)),
+    ];
+    let mut s = SearchScratch::default();
+    for (i, (rows, min, r, expected)) in table.iter().enumerate() {
+        let g = grid(rows);
+        let got =
+            nearest_unknown(&g, find(rows, 'S'), *min, *r, &|_| true, &mut s).map(|p| moves(&p));
+        assert_eq!(got, *expected, "scenario {i}: {rows:?}");
+    }
+}
+
+#[test]
+fn flood_fill_ties_follow_the_documented_neighbour_order() {
+    // Two unknown cells at equal cost east and west: east is pushed first and wins.
+    let g = grid(&["?..S..?"]);
+    let mut s = SearchScratch::default();
+    let p = nearest_unknown(&g, 3, 0, 0, &|_| true, &mut s).unwrap();
+    assert_eq!(*p.last().unwrap(), 6);
+}
+
+fn bfs(g: &OccupancyGrid, a: usize, b: usize, mode: Traverse) -> Option<usize> {
+    let (w, h) = (g.width(), g.height());
+    let ok = |i: usize| match g.state(i) {
+        CellState::Wall => false,
+        CellState::Unknown => mode == Traverse::Optimistic,
+        CellState::Ground => true,
+    };
+    let mut dist = vec![usize::MAX; w * h];
+    let mut q = std::collections::VecDeque::new();
+    dist[a] = 0;
+    q.push_back(a);
+    while let Some(i) = q.pop_front() {
+        if i == b {
+            return Some(dist[i]);
+        }
+        let (x, y) = (i % w, i / w);
+        let mut n = Vec::new();
+        if x + 1 < w {
+            n.push(i + 1)
+        }
+        if x > 0 {
+            n.push(i - 1)
+        }
+        if y + 1 < h {
+            n.push(i + w)
+        }
+        if y > 0 {
+            n.push(i - w)
+        }
+        for j in n {
+            if dist[j] == usize::MAX && (j == b || ok(j)) {
+                dist[j] = dist[i] + 1;
+                q.push_back(j);
+            }
+        }
+    }
+    None
+}
+
+fn random_grid() -> impl Strategy<Value = (usize, usize, Vec<u8>)> {
+    (2usize..24, 2usize..24)
+        .prop_flat_map(|(w, h)| (Just(w), Just(h), prop::collection::vec(0u8..10, w * h)))
+}
+
+fn build(w: usize, h: usize, cells: &[u8]) -> OccupancyGrid {
+    let mut g = OccupancyGrid::new(w, h, 0.25, Default::default(), 0.15);
+    for (i, &c) in cells.iter().enumerate() {
+        let s = match c {
+            0..=2 => CellState::Wall,
+            3 => CellState::Unknown,
+            _ => CellState::Ground,
+        };
+        g.set_state(i, s);
+    }
+    g
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 200, ..ProptestConfig::default() })]
+
+    #[test]
+    fn astar_length_equals_bfs_and_never_crosses_a_wall(
+        (w, h, cells) in random_grid(), a in 0usize..576, b in 0usize..576, optimistic in any::<bool>()
+    ) {
+        let g = build(w, h, &cells);
+        let (a, b) = (a % (w * h), b % (w * h));
+        let mode = if optimistic { Traverse::Optimistic } else { Traverse::Known };
+        let mut s = SearchScratch::default();
+        let got = astar(&g, a, b, mode, 0, &mut s);
+        prop_assert_eq!(got.as_ref().map(|p| moves(p)), bfs(&g, a, b, mode));
+        if let Some(p) = got {
+            prop_assert_eq!(p[0], a);
+            prop_assert_eq!(*p.last().unwrap(), b);
+            for win in p.windows(2) {
+                let (i, j) = (win[0], win[1]);
+                let d = (i % w).abs_diff(j % w) + (i / w).abs_diff(j / w);
+                prop_assert_eq!(d, 1, "4-connected steps");
+            }
+            for &c in p.iter().skip(1).take(p.len().saturating_sub(2)) {
+                prop_assert_ne!(g.state(c), CellState::Wall);
+                if mode == Traverse::Known {
+                    prop_assert_eq!(g.state(c), CellState::Ground);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn flood_fill_reaches_an_unknown_cell_without_crossing_walls(
+        (w, h, cells) in random_grid(), a in 0usize..576, r in 0usize..2
+    ) {
+        let g = build(w, h, &cells);
+        let a = a % (w * h);
+        let mut s = SearchScratch::default();
+        if let Some(p) = nearest_unknown(&g, a, 0, r, &|_| true, &mut s) {
+            prop_assert_eq!(g.state(*p.last().unwrap()), CellState::Unknown);
+            for &c in &p[1..] {
+                prop_assert_ne!(g.state(c), CellState::Wall);
+            }
+            // Optimal: no unknown cell (reachable under the same rule) is nearer; BFS over
+            // non-wall cells bounds it from below.
+            if r == 0 {
+                let best = (0..w * h)
+                    .filter(|&i| g.state(i) == CellState::Unknown)
+                    .filter_map(|i| bfs(&g, a, i, Traverse::Optimistic))
+                    .min();
+                prop_assert_eq!(Some(moves(&p)), best);
+            }
+        }
+    }
+}
