@@ -29,6 +29,8 @@ pub(crate) const RIGHT: usize = 2;
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Probe {
     pub cycles_left: u32,
+    /// Whether unknown cells of the robot's maze cell get a wall observation when it ends.
+    pub mark: bool,
 }
 
 /// The seed paper's pathfinder agent.
@@ -59,6 +61,8 @@ pub struct PathfinderAgent {
     pub(crate) return_waypoints: Vec<Point>,
     pub(crate) settle: u32,
     pub(crate) probe: Option<Probe>,
+    /// Stuck guard: where and when the robot last made progress.
+    pub(crate) anchor: (Point, u32),
     pub(crate) replans: u64,
     pub(crate) last_replan_reason: String,
     pub(crate) leds: Leds,
@@ -107,6 +111,7 @@ impl PathfinderAgent {
             return_waypoints: Vec::new(),
             settle: 0,
             probe: None,
+            anchor: (Point::default(), 0),
             replans: 0,
             last_replan_reason: String::new(),
             leds: Leds::default(),

@@ -1,6 +1,7 @@
 //! A* (paper §VII-B.1): 4-connected, unit cost, Manhattan heuristic, over GROUND only (the known
 //! path) or GROUND + UNKNOWN (the optimistic path). Binary heap and flat arrays; tie-break in
-//! [`crate::search`]. The start and goal cells are always enterable.
+//! [`crate::search`]. The start and goal cells are always enterable; cells within `relax`
+//! moves of the start need no clearance.
 
 use crate::occupancy::OccupancyGrid;
 use crate::search::{passable, SearchScratch, Traverse, NEIGHBOURS};
@@ -12,6 +13,7 @@ pub fn astar(
     goal: usize,
     mode: Traverse,
     clearance: usize,
+    relax: u32,
     s: &mut SearchScratch,
 ) -> Option<Vec<usize>> {
     let (w, n) = (grid.width(), grid.width() * grid.height());
@@ -45,7 +47,8 @@ pub fn astar(
                 continue;
             }
             let j = ny as usize * w + nx as usize;
-            if j != goal && !passable(grid, nx, ny, mode, clearance) {
+            let r = if g < relax { 0 } else { clearance };
+            if j != goal && !passable(grid, nx, ny, mode, r) {
                 continue;
             }
             if s.is_closed(j) || (s.seen(j) && s.g[j] <= g + 1) {
@@ -64,9 +67,10 @@ pub fn astar_with_fallback(
     goal: usize,
     mode: Traverse,
     clearances: &[usize],
+    relax: u32,
     s: &mut SearchScratch,
 ) -> Option<Vec<usize>> {
     clearances
         .iter()
-        .find_map(|&r| astar(grid, start, goal, mode, r, s))
+        .find_map(|&r| astar(grid, start, goal, mode, r, relax, s))
 }

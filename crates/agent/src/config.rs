@@ -88,8 +88,14 @@ pub struct AgentConfig {
     pub explore_min_cost_cells: u32,
     /// Clearance radii (cells) the flood fill tries in order, largest first: a cell is usable if
     /// its (2r+1)² neighbourhood holds no WALL. Paper text: robot diameter first (2), then the
-    /// minimal size (0). (The author's final code used only 0.)
+    /// minimal size. The minimal size here is 1 (a 3 × 3 square), not the text's 0: with 0 the
+    /// flood fill leaks through one-cell holes of the evidence grid's wall lines and never ends
+    /// in a closed maze. (The author's final code used only 0.)
     pub flood_clearance_cells: Vec<usize>,
+    /// Within this many grid cells of the search start the clearance rule is relaxed to 0, so a
+    /// robot standing next to over-marked wall arcs can still leave (fix; the original had no
+    /// clearance at all in its final code). Default 2.
+    pub clearance_relax_cells: u32,
     /// Clearance radii A* tries in order. Paper: 0 only (A* never had a clearance check).
     pub astar_clearance_cells: Vec<usize>,
     /// Waypoint reached within this distance, units. Default 0.2.
@@ -132,6 +138,9 @@ pub struct AgentConfig {
     /// Cycles an unreachable-looking exploration goal is probed by rotating in place before it is
     /// given up (the fix for the post-visit trap; 0 disables the guard). Default 24.
     pub probe_cycles: u32,
+    /// Cycles without moving 0.5 units in an exploring state before the robot stops to look
+    /// around in place (stuck guard; 0 disables). Default 60.
+    pub stuck_cycles: u32,
     /// Maximum replans per cycle-window before the "front < limit" trigger is ignored for the
     /// rest of the window (anti flip-flop). 0 = the paper's replan-every-cycle. Default 0.
     pub replan_cooldown_cycles: u32,
@@ -168,7 +177,8 @@ impl AgentConfig {
             mark_footprint: false,
             square_size: 2.0,
             explore_min_cost_cells: 10,
-            flood_clearance_cells: vec![2, 0],
+            flood_clearance_cells: vec![2, 1],
+            clearance_relax_cells: 2,
             astar_clearance_cells: vec![0],
             waypoint_reached: 0.2,
             home_reached: 0.1,
@@ -190,6 +200,7 @@ impl AgentConfig {
             correction: CorrectionConfig::code(),
             probe_cycles: 24,
             replan_cooldown_cycles: 0,
+            stuck_cycles: 60,
         }
     }
 

@@ -40,6 +40,27 @@ impl PathfinderAgent {
         self.ground >= 0
     }
 
+    /// The stuck guard: no 0.5 units of progress for `stuck_cycles` in an exploring state starts
+    /// a look-around in place (more wall evidence), after which planning resumes.
+    fn stuck(&mut self) -> bool {
+        let pos = self.pose.pose.position();
+        if pos.distance(self.anchor.0) > 0.5 || self.probe.is_some() {
+            self.anchor = (pos, self.time);
+            return false;
+        }
+        let limit = self.config.stuck_cycles;
+        if limit > 0 && self.time >= self.anchor.1 + limit && self.config.probe_cycles > 0 {
+            self.anchor = (pos, self.time);
+            self.replanned("stuck: probing");
+            self.probe = Some(Probe {
+                cycles_left: self.config.probe_cycles,
+                mark: false,
+            });
+            return true;
+        }
+        false
+    }
+
     fn replan_trigger(&self) -> Option<&'static str> {
         if self.waypoints.is_empty() {
             Some("path empty")
@@ -63,6 +84,7 @@ impl PathfinderAgent {
             self.set_state(AgentState::ExploringFinalPath);
             return (0.0, 0.0);
         }
+        self.stuck();
         if let Some(out) = self.probing() {
             return out;
         }
@@ -74,6 +96,7 @@ impl PathfinderAgent {
                 self.robot_cell(),
                 c.explore_min_cost_cells,
                 &c.flood_clearance_cells,
+                c.clearance_relax_cells,
                 &|_| true,
                 &mut self.scratch,
             );
@@ -102,6 +125,7 @@ impl PathfinderAgent {
             self.replanned("goal in own cell: probing");
             self.probe = Some(Probe {
                 cycles_left: self.config.probe_cycles,
+                mark: true,
             });
         }
     }
@@ -116,7 +140,12 @@ impl PathfinderAgent {
             let v = self.config.max_speed;
             return Some((-v, v));
         }
+        let mark = p.mark;
         self.probe = None;
+        self.waypoints.clear();
+        if !mark {
+            return Some((0.0, 0.0));
+        }
         let centre = snap(self.pose.pose.position(), self.config.square_size);
         let half = self.config.square_size / 2.0;
         let cs = self.grid.cell_size();
@@ -145,12 +174,15 @@ impl PathfinderAgent {
             return;
         }
         self.paths_revision = Some(self.grid.revision());
-        let cl = &self.config.astar_clearance_cells;
+        let (cl, relax) = (
+            &self.config.astar_clearance_cells,
+            self.config.clearance_relax_cells,
+        );
         let (g, s, start) = (&self.grid, &mut self.scratch, self.start_cell);
         self.known_cells =
-            astar_with_fallback(g, obj, start, Traverse::Known, cl, s).unwrap_or_default();
-        self.unknown_cells =
-            astar_with_fallback(g, obj, start, Traverse::Optimistic, cl, s).unwrap_or_default();
+            astar_with_fallback(g, obj, start, Traverse::Known, cl, relax, s).unwrap_or_default();
+        self.unknown_cells = astar_with_fallback(g, obj, start, Traverse::Optimistic, cl, relax, s)
+            .unwrap_or_default();
     }
 
     /// Known path from the robot to the objective.
@@ -158,7 +190,10 @@ impl PathfinderAgent {
         let Some(obj) = self.objective else {
             return Vec::new();
         };
-        let cl = &self.config.astar_clearance_cells;
+        let (cl, relax) = (
+            &self.config.astar_clearance_cells,
+            self.config.clearance_relax_cells,
+        );
         let from = self.robot_cell();
         astar_with_fallback(
             &self.grid,
@@ -166,6 +201,7 @@ impl PathfinderAgent {
             obj,
             Traverse::Known,
             cl,
+            relax,
             &mut self.scratch,
         )
         .unwrap_or_default()
@@ -216,6 +252,7 @@ impl PathfinderAgent {
             return (0.0, 0.0);
         }
         self.settle = 0;
+        self.stuck();
         if let Some(out) = self.probing() {
             return out;
         }
@@ -227,7 +264,10 @@ impl PathfinderAgent {
                 .copied()
                 .find(|&c| self.grid.state(c) == CellState::Unknown);
             if let Some(goal) = goal {
-                let cl = &self.config.astar_clearance_cells;
+                let (cl, relax) = (
+                    &self.config.astar_clearance_cells,
+                    self.config.clearance_relax_cells,
+                );
                 let from = self.robot_cell();
                 let found = astar_with_fallback(
                     &self.grid,
@@ -235,6 +275,7 @@ impl PathfinderAgent {
                     goal,
                     Traverse::Optimistic,
                     cl,
+                    relax,
                     &mut self.scratch,
                 );
                 match found {
@@ -248,7 +289,10 @@ impl PathfinderAgent {
 
     fn return_to_objective(&mut self) -> (f64, f64) {
         if self.on_target() {
-            let cl = &self.config.astar_clearance_cells;
+            let (cl, relax) = (
+                &self.config.astar_clearance_cells,
+                self.config.clearance_relax_cells,
+            );
             let obj = self.objective.unwrap_or_else(|| self.robot_cell());
             let cells = astar_with_fallback(
                 &self.grid,
@@ -256,6 +300,7 @@ impl PathfinderAgent {
                 self.start_cell,
                 Traverse::Known,
                 cl,
+                relax,
                 &mut self.scratch,
             )
             .unwrap_or_default();

@@ -1,7 +1,8 @@
 //! Exploration planner (paper §VII-B.2, §VII-E): "flood fill" = Dijkstra with h = 0 from the
 //! robot cell, 4-connected, unit cost, through GROUND and UNKNOWN cells, stopping at the first
 //! UNKNOWN cell whose cost is at least `min_cost` (nearer unknown cells are ignored). The caller
-//! tries clearance radii largest first (see [`crate::search::passable`]). Tie-break: see
+//! tries clearance radii largest first (see [`crate::search::passable`]); cells within `relax`
+//! moves of the start need no clearance. Tie-break: see
 //! [`crate::search`].
 
 use crate::occupancy::OccupancyGrid;
@@ -14,6 +15,7 @@ pub fn nearest_unknown(
     start: usize,
     min_cost: u32,
     clearance: usize,
+    relax: u32,
     goal_ok: &dyn Fn(usize) -> bool,
     s: &mut SearchScratch,
 ) -> Option<Vec<usize>> {
@@ -37,7 +39,8 @@ pub fn nearest_unknown(
         let (x, y) = ((i % w) as isize, (i / w) as isize);
         for (dx, dy) in NEIGHBOURS {
             let (nx, ny) = (x + dx, y + dy);
-            if !passable(grid, nx, ny, Traverse::Optimistic, clearance) {
+            let r = if g < relax { 0 } else { clearance };
+            if !passable(grid, nx, ny, Traverse::Optimistic, r) {
                 continue;
             }
             let j = ny as usize * w + nx as usize;
@@ -57,10 +60,11 @@ pub fn nearest_unknown_with_fallback(
     start: usize,
     min_cost: u32,
     clearances: &[usize],
+    relax: u32,
     goal_ok: &dyn Fn(usize) -> bool,
     s: &mut SearchScratch,
 ) -> Option<(Vec<usize>, usize)> {
     clearances
         .iter()
-        .find_map(|&r| nearest_unknown(grid, start, min_cost, r, goal_ok, s).map(|p| (p, r)))
+        .find_map(|&r| nearest_unknown(grid, start, min_cost, r, relax, goal_ok, s).map(|p| (p, r)))
 }

@@ -83,7 +83,7 @@ fn astar_scenarios() {
     for (i, (rows, mode, clearance, expected)) in table.iter().enumerate() {
         let g = grid(rows);
         let (a, b) = (find(rows, 'S'), find(rows, 'G'));
-        let got = astar(&g, a, b, *mode, *clearance, &mut s).map(|p| moves(&p));
+        let got = astar(&g, a, b, *mode, *clearance, 0, &mut s).map(|p| moves(&p));
         assert_eq!(got, *expected, "scenario {i}: {rows:?}");
     }
 }
@@ -104,7 +104,7 @@ fn flood_fill_scenarios() {
     for (i, (rows, min, r, expected)) in table.iter().enumerate() {
         let g = grid(rows);
         let got =
-            nearest_unknown(&g, find(rows, 'S'), *min, *r, &|_| true, &mut s).map(|p| moves(&p));
+            nearest_unknown(&g, find(rows, 'S'), *min, *r, 0, &|_| true, &mut s).map(|p| moves(&p));
         assert_eq!(got, *expected, "scenario {i}: {rows:?}");
     }
 }
@@ -114,7 +114,7 @@ fn flood_fill_ties_follow_the_documented_neighbour_order() {
     // Two unknown cells at equal cost east and west: east is pushed first and wins.
     let g = grid(&["?..S..?"]);
     let mut s = SearchScratch::default();
-    let p = nearest_unknown(&g, 3, 0, 0, &|_| true, &mut s).unwrap();
+    let p = nearest_unknown(&g, 3, 0, 0, 0, &|_| true, &mut s).unwrap();
     assert_eq!(*p.last().unwrap(), 6);
 }
 
@@ -186,7 +186,7 @@ proptest! {
         let (a, b) = (a % (w * h), b % (w * h));
         let mode = if optimistic { Traverse::Optimistic } else { Traverse::Known };
         let mut s = SearchScratch::default();
-        let got = astar(&g, a, b, mode, 0, &mut s);
+        let got = astar(&g, a, b, mode, 0, 0, &mut s);
         prop_assert_eq!(got.as_ref().map(|p| moves(p)), bfs(&g, a, b, mode));
         if let Some(p) = got {
             prop_assert_eq!(p[0], a);
@@ -212,7 +212,7 @@ proptest! {
         let g = build(w, h, &cells);
         let a = a % (w * h);
         let mut s = SearchScratch::default();
-        if let Some(p) = nearest_unknown(&g, a, 0, r, &|_| true, &mut s) {
+        if let Some(p) = nearest_unknown(&g, a, 0, r, 0, &|_| true, &mut s) {
             prop_assert_eq!(g.state(*p.last().unwrap()), CellState::Unknown);
             for &c in &p[1..] {
                 prop_assert_ne!(g.state(c), CellState::Wall);
