@@ -1,0 +1,188 @@
+//! Parameters XML (spec §5): `<Parameters …/>`, attributes only, applied on top of the
+//! effective defaults (static C++ defaults overlaid by the built-in `SIMPARAM` string, which is
+//! what [`SimParams::default`] holds). Missing attributes keep their previous value.
+//!
+//! Official spellings and quirks: `collisionLatency` is read with a lower-case c (the
+//! `CollisionLatency` the official writer emits is ignored, and so is the `RequestsPerCycle`
+//! typo); On/Off flags are On only for exactly `On`. `ScoringMode` is a RatoLab extension
+//! (the official loader ignores it) so a file can select the scoring mode.
+
+use rato_types::SimParams;
+use roxmltree::{Attribute, Document, Node};
+
+use super::diagnostic::{Diags, FormatError, Parsed};
+use super::xml::{node_pos, parse_document, value_pos};
+
+/// Attributes seen in sample files that the official parser ignores, with the reason.
+const IGNORED: &[(&str, &str)] = &[
+    ("ShowActions", ""),
+    ("NBeacons", ""),
+    ("SyncMode", ""),
+    ("Sync", ""),
+    ("RunningTimeout", ""),
+    ("GPSRequestable", ""),
+    ("GPSLatency", ""),
+    ("LineSensorTrueProb", ""),
+    ("Lowercolor", ""),
+    ("CollisionLatency", "the official parser only reads the lower-case collisionLatency, so this value is ignored"),
+    ("RequestsPerCycle", "a typo in official samples: the parser reads NRequestsPerCycle, so this value is ignored and the request limit stays as it was"),
+];
+
+/// Parses a Parameters document on top of [`SimParams::default`].
+pub fn parse_params(file: &str, text: &str) -> Result<Parsed<SimParams>, FormatError> {
+    parse_params_onto(file, text, SimParams::default())
+}
+
+/// Parses a Parameters document on top of `base` (the third layer of §5).
+pub fn parse_params_onto(file: &str, text: &str, base: SimParams) -> Result<Parsed<SimParams>, FormatError> {
+    let mut d = Diags::new(file);
+    let doc = parse_document(&d, text)?;
+    let root = doc.root_element();
+    let mut p = base;
+    let nodes: Vec<Node> = root.descendants().filter(|n| n.has_tag_name("Parameters")).collect();
+    if nodes.is_empty() {
+        d.error(node_pos(&doc, root), format!("expected a <Parameters> element, found <{}>", root.tag_name().name()));
+        return Err(d.fail());
+    }
+    for node in nodes {
+        for attr in node.attributes() {
+            apply(&mut d, &doc, &attr, &mut p);
+        }
+    }
+    d.finish(p)
+}
+
+fn apply(d: &mut Diags, doc: &Document, a: &Attribute, p: &mut SimParams) {
+    let name = a.name();
+    let r = Reader { doc, a };
+    match name {
+        "SimTime" => set(&mut p.sim_time, r.uint(d)),
+        "CycleTime" => set(&mut p.cycle_time_ms, r.uint(d)),
+        "KeyTime" => set(&mut p.key_time, r.uint(d)),
+        "CompassNoise" => set(&mut p.compass_noise_deg, r.real(d)),
+        "BeaconNoise" => set(&mut p.beacon_noise_deg, r.real(d)),
+        "ObstacleNoise" => set(&mut p.obstacle_noise, r.real(d)),
+        "MotorsNoise" => set(&mut p.motors_noise_percent, r.real(d)),
+        "GPS" => p.gps = r.flag(d),
+        "GPSLinNoise" => set(&mut p.gps_lin_noise, r.real(d)),
+        "GPSDirNoise" => set(&mut p.gps_dir_noise_deg, r.real(d)),
+        "BeaconSensor" => p.beacon_sensor = r.flag(d),
+        "CompassSensor" => p.compass_sensor = r.flag(d),
+        "ScoreSensor" => p.score_sensor = r.flag(d),
+        "NRequestsPerCycle" => set(&mut p.n_requests_per_cycle, r.uint(d)),
+        "ObstacleRequestable" => p.obstacle_requestable = r.flag(d),
+        "BeaconRequestable" => p.beacon_requestable = r.flag(d),
+        "CompassRequestable" => p.compass_requestable = r.flag(d),
+        "GroundRequestable" => p.ground_requestable = r.flag(d),
+        "CollisionRequestable" => p.collision_requestable = r.flag(d),
+        "ObstacleLatency" => set(&mut p.obstacle_latency, r.uint(d)),
+        "BeaconLatency" => set(&mut p.beacon_latency, r.uint(d)),
+        "CompassLatency" => set(&mut p.compass_latency, r.uint(d)),
+        "GroundLatency" => set(&mut p.ground_latency, r.uint(d)),
+        "collisionLatency" => set(&mut p.collision_latency, r.uint(d)),
+        "BeaconAperture" => set(&mut p.beacon_aperture_rad, r.real(d)),
+        "ReturnTimePenalty" => set(&mut p.return_time_penalty, r.int(d)),
+        "ArrivalTimePenalty" => set(&mut p.arrival_time_penalty, r.int(d)),
+        "CollisionWallPenalty" => set(&mut p.collision_wall_penalty, r.int(d)),
+        "CollisionRobotPenalty" => set(&mut p.collision_robot_penalty, r.int(d)),
+        "TargetReward" => set(&mut p.target_reward, r.int(d)),
+        "HomeReward" => set(&mut p.home_reward, r.int(d)),
+        "ScoringMode" => set(&mut p.scoring_mode, r.uint(d)),
+        "Lab" => p.lab_file = Some(a.value().to_string()),
+        "Grid" => p.grid_file = Some(a.value().to_string()),
+        _ => ignored(d, doc, a),
+    }
+}
+
+fn ignored(d: &mut Diags, doc: &Document, a: &Attribute) {
+    let pos = value_pos(doc, a);
+    match IGNORED.iter().find(|(n, _)| *n == a.name()) {
+        Some((_, "")) => {}
+        Some((n, why)) => {
+            if a.value().trim() != "0" {
+                d.warn(pos, format!("{n}=\"{}\": {why}", a.value()));
+            }
+        }
+        None => d.warn(pos, format!("unknown parameter {}=\"{}\" ignored", a.name(), a.value())),
+    }
+}
+
+fn set<T>(slot: &mut T, v: Option<T>) {
+    if let Some(v) = v {
+        *slot = v;
+    }
+}
+
+struct Reader<'a, 'd, 'i> {
+    doc: &'a Document<'d>,
+    a: &'a Attribute<'d, 'i>,
+}
+
+impl Reader<'_, '_, '_> {
+    fn raw(&self) -> &str {
+        self.a.value().trim()
+    }
+
+    fn bad(&self, d: &mut Diags, what: &str) {
+        d.error(value_pos(self.doc, self.a), format!("{}=\"{}\": expected {what}", self.a.name(), self.a.value()));
+    }
+
+    fn uint(&self, d: &mut Diags) -> Option<u32> {
+        let v = self.raw().parse::<u32>().ok();
+        if v.is_none() {
+            self.bad(d, "a whole number from 0 to 4294967295");
+        }
+        v
+    }
+
+    fn int(&self, d: &mut Diags) -> Option<i64> {
+        let v = self.raw().parse::<i32>().ok().map(i64::from);
+        if v.is_none() {
+            self.bad(d, "a whole number");
+        }
+        v
+    }
+
+    fn real(&self, d: &mut Diags) -> Option<f64> {
+        let v = self.raw().parse::<f64>().ok().filter(|v| v.is_finite() && v.abs() <= 1e9);
+        if v.is_none() {
+            self.bad(d, "a finite number");
+        }
+        v
+    }
+
+    fn flag(&self, d: &mut Diags) -> bool {
+        let v = self.a.value();
+        if v != "On" && !v.eq_ignore_ascii_case("off") {
+            d.warn(value_pos(self.doc, self.a), format!("{}=\"{v}\": only exactly \"On\" switches it on; read as Off", self.a.name()));
+        }
+        v == "On"
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn layers_spellings_and_typos() {
+        let text = "<Parameters SimTime=\"5000\" GPS=\"On\" collisionLatency=\"3\" CollisionLatency=\"7\" RequestsPerCycle=\"4\" ObstacleRequestable=\"on\" NBeacons=\"1\"/>";
+        let p = parse_params("p.xml", text).expect("parses");
+        let v = &p.value;
+        assert_eq!(v.sim_time, 5000);
+        assert!(v.gps);
+        assert_eq!(v.collision_latency, 3);
+        assert_eq!(v.n_requests_per_cycle, 0, "RequestsPerCycle is ignored");
+        assert!(!v.obstacle_requestable, "only exactly On is on");
+        assert_eq!(v.key_time, 1350, "missing attributes keep the default");
+        assert_eq!(p.warnings.len(), 3, "{:?}", p.warnings);
+    }
+
+    #[test]
+    fn wrong_types_are_located_errors() {
+        let e = parse_params("p.xml", "<Parameters\n  SimTime=\"-5\" MotorsNoise=\"inf\"/>").unwrap_err();
+        let v: Vec<String> = e.errors().map(|d| d.to_string()).collect();
+        assert_eq!(v.len(), 2);
+        assert!(v[0].starts_with("p.xml:2:12: error: SimTime=\"-5\""), "{v:?}");
+    }
+}
