@@ -11,5 +11,11 @@
 //! Only `std::net::UdpSocket` (no async runtime); loopback by default. Never panics on network
 //! input. Must not depend on `rato-render`, `rato-wasm` or any GPU crate.
 
+pub mod client;
 pub mod codec;
 pub mod gfmt;
+pub mod server;
+pub mod stats;
+
+pub use client::{connect, ConnectConfig, ConnectError, ConnectReport};
+pub use server::{ServeConfig, ServeReport, Server};

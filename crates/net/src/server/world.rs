@@ -1,0 +1,88 @@
+//! The server's view of the simulator: run state to Buttons, robot truth to the viewer status,
+//! simulator statistics to `RunStats`. The only file that reads `rato_sim::world` types.
+
+use rato_session::stats::cycles_lower_bound;
+use rato_session::RunStats;
+use rato_sim::world::{RobotId, RobotState, SimState, Simulator};
+use rato_types::Buttons;
+
+use crate::codec::viewer::RobotStatus;
+
+/// The Buttons every Measures carries: Start = the next state is RUNNING, Stop = STOPPED, both
+/// off once FINISHED (spec §8.4).
+pub fn buttons(state: SimState) -> Buttons {
+    Buttons {
+        start: state == SimState::Running,
+        stop: state == SimState::Stopped,
+    }
+}
+
+/// The robot is done: finished (EndLed, or ReturningLed off a target) or removed.
+pub fn finished(sim: &Simulator, id: RobotId) -> bool {
+    matches!(
+        sim.robot(id).state,
+        RobotState::Finished | RobotState::Removed
+    )
+}
+
+/// The `<Robot>` status a viewer receives for robot `id`.
+pub fn status(sim: &Simulator, id: RobotId, name: &str, removed: bool) -> RobotStatus {
+    let truth = sim.robot(id);
+    let st = sim.stats(id);
+    let visited_mask = st
+        .visited_targets
+        .iter()
+        .map(|&v| if v { '1' } else { '0' })
+        .collect();
+    RobotStatus {
+        name: name.to_string(),
+        id,
+        time: sim.time(),
+        score: st.score,
+        arrival_time: st.arrival_time,
+        returning_time: st.returning_time,
+        collisions: st.collisions,
+        collision: truth.collided,
+        visited_mask,
+        state: if removed {
+            RobotState::Removed.name()
+        } else {
+            truth.state.name()
+        },
+        x: truth.pose.x,
+        y: truth.pose.y,
+        dir_deg: truth.pose.heading.to_degrees(),
+    }
+}
+
+/// The statistics of robot `id`, field for field as `rato_session` computes them for
+/// `ratolab run --json` (the agent's own state name is not known over the network, so
+/// `final_state` is the simulator's robot state and `agent` the registered name).
+pub fn run_stats(sim: &Simulator, id: RobotId, name: &str) -> RunStats {
+    let truth = sim.robot(id);
+    let st = sim.stats(id);
+    let return_cycles = match (st.finish_cycle, st.return_start_cycle) {
+        (Some(f), Some(r)) if f >= r && st.returned => Some(f - r),
+        _ => None,
+    };
+    let lb = st.return_distance_lower_bound;
+    RunStats {
+        lab: sim.lab().name.clone(),
+        seed: 0,
+        agent: name.to_string(),
+        visited: st.visited,
+        returned: st.returned,
+        success: st.success,
+        collisions: st.collisions,
+        arrival_cycle: st.arrival_cycle,
+        return_start_cycle: st.return_start_cycle,
+        finish_cycle: st.finish_cycle,
+        return_cycles,
+        return_distance_lower_bound: lb,
+        return_cycles_lower_bound: lb.and_then(cycles_lower_bound),
+        score: st.score as f64,
+        final_state: format!("{:?}", truth.state),
+        cycles_simulated: sim.time(),
+        wall_ms: 0.0,
+    }
+}
