@@ -78,9 +78,14 @@ pub fn parse_lab_with(file: &str, text: &str, opts: &LabOptions) -> Result<Parse
     d.finish(lab)
 }
 
+/// The iris grammar is chosen when any Row uses something only iris reads: a `Height`, a
+/// diagonal, a `|` in an odd row or a `-` run mark in an even row.
 fn uses_iris_rows(root: Node) -> bool {
     root.descendants().filter(|n| n.has_tag_name("Row")).any(|n| {
-        n.attribute("Height").is_some() || n.attribute("Pattern").is_some_and(|p| p.contains('/') || p.contains('\\'))
+        let pattern = n.attribute("Pattern").unwrap_or("");
+        let odd = n.attribute("Pos").and_then(|p| p.trim().parse::<i64>().ok()).unwrap_or(0).rem_euclid(2) == 1;
+        let marks = pattern.chars().enumerate().any(|(c, ch)| (odd && ch == '|') || (!odd && ch == '-' && c % 3 == 0));
+        n.attribute("Height").is_some() || pattern.contains('/') || pattern.contains('\\') || marks
     })
 }
 

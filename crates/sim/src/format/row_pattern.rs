@@ -22,8 +22,9 @@ pub const COLUMN_39: usize = 39;
 /// Which official row grammar to apply.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum RowGrammar {
-    /// Pick [`RowGrammar::Iris`] when any Row has a `Height` attribute or a `/` or `\`,
-    /// else [`RowGrammar::Classic`]. This is the default.
+    /// Pick [`RowGrammar::Iris`] when any Row uses something only iris reads (a `Height`
+    /// attribute, `/` or `\`, `|` in an odd row, a `-` run in an even row), else
+    /// [`RowGrammar::Classic`]. This is the default.
     #[default]
     Auto,
     /// The 2016/2021 grammar.
