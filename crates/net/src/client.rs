@@ -1,9 +1,11 @@
 //! `ratolab connect`: RatoLab's agent as a CiberRato client (spec §8).
 //!
 //! Registers on the receptionist port with the agent's name and IR sensor angles, takes the
-//! Parameters of the Reply, then talks only to the Reply's source port: waits for Start, calls
-//! the agent once per Measures while running, pauses while Stop is on, and ends after the
-//! agent turned EndLed on and the simulator echoed it (or when the run is over).
+//! Parameters of the Reply, then talks only to the Reply's source port. The agent gets the
+//! first Measures (Time 0) and then each new cycle once: it is not called again while the
+//! simulator waits for Start (Time stays 0) or is paused (Stop on), exactly as the in-process
+//! session calls it. The client ends after the agent turned EndLed on and the simulator echoed
+//! it, or when the run is over (both buttons off after Time 0).
 
 use std::net::{IpAddr, Ipv4Addr, Ipv6Addr, SocketAddr, UdpSocket};
 use std::time::{Duration, Instant};
@@ -110,7 +112,10 @@ pub fn connect(
         finished: false,
         timed_out: false,
     };
-    let mut started = false;
+    // Time of the last Measures given to the agent: the agent sees the first Measures (its
+    // Time 0, whatever the buttons say, as in the in-process session), then each new Time once,
+    // except while the simulator is paused (Stop on).
+    let mut given: Option<u32> = None;
     let mut end_sent = false;
     let mut buf = vec![0u8; RECV_BUFFER];
     let mut last_rx = Instant::now();
@@ -143,19 +148,14 @@ pub fn connect(
             report.finished = true;
             return Ok(report);
         }
-        if !m.buttons.start && !m.buttons.stop {
-            if m.time > 0 || started {
-                return Ok(report); // the simulation is over (FINISHED)
-            }
-            continue;
+        if !m.buttons.start && !m.buttons.stop && m.time > 0 {
+            return Ok(report); // the simulation is over (FINISHED)
         }
-        if !started && !m.buttons.start {
-            continue; // waiting for Start
+        let first = given.is_none();
+        if !first && (given == Some(m.time) || m.buttons.stop) {
+            continue; // waiting for Start, or paused
         }
-        started = true;
-        if m.buttons.stop {
-            continue; // paused
-        }
+        given = Some(m.time);
         let actions = agent.step(&m);
         report.agent_steps += 1;
         end_sent |= actions.end_led == Some(true);

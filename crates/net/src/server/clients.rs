@@ -64,8 +64,11 @@ struct RobotClient {
     socket: UdpSocket,
     peer: SocketAddr,
     pending: Vec<Actions>,
-    /// Actions arrived since the last Measures (lock-step readiness).
+    /// Actions arrived since the Measures of the current Time was first sent (lock-step
+    /// readiness; repeated Time-0 Measures while stopped do not reset it).
     ready: bool,
+    /// `Time` of the last Measures sent.
+    last_time: Option<u32>,
     missed: u32,
     /// Missed too many lock-step deadlines: not waited for until it sends again.
     skipped: bool,
@@ -261,6 +264,7 @@ impl Clients {
             peer,
             pending: Vec::new(),
             ready: false,
+            last_time: None,
             missed: 0,
             skipped: false,
             removed: false,
@@ -337,7 +341,7 @@ impl Clients {
     }
 
     /// Step 6: a Measures to every robot not removed (finished ones included). Returns the
-    /// number sent. Resets lock-step readiness: Actions are awaited anew.
+    /// number sent. A new `Time` resets lock-step readiness: Actions are awaited anew.
     pub fn send_measures(&mut self, sim: &Simulator, buttons: Buttons) -> u64 {
         let mut sent = 0;
         for r in &mut self.robots {
@@ -352,7 +356,10 @@ impl Clients {
             {
                 sent += 1;
             }
-            r.ready = false;
+            if r.last_time != Some(m.time) {
+                r.last_time = Some(m.time);
+                r.ready = false;
+            }
         }
         sent
     }

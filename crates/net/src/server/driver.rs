@@ -216,12 +216,8 @@ impl Driver {
     fn step(&mut self) {
         self.steps += 1;
         self.clients.apply_actions(&mut self.sim);
-        let reception = &self.reception;
-        self.clients
-            .check_in(&mut self.sim, reception, &mut self.inbox, &mut self.log);
-        let cmds = self.clients.view_commands(&mut self.sim, &mut self.log);
-        self.start_requested |= cmds.start;
-        self.stop_requested |= cmds.stop;
+        // Autostart counts the robots registered in earlier cycles: each has had its first
+        // (Stop="On") Measures, as a robot of the official simulator has before a Start.
         if let Some(n) = self.config.autostart {
             if !self.autostarted && self.clients.robot_count() >= n.max(1) {
                 self.autostarted = true;
@@ -232,6 +228,12 @@ impl Driver {
                 ));
             }
         }
+        let reception = &self.reception;
+        self.clients
+            .check_in(&mut self.sim, reception, &mut self.inbox, &mut self.log);
+        let cmds = self.clients.view_commands(&mut self.sim, &mut self.log);
+        self.start_requested |= cmds.start;
+        self.stop_requested |= cmds.stop;
         let state = self.sim.state();
         if state == SimState::Running || !self.config.lockstep {
             self.sim.step();
