@@ -17,3 +17,8 @@ pub mod format;
 pub mod generate;
 pub mod validate;
 pub mod world;
+
+pub use world::{
+    shortest_disc_path, PathGraph, RegisterError, RobotId, RobotState, RobotStats, RobotTruth,
+    ShortestPath, SimState, Simulator,
+};
