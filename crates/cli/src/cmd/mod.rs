@@ -1,0 +1,7 @@
+//! One module per subcommand (see the note in `main.rs` on adding one).
+
+pub mod bench;
+pub mod check;
+pub mod convert;
+pub mod drive;
+pub mod run;

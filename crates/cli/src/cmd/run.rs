@@ -1,0 +1,110 @@
+//! `ratolab run`: one headless run of one agent on one lab.
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use rato_session::{agents, Session, SessionOptions};
+
+use crate::error::{CliError, CliResult};
+use crate::load::{load_maze, MazeFiles, Noise};
+
+/// One headless run: load the lab, run the agent to the end, print its statistics.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Lab XML or micromouse text maze (default: the built-in default lab and grid).
+    #[arg(long, value_name = "FILE")]
+    pub lab: Option<PathBuf>,
+    /// Grid XML with the start positions (not needed for a micromouse maze).
+    #[arg(long, value_name = "FILE")]
+    pub grid: Option<PathBuf>,
+    /// Parameters XML (default: CiberRato's defaults; SimTime scaled for micromouse mazes).
+    #[arg(long, value_name = "FILE")]
+    pub params: Option<PathBuf>,
+    /// Simulator seed (motor, IR and compass noise).
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Agent name (see `--list-agents`).
+    #[arg(long, default_value = agents::DEFAULT_AGENT)]
+    pub agent: String,
+    /// Noise preset applied over the parameters.
+    #[arg(long, value_enum, default_value_t = Noise::Maze)]
+    pub noise: Noise,
+    /// Print one JSON object with the run statistics.
+    #[arg(long)]
+    pub json: bool,
+    /// Print the agent names and exit.
+    #[arg(long)]
+    pub list_agents: bool,
+}
+
+/// Run the subcommand.
+pub fn run(args: Args) -> CliResult {
+    if args.list_agents {
+        for name in agents::names() {
+            println!("{name}");
+        }
+        return Ok(());
+    }
+    let files = MazeFiles {
+        lab: args.lab.clone(),
+        grid: args.grid.clone(),
+        params: args.params.clone(),
+    };
+    let mut maze = load_maze(&files, args.json)?;
+    args.noise.apply(&mut maze.params);
+    let started = Instant::now();
+    let mut session = Session::from_names(
+        maze,
+        args.seed,
+        &[args.agent.as_str()],
+        SessionOptions::default(),
+    )
+    .map_err(|e| CliError::usage(format!("error: {e}")))?;
+    session.run_to_end();
+    let wall_ms = started.elapsed().as_secs_f64() * 1e3;
+    let mut stats = session
+        .run_stats()
+        .into_iter()
+        .next()
+        .ok_or_else(|| CliError::failed("error: the session has no robot"))?;
+    stats.wall_ms = wall_ms;
+    if let Some(lab) = &args.lab {
+        stats.lab = lab.display().to_string();
+    }
+    if args.json {
+        let text =
+            serde_json::to_string(&stats).map_err(|e| CliError::failed(format!("error: {e}")))?;
+        println!("{text}");
+        return Ok(());
+    }
+    let opt = |v: Option<u32>| v.map_or("-".to_string(), |c| c.to_string());
+    println!("lab            {}", stats.lab);
+    println!("agent          {} (seed {})", stats.agent, stats.seed);
+    println!(
+        "outcome        {} (visited {}, returned {}), final state {}",
+        if stats.success { "success" } else { "failure" },
+        stats.visited,
+        stats.returned,
+        stats.final_state
+    );
+    println!("collisions     {}", stats.collisions);
+    println!(
+        "cycles         arrival {}, return start {}, finish {}, simulated {}",
+        opt(stats.arrival_cycle),
+        opt(stats.return_start_cycle),
+        opt(stats.finish_cycle),
+        stats.cycles_simulated
+    );
+    let lb = stats
+        .return_distance_lower_bound
+        .map_or("-".to_string(), |d| format!("{d:.2} units"));
+    println!(
+        "return         {} cycles; lower bound {} = {} cycles",
+        opt(stats.return_cycles),
+        lb,
+        opt(stats.return_cycles_lower_bound)
+    );
+    println!("score          {}", stats.score);
+    println!("wall time      {:.1} ms", stats.wall_ms);
+    Ok(())
+}

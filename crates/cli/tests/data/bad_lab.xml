@@ -1,0 +1,3 @@
+<Lab Name="broken" Width="28" Height="14">
+  <Wall Height="1">
+    <Corner X="1" Y="abc"/>

@@ -1,0 +1,76 @@
+//! The agent registry: every agent the CLI, the browser and the tests can name.
+//!
+//! `reactive` is the fixture agent of this crate; every other name is a profile of
+//! `rato_agent::AgentConfig` (`paper` is the seed paper's author's final code).
+
+use rato_agent::{AgentConfig, PathfinderAgent};
+use rato_types::Agent;
+
+use crate::reactive::ReactiveAgent;
+
+/// Name of the fixture agent.
+pub const REACTIVE: &str = "reactive";
+
+/// The default agent: the seed paper's profile.
+pub const DEFAULT_AGENT: &str = "paper";
+
+/// An agent name the registry does not know.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct UnknownAgent {
+    /// The name asked for.
+    pub name: String,
+}
+
+impl std::fmt::Display for UnknownAgent {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "unknown agent '{}' (known: {})",
+            self.name,
+            names().join(", ")
+        )
+    }
+}
+
+impl std::error::Error for UnknownAgent {}
+
+/// Every registered agent name: the `rato-agent` profiles (`paper` first), then `reactive`.
+pub fn names() -> Vec<&'static str> {
+    let mut names: Vec<&'static str> = AgentConfig::PROFILES.to_vec();
+    names.push(REACTIVE);
+    names
+}
+
+/// A fresh agent by registry name.
+pub fn by_name(name: &str) -> Result<Box<dyn Agent>, UnknownAgent> {
+    if name == REACTIVE {
+        return Ok(Box::new(ReactiveAgent::new()));
+    }
+    match AgentConfig::profile(name) {
+        Some(config) => Ok(Box::new(PathfinderAgent::new(config))),
+        None => Err(UnknownAgent {
+            name: name.to_string(),
+        }),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_name_builds_and_unknown_is_reported() {
+        for name in names() {
+            assert!(by_name(name).is_ok(), "{name}");
+        }
+        assert!(names().contains(&DEFAULT_AGENT));
+        let err = by_name("nope")
+            .err()
+            .map(|e| e.to_string())
+            .unwrap_or_default();
+        assert!(
+            err.contains("unknown agent 'nope'") && err.contains("reactive"),
+            "{err}"
+        );
+    }
+}

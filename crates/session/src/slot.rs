@@ -1,0 +1,166 @@
+//! One robot of a session: its agent, what it last saw and did, and the observations that turn
+//! cycle-by-cycle changes into [`Event`]s.
+
+use std::collections::VecDeque;
+
+use rato_types::{Actions, Agent, AgentStatus, Leds, Measures, Point};
+
+use crate::event::{Event, EventKind};
+
+/// One recorded agent exchange: the measures it saw and the actions it returned.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct IoRecord {
+    /// What the agent received.
+    pub measures: Measures,
+    /// What it returned.
+    pub actions: Actions,
+}
+
+/// The per-robot state of a session.
+pub(crate) struct Slot {
+    /// The simulator's id for this robot (its grid position, 1-based).
+    pub id: u32,
+    pub agent: Box<dyn Agent>,
+    /// Registry name of the agent (`paper`, `reactive`, …).
+    pub agent_name: String,
+    /// The agent's state names (from its debug view at start), display order.
+    pub states: Vec<String>,
+    /// The measures last given to the agent.
+    pub measures: Measures,
+    /// The actions the agent last returned.
+    pub actions: Actions,
+    pub status: Option<AgentStatus>,
+    pub trail: VecDeque<Point>,
+    pub collisions_seen: u32,
+    pub leds: Leds,
+    pub targets_found: Vec<bool>,
+    pub finished: bool,
+    /// Exchanges recorded when the session records I/O.
+    pub io: Vec<IoRecord>,
+}
+
+impl Slot {
+    pub fn new(id: u32, agent: Box<dyn Agent>, agent_name: String, n_targets: usize) -> Self {
+        Self {
+            id,
+            agent,
+            agent_name,
+            states: Vec::new(),
+            measures: Measures::default(),
+            actions: Actions::default(),
+            status: None,
+            trail: VecDeque::new(),
+            collisions_seen: 0,
+            leds: Leds::default(),
+            targets_found: vec![false; n_targets],
+            finished: false,
+            io: Vec::new(),
+        }
+    }
+
+    /// Give the agent its measures, keep its answer (and record both if asked).
+    pub fn think(&mut self, m: Measures, record: bool) -> Actions {
+        let actions = self.agent.step(&m);
+        if record {
+            self.io.push(IoRecord {
+                measures: m.clone(),
+                actions: actions.clone(),
+            });
+        }
+        self.measures = m;
+        self.actions = actions.clone();
+        actions
+    }
+
+    /// Compare the agent's fresh status with the previous one and log the changes.
+    pub fn observe_agent(&mut self, cycle: u32, events: &mut Vec<Event>) {
+        let status = self.agent.status();
+        if let (Some(old), Some(new)) = (&self.status, &status) {
+            if old.state != new.state {
+                self.push(
+                    events,
+                    cycle,
+                    EventKind::State {
+                        from: old.state.clone(),
+                        to: new.state.clone(),
+                    },
+                );
+            }
+            let recounted = new.replans != old.replans;
+            let reason_changed = new.last_replan_reason != old.last_replan_reason;
+            if recounted
+                || (new.replans == 0 && reason_changed && !new.last_replan_reason.is_empty())
+            {
+                let reason = new.last_replan_reason.clone();
+                self.push(events, cycle, EventKind::Replan { reason });
+            }
+        }
+        self.status = status;
+    }
+
+    /// Log LED changes, a first entry into each target, collision onsets and the end of the run.
+    pub fn observe_world(
+        &mut self,
+        cycle: u32,
+        collisions: u32,
+        finished: bool,
+        events: &mut Vec<Event>,
+    ) {
+        let leds = self.measures.leds;
+        for (name, old, new) in [
+            ("visiting", self.leds.visiting, leds.visiting),
+            ("returning", self.leds.returning, leds.returning),
+            ("end", self.leds.end, leds.end),
+        ] {
+            if old != new {
+                self.push(
+                    events,
+                    cycle,
+                    EventKind::Led {
+                        led: name.into(),
+                        on: new,
+                    },
+                );
+            }
+        }
+        self.leds = leds;
+        if let Some(g) = self.measures.ground {
+            if let Some(found) = usize::try_from(g)
+                .ok()
+                .and_then(|i| self.targets_found.get_mut(i))
+            {
+                if !*found {
+                    *found = true;
+                    self.push(events, cycle, EventKind::TargetFound { target: g });
+                }
+            }
+        }
+        for _ in self.collisions_seen..collisions {
+            self.push(events, cycle, EventKind::Collision);
+        }
+        self.collisions_seen = self.collisions_seen.max(collisions);
+        if finished && !self.finished {
+            self.finished = true;
+            self.push(events, cycle, EventKind::Finished);
+        }
+    }
+
+    /// Append a position to the trail, dropping the oldest beyond `cap`.
+    pub fn push_trail(&mut self, p: Point, cap: usize) {
+        if cap == 0 {
+            return;
+        }
+        if self.trail.len() >= cap {
+            self.trail.pop_front();
+        }
+        self.trail.push_back(p);
+    }
+
+    fn push(&self, events: &mut Vec<Event>, cycle: u32, kind: EventKind) {
+        events.push(Event {
+            cycle,
+            robot: self.id,
+            kind,
+        });
+    }
+}

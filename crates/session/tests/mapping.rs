@@ -1,0 +1,90 @@
+//! Mapping correctness on a noise-free run of the default lab: the paper agent's map never
+//! contradicts the truth — no true wall cell marked GROUND, no free corridor centre marked WALL.
+
+mod common;
+
+use rato_session::{Session, SessionOptions};
+use rato_types::{CellState, Point};
+
+/// Fraction of a map cell's area (sampled on a 5×5 grid) inside walls from which it counts as a
+/// "true wall cell". Row-lab walls are 0.2 thick and map cells 0.25, so a wall covers at most
+/// 80 % of a cell and a wall on a cell boundary 40 % of each neighbour; 0.35 keeps both.
+const WALL_CELL_COVER: f64 = 0.35;
+
+#[test]
+fn noise_free_default_lab_map_matches_the_truth() {
+    let maze = common::noiseless_default();
+    let lab = maze.lab.clone();
+    let mut session = Session::from_names(maze, 1, &["paper"], SessionOptions::default())
+        .unwrap_or_else(|e| panic!("{e}"));
+    session.run_to_end();
+    let debug = session
+        .agent(0)
+        .and_then(|a| a.debug())
+        .expect("the paper agent has a debug view");
+    let occ = debug.occupancy.expect("the paper agent exposes its map");
+    let mut ground_in_wall = Vec::new();
+    let mut known = 0usize;
+    for iy in 0..occ.height {
+        for ix in 0..occ.width {
+            let state = occ.cells[iy * occ.width + ix];
+            if state != CellState::Ground {
+                continue;
+            }
+            known += 1;
+            let x0 = occ.origin.x + ix as f64 * occ.cell_size;
+            let y0 = occ.origin.y + iy as f64 * occ.cell_size;
+            let centre = Point::new(x0 + occ.cell_size / 2.0, y0 + occ.cell_size / 2.0);
+            if centre.x < 0.0 || centre.y < 0.0 || centre.x > lab.width || centre.y > lab.height {
+                continue;
+            }
+            let mut covered = 0;
+            for sy in 0..5 {
+                for sx in 0..5 {
+                    let p = Point::new(
+                        x0 + (sx as f64 + 0.5) * occ.cell_size / 5.0,
+                        y0 + (sy as f64 + 0.5) * occ.cell_size / 5.0,
+                    );
+                    covered += usize::from(common::in_wall(&lab, p));
+                }
+            }
+            if covered as f64 / 25.0 >= WALL_CELL_COVER {
+                ground_in_wall.push(centre);
+            }
+        }
+    }
+    assert!(known > 500, "the agent mapped only {known} GROUND cells");
+    assert!(
+        ground_in_wall.is_empty(),
+        "true wall cells marked GROUND at {ground_in_wall:?}"
+    );
+
+    // Free corridor centres: the centre of every 2×2 maze cell at least 0.6 from any wall.
+    let mut wall_on_free = Vec::new();
+    let mut checked = 0;
+    for j in 0..(lab.height / 2.0) as usize {
+        for i in 0..(lab.width / 2.0) as usize {
+            let c = Point::new(2.0 * i as f64 + 1.0, 2.0 * j as f64 + 1.0);
+            if common::wall_distance(&lab, c) < 0.6 {
+                continue;
+            }
+            let ix = ((c.x - occ.origin.x) / occ.cell_size).floor();
+            let iy = ((c.y - occ.origin.y) / occ.cell_size).floor();
+            if ix < 0.0 || iy < 0.0 || ix as usize >= occ.width || iy as usize >= occ.height {
+                continue;
+            }
+            checked += 1;
+            if occ.cells[iy as usize * occ.width + ix as usize] == CellState::Wall {
+                wall_on_free.push(c);
+            }
+        }
+    }
+    assert!(
+        checked > 50,
+        "only {checked} corridor centres inside the map"
+    );
+    assert!(
+        wall_on_free.is_empty(),
+        "free corridor centres marked WALL at {wall_on_free:?}"
+    );
+}
