@@ -1,1 +1,94 @@
-//! placeholder
+//! `rato-wasm`: the wasm-bindgen facade of RatoLab for the browser.
+//!
+//! Two opaque handles: [`sim::Sim`] (a `rato-session` run created from lab / grid / parameters
+//! text, a seed, an agent profile and a noise scale; `step(n)`, `reset`, a serde summary, small
+//! copied typed arrays, the parity digest) and [`renderer::Renderer`] (a `rato-render` view on a
+//! canvas, WebGPU or WebGL2). Fallible exports return `Result<_, JsError>` with the located
+//! message; a panic is recorded and reported by [`has_panicked`]. No logic beyond conversion:
+//! everything else lives in session and render.
+//!
+//! Compiled for `wasm32` only, so that native `cargo test --workspace` skips it.
+#![cfg(target_arch = "wasm32")]
+#![warn(missing_docs)]
+
+pub mod renderer;
+pub mod sim;
+
+use std::sync::atomic::{AtomicBool, Ordering};
+
+use wasm_bindgen::prelude::*;
+
+static PANICKED: AtomicBool = AtomicBool::new(false);
+
+/// Installs the panic hook (logs to the console and records the panic). Runs on module start.
+#[wasm_bindgen(start)]
+pub fn start() {
+    std::panic::set_hook(Box::new(|info| {
+        PANICKED.store(true, Ordering::SeqCst);
+        console_error_panic_hook::hook(info);
+    }));
+}
+
+/// Whether Rust code has panicked in this module instance (the UI then stops and reports it).
+#[wasm_bindgen(js_name = hasPanicked)]
+pub fn has_panicked() -> bool {
+    PANICKED.load(Ordering::SeqCst)
+}
+
+/// The agent profiles the session registry knows, default (`paper`) first.
+#[wasm_bindgen(js_name = agentNames)]
+pub fn agent_names() -> Vec<String> {
+    rato_session::names().into_iter().map(String::from).collect()
+}
+
+/// The layer names and bits of the renderer, as `[name, bit, name, bit, …]` strings.
+#[wasm_bindgen(js_name = layerNames)]
+pub fn layer_names() -> Vec<String> {
+    rato_render::Layers::NAMES.iter().map(|(n, _)| (*n).to_string()).collect()
+}
+
+/// The bit of each layer, in the order of [`layer_names`].
+#[wasm_bindgen(js_name = layerBits)]
+pub fn layer_bits() -> Vec<u32> {
+    rato_render::Layers::NAMES.iter().map(|(_, b)| *b).collect()
+}
+
+/// The legend: `[name, css colour, …]` pairs for the map and path colours.
+#[wasm_bindgen]
+pub fn legend() -> Vec<String> {
+    use rato_render::palette as p;
+    let items = [
+        ("floor", p::FLOOR),
+        ("wall", p::WALL),
+        ("map: unknown", p::MAP_UNKNOWN),
+        ("map: ground", p::MAP_GROUND),
+        ("map: wall", p::MAP_WALL),
+        ("exploration path", p::PATH_EXPLORATION),
+        ("known path", p::PATH_KNOWN),
+        ("unknown path", p::PATH_UNKNOWN),
+        ("return path", p::PATH_RETURN),
+        ("target", p::TARGET),
+        ("beacon", p::BEACON),
+        ("robot", p::ROBOT),
+        ("estimate", p::GHOST),
+        ("trail", p::TRAIL),
+        ("IR cone", p::IR_CONE),
+        ("collision", p::COLLISION),
+    ];
+    items.iter().flat_map(|(n, c)| [(*n).to_string(), c.css()]).collect()
+}
+
+/// Colours tests sample, as `[r, g, b, a]` sRGB bytes: `floor`, `wall`, `background`, `robot`.
+#[wasm_bindgen(js_name = paletteColor)]
+pub fn palette_color(name: &str) -> Result<Vec<u8>, JsError> {
+    use rato_render::palette as p;
+    let c = match name {
+        "floor" => p::FLOOR,
+        "wall" => p::WALL,
+        "background" => p::BACKGROUND,
+        "robot" => p::ROBOT,
+        "map_unknown" => p::MAP_UNKNOWN,
+        _ => return Err(JsError::new(&format!("unknown palette colour '{name}'"))),
+    };
+    Ok(c.0.to_vec())
+}

@@ -1,0 +1,89 @@
+//! The canvas handle: a `rato-render` surface on an HTML canvas, WebGPU or WebGL2.
+
+use rato_render::{palette, scene, wgpu, Gpu, LabView, Layers, SurfaceTarget, Viewport};
+use wasm_bindgen::prelude::*;
+
+use crate::sim::Sim;
+
+/// An opaque renderer bound to one canvas.
+#[wasm_bindgen]
+pub struct Renderer {
+    // Field order = drop order: the surface before the device, the instance last.
+    target: SurfaceTarget,
+    gpu: Gpu,
+    _instance: wgpu::Instance,
+    backend: String,
+    pixel_ratio: f64,
+    view: Option<LabView>,
+}
+
+#[wasm_bindgen]
+impl Renderer {
+    /// Binds `canvas` with `backend` (`"webgpu"` or `"webgl"`). The canvas' `width`/`height`
+    /// (device pixels) give the initial size. Fails with a message when no adapter is found; a
+    /// canvas that failed with one backend cannot be reused for the other (make a new one).
+    pub async fn create(canvas: web_sys::HtmlCanvasElement, backend: String) -> Result<Renderer, JsError> {
+        let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
+        desc.backends = match backend.as_str() {
+            "webgpu" => wgpu::Backends::BROWSER_WEBGPU,
+            "webgl" => wgpu::Backends::GL,
+            other => return Err(JsError::new(&format!("unknown backend '{other}' (webgpu or webgl)"))),
+        };
+        let (w, h) = (canvas.width(), canvas.height());
+        let instance = wgpu::Instance::new(desc);
+        let surface = instance
+            .create_surface(wgpu::SurfaceTarget::Canvas(canvas))
+            .map_err(|e| JsError::new(&format!("{backend}: cannot use the canvas: {e}")))?;
+        let gpu = rato_render::init(&instance, Some(&surface)).await.map_err(|e| JsError::new(&format!("{backend}: {e}")))?;
+        gpu.device.on_uncaptured_error(std::sync::Arc::new(|e: wgpu::Error| {
+            web_sys::console::error_1(&format!("wgpu: {e}").into());
+        }));
+        let target = SurfaceTarget::new(&gpu, surface, w, h).map_err(|e| JsError::new(&format!("{backend}: {e}")))?;
+        let name = match gpu.info.backend {
+            wgpu::Backend::BrowserWebGpu => "WebGPU",
+            wgpu::Backend::Gl => "WebGL2",
+            _ => "other",
+        };
+        Ok(Renderer { target, gpu, _instance: instance, backend: name.into(), pixel_ratio: 1.0, view: None })
+    }
+
+    /// The backend in use: `"WebGPU"` or `"WebGL2"`.
+    pub fn backend(&self) -> String {
+        self.backend.clone()
+    }
+
+    /// The adapter's name and driver.
+    pub fn adapter(&self) -> String {
+        format!("{} ({})", self.gpu.info.name, self.gpu.info.driver)
+    }
+
+    /// Follows a new canvas size in device pixels and the device-pixel ratio.
+    pub fn resize(&mut self, width: u32, height: u32, pixel_ratio: f64) {
+        self.pixel_ratio = pixel_ratio;
+        self.target.resize(&self.gpu, width, height);
+    }
+
+    /// Draws `sim`'s current frame with the layers in `layers` (bits of `layerBits()`).
+    /// Returns false when the browser skipped the frame.
+    pub fn draw(&mut self, sim: &Sim, layers: u32) -> Result<bool, JsError> {
+        let (w, h) = self.target.size();
+        let frame = sim.frame();
+        let mesh = scene::build(&frame, Layers(layers), Viewport::new(w, h, self.pixel_ratio));
+        self.view = Some(*mesh.view());
+        self.target.draw(&self.gpu, &mesh, palette::BACKGROUND).map_err(|e| JsError::new(&e))
+    }
+
+    /// CSS-pixel position `[x, y]` (from the canvas' top-left) of lab point (`x`, `y`) in the
+    /// last drawn frame; empty before the first draw.
+    #[wasm_bindgen(js_name = labToCss)]
+    pub fn lab_to_css(&self, x: f64, y: f64) -> Vec<f64> {
+        self.view.map(|v| v.to_css(rato_types::Point::new(x, y))).map(|(a, b)| vec![a, b]).unwrap_or_default()
+    }
+
+    /// The lab point `[x, y]` under CSS-pixel position (`x`, `y`) of the last drawn frame (for
+    /// editors); empty before the first draw.
+    #[wasm_bindgen(js_name = cssToLab)]
+    pub fn css_to_lab(&self, x: f64, y: f64) -> Vec<f64> {
+        self.view.map(|v| v.from_css(x, y)).map(|p| vec![p.x, p.y]).unwrap_or_default()
+    }
+}

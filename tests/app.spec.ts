@@ -1,0 +1,117 @@
+// Smoke tests of the built app in Debian Chromium, once per backend project (WebGL2, WebGPU).
+import { expect, test } from "@playwright/test";
+import { assertNoErrors, boot, cycle, expectedBackend, frames, labPixels, near } from "./helpers";
+
+/** A point inside the first wall of the lab (its corner average) and a free cell centre. */
+async function wallAndFloorPoints(page: import("@playwright/test").Page): Promise<{ wall: [number, number]; floor: [number, number] }> {
+  return page.evaluate(() => {
+    const w = window.__rato!.walls();
+    // [height, n, x0, y0, ...]: the first wall of height > 0 with 4 corners (a bar).
+    let i = 0;
+    while (i < w.length) {
+      const n = w[i + 1]!;
+      if (w[i]! > 0 && n === 4) {
+        let x = 0;
+        let y = 0;
+        for (let k = 0; k < n; k++) {
+          x += w[i + 2 + 2 * k]!;
+          y += w[i + 3 + 2 * k]!;
+        }
+        return { wall: [x / n, y / n] as [number, number], floor: [1, 13] as [number, number] };
+      }
+      i += 2 + 2 * n;
+    }
+    throw new Error("no bar wall in the lab");
+  });
+}
+
+test("loads with no console errors, shows the backend and draws walls and floor", async ({ page }, info) => {
+  const b = await boot(page);
+  info.annotations.push({ type: "first-frame-ms", description: b.firstFrameMs.toFixed(0) });
+  console.log(`[${info.project.name}] first rendered frame ${b.firstFrameMs.toFixed(0)} ms after navigation`);
+  await expect(page.getByTestId("backend")).toHaveText(expectedBackend(info));
+  await expect(page.getByTestId("maze-select")).toHaveValue("default");
+  await expect(page.getByTestId("error")).toBeHidden();
+  expect(b.firstFrameMs).toBeLessThan(1500);
+
+  const { wall, floor } = await wallAndFloorPoints(page);
+  const colors = await page.evaluate(() => ({
+    wall: window.__rato!.palette("wall"),
+    floor: window.__rato!.palette("floor"),
+    background: window.__rato!.palette("background"),
+  }));
+  // With the occupancy map on, the floor is tinted by the agent's (unknown) map.
+  const [, tinted] = await labPixels(page, [wall, floor]);
+  expect(near(tinted!, colors.floor, 2), `tinted floor ${tinted}`).toBe(false);
+  await page.getByTestId("layer-occupancy").uncheck();
+  await frames(page);
+  const [w, f, outside] = await labPixels(page, [wall, floor, [-0.1, 7]]);
+  expect(near(w!, colors.wall), `wall at ${wall}: ${w} vs ${colors.wall}`).toBe(true);
+  expect(near(f!, colors.floor), `floor at ${floor}: ${f} vs ${colors.floor}`).toBe(true);
+  expect(near(outside!, colors.background), `outside: ${outside}`).toBe(true);
+  assertNoErrors(b);
+});
+
+test("Step runs exactly one cycle (button and → key)", async ({ page }) => {
+  const b = await boot(page);
+  expect(await cycle(page)).toBe(0);
+  await page.getByTestId("step").click();
+  await expect(page.getByTestId("cycle")).toHaveText("1");
+  await page.getByTestId("step").click();
+  await expect(page.getByTestId("cycle")).toHaveText("2");
+  await page.locator("body").press("ArrowRight");
+  await expect(page.getByTestId("cycle")).toHaveText("3");
+  await expect(page.getByTestId("mode")).toHaveText("Paused");
+  await page.getByTestId("reset").click();
+  await expect(page.getByTestId("cycle")).toHaveText("0");
+  await expect(page.getByTestId("mode")).toHaveText("Idle");
+  assertNoErrors(b);
+});
+
+test("the default maze at top speed reaches FINISHED with success", async ({ page }, info) => {
+  const b = await boot(page, "/?maze=default&seed=1&speed=max&autoplay=1");
+  await expect(page.getByTestId("mode")).toHaveText("Finished", { timeout: 60_000 });
+  await expect(page.getByTestId("agent-state")).toHaveText("FINISHED");
+  await expect(page.getByTestId("result")).toHaveAttribute("data-outcome", "success");
+  const s = await page.evaluate(() => window.__rato!.stats());
+  const line = await page.getByTestId("stats").textContent();
+  console.log(
+    `[${info.project.name}] run: ${s.run.cycles} cycles in ${s.run.ms.toFixed(0)} ms = ${s.run.cps.toFixed(0)} cycles/s at ${s.run.fps.toFixed(1)} fps; stats line "${line}"`,
+  );
+  info.annotations.push({ type: "run", description: JSON.stringify(s.run) });
+  expect(line).toMatch(/\d+ cycles\/s · \d+ fps/);
+  assertNoErrors(b);
+});
+
+test("picking another maze redraws", async ({ page }) => {
+  const b = await boot(page);
+  const options = await page.getByTestId("maze-select").locator("option").evaluateAll((os) => os.map((o) => (o as HTMLOptionElement).value));
+  expect(options.length, `mazes: ${options}`).toBeGreaterThan(1);
+  const other = options.find((o) => o !== "default")!;
+  const before = await page.getByTestId("canvas").screenshot();
+  await page.getByTestId("maze-select").selectOption(other);
+  await frames(page);
+  await expect(page.getByTestId("error")).toBeHidden();
+  await expect(page.getByTestId("cycle")).toHaveText("0");
+  const after = await page.getByTestId("canvas").screenshot();
+  expect(after.equals(before)).toBe(false);
+  expect(page.url()).toContain(`maze=${encodeURIComponent(other)}`);
+  await page.getByTestId("step").click();
+  await expect(page.getByTestId("cycle")).toHaveText("1");
+  assertNoErrors(b);
+});
+
+test("a malformed XML shows the located error while the previous maze keeps working", async ({ page }) => {
+  const b = await boot(page);
+  await page.getByTestId("step").click();
+  await expect(page.getByTestId("cycle")).toHaveText("1");
+  const bad = '<Lab Name="broken" Width="10" Height="10">\n  <Wall Height="1">\n    <Corner X="1" Y="1"/>\n  </Wal>\n</Lab>\n';
+  await page.getByTestId("file-open").setInputFiles({ name: "broken-lab.xml", mimeType: "text/xml", buffer: Buffer.from(bad) });
+  await expect(page.getByTestId("error")).toBeVisible();
+  await expect(page.getByTestId("error")).toContainText(/broken-lab\.xml:\d+:\d+: error: /);
+  await expect(page.getByTestId("maze-select")).toHaveValue("default");
+  await expect(page.getByTestId("cycle")).toHaveText("1");
+  await page.getByTestId("step").click();
+  await expect(page.getByTestId("cycle")).toHaveText("2");
+  assertNoErrors(b);
+});

@@ -1,0 +1,36 @@
+// Layer toggles (true walls, occupancy map, each path, trail, IR cones, estimate) and the legend.
+import { h } from "../ui/dom";
+import { byId } from "../ui/dom";
+
+export class LayerToggles {
+  private mask = 0;
+
+  constructor(layers: [string, number][], onChange: () => void) {
+    const box = byId("layers");
+    for (const [name, bit] of layers) {
+      const input = h("input", { type: "checkbox", "data-testid": `layer-${name}` });
+      input.checked = true;
+      this.mask |= bit;
+      input.addEventListener("change", () => {
+        this.mask = input.checked ? this.mask | bit : this.mask & ~bit;
+        onChange();
+      });
+      box.append(h("label", {}, input, ` ${name}`));
+    }
+  }
+
+  get bits(): number {
+    return this.mask;
+  }
+}
+
+export function fillLegend(entries: [string, string][]): void {
+  const ul = byId("legend");
+  ul.replaceChildren(
+    ...entries.map(([name, css]) => {
+      const sw = h("span", { class: "swatch" });
+      sw.style.background = css;
+      return h("li", {}, sw, ` ${name}`);
+    }),
+  );
+}

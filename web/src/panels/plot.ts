@@ -1,0 +1,82 @@
+// A live plot of the last few hundred cycles: the four IR readings and the pose error, drawn on
+// a canvas of its own (no charting dependency). One sample per drawn frame, x = cycle.
+const WINDOW_CYCLES = 400;
+const COLORS = ["#e03131", "#1c7ed6", "#2f9e44", "#9c36b5", "#111111"];
+const LABELS = ["IR front", "IR left", "IR right", "IR back", "pose error ×10"];
+
+interface Sample {
+  cycle: number;
+  v: number[];
+}
+
+export class Plot {
+  private samples: Sample[] = [];
+  private readonly ctx: CanvasRenderingContext2D | null;
+
+  constructor(private readonly canvas: HTMLCanvasElement) {
+    this.ctx = canvas.getContext("2d");
+  }
+
+  clear(): void {
+    this.samples = [];
+  }
+
+  push(cycle: number, ir: Float64Array, poseError: number | null | undefined): void {
+    const last = this.samples[this.samples.length - 1];
+    if (last && last.cycle === cycle) return;
+    if (last && cycle < last.cycle) this.samples = [];
+    this.samples.push({ cycle, v: [...Array.from(ir).slice(0, 4), poseError == null ? NaN : poseError * 10] });
+    while (this.samples.length > 0 && this.samples[0]!.cycle < cycle - WINDOW_CYCLES) this.samples.shift();
+  }
+
+  draw(): void {
+    const ctx = this.ctx;
+    if (!ctx) return;
+    const dpr = window.devicePixelRatio || 1;
+    const w = Math.max(1, Math.round(this.canvas.clientWidth * dpr));
+    const hgt = Math.max(1, Math.round(this.canvas.clientHeight * dpr));
+    if (this.canvas.width !== w || this.canvas.height !== hgt) {
+      this.canvas.width = w;
+      this.canvas.height = hgt;
+    }
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    const cw = w / dpr;
+    const ch = hgt / dpr;
+    ctx.clearRect(0, 0, cw, ch);
+    ctx.fillStyle = "#fafafa";
+    ctx.fillRect(0, 0, cw, ch);
+    const last = this.samples[this.samples.length - 1];
+    const x1 = last ? Math.max(last.cycle, WINDOW_CYCLES) : WINDOW_CYCLES;
+    const x0 = x1 - WINDOW_CYCLES;
+    const ymax = 5;
+    const top = 14;
+    const X = (c: number) => ((c - x0) / WINDOW_CYCLES) * cw;
+    const Y = (v: number) => top + (1 - Math.min(v, ymax) / ymax) * (ch - top - 2);
+    ctx.lineWidth = 1.25;
+    COLORS.forEach((color, k) => {
+      ctx.strokeStyle = color;
+      ctx.beginPath();
+      let pen = false;
+      for (const s of this.samples) {
+        const v = s.v[k];
+        if (v === undefined || !Number.isFinite(v)) {
+          pen = false;
+          continue;
+        }
+        if (pen) ctx.lineTo(X(s.cycle), Y(v));
+        else ctx.moveTo(X(s.cycle), Y(v));
+        pen = true;
+      }
+      ctx.stroke();
+    });
+    ctx.font = "10px system-ui, sans-serif";
+    let lx = 4;
+    LABELS.forEach((label, k) => {
+      ctx.fillStyle = COLORS[k]!;
+      ctx.fillText(label, lx, 10);
+      lx += ctx.measureText(label).width + 10;
+    });
+    ctx.fillStyle = "#666";
+    ctx.fillText(`cycles ${Math.max(0, x0)}–${x1}`, cw - 90, ch - 4);
+  }
+}

@@ -1,0 +1,46 @@
+// The stats line: simulated cycles per second and rendered frames per second over the last
+// second, plus the time of the first rendered frame since navigation.
+import { setText } from "../ui/dom";
+
+export class Stats {
+  private frames: number[] = [];
+  private cycles: { t: number; n: number }[] = [];
+  firstFrameMs: number | null = null;
+  /** Peak of the 1-second averages, for reports. */
+  peakCps = 0;
+  lastCps = 0;
+  lastFps = 0;
+
+  /** Totals while Running: wall time, cycles and drawn frames (the Targets' measurement). */
+  readonly run = { ms: 0, cycles: 0, frames: 0 };
+
+  constructor(private readonly el: HTMLElement) {}
+
+  /** Accounts one animation frame spent in Running. */
+  running(dtMs: number, cycles: number, drew: boolean): void {
+    this.run.ms += dtMs;
+    this.run.cycles += cycles;
+    if (drew) this.run.frames += 1;
+  }
+
+  clearRun(): void {
+    this.run.ms = 0;
+    this.run.cycles = 0;
+    this.run.frames = 0;
+  }
+
+  frame(now: number, cyclesRun: number): void {
+    if (this.firstFrameMs === null) this.firstFrameMs = now;
+    this.frames.push(now);
+    this.cycles.push({ t: now, n: cyclesRun });
+    const cut = now - 1000;
+    while (this.frames.length > 0 && this.frames[0]! < cut) this.frames.shift();
+    while (this.cycles.length > 0 && this.cycles[0]!.t < cut) this.cycles.shift();
+    const span = this.frames.length > 1 ? (now - this.frames[0]!) / 1000 : 1;
+    this.lastFps = this.frames.length > 1 ? (this.frames.length - 1) / span : 0;
+    const n = this.cycles.slice(1).reduce((a, c) => a + c.n, 0);
+    this.lastCps = this.frames.length > 1 ? n / span : 0;
+    if (span > 0.5) this.peakCps = Math.max(this.peakCps, this.lastCps);
+    setText(this.el, `${Math.round(this.lastCps)} cycles/s · ${Math.round(this.lastFps)} fps`);
+  }
+}

@@ -1,0 +1,229 @@
+// The only module that imports the generated WASM package (web/pkg). Everything else talks to
+// the simulator and renderer through the small types below.
+import init, * as wasm from "../../pkg/rato_wasm.js";
+
+/** One robot in the summary (mirrors rato_session::RobotSummary). */
+export interface RobotSummary {
+  id: number;
+  agent: string;
+  state: string;
+  states: string[];
+  sim_state: string;
+  leds: { end: boolean; returning: boolean; visiting: boolean };
+  score: number;
+  collisions: number;
+  ir: (number | null | undefined)[];
+  compass: number | null | undefined;
+  ground: number | null | undefined;
+  bumper: boolean | null | undefined;
+  estimated_pose: Pose | null | undefined;
+  true_pose: Pose;
+  pose_error: number | null | undefined;
+  heading_error_deg: number | null | undefined;
+  visited: boolean;
+  success: boolean;
+  finished: boolean;
+}
+
+/** A pose in the lab frame (units, radians). */
+export interface Pose {
+  x: number;
+  y: number;
+  heading: number;
+}
+
+/** The panel summary (mirrors rato_session::Summary). */
+export interface Summary {
+  cycle: number;
+  sim_time: number;
+  over: boolean;
+  robots: RobotSummary[];
+}
+
+/** The text files a maze is made of. */
+export interface MazeSource {
+  /** Display / URL name. */
+  name: string;
+  lab: { file: string; text: string };
+  grid?: { file: string; text: string } | undefined;
+  params?: { file: string; text: string } | undefined;
+}
+
+/** How a run is set up. */
+export interface RunConfig {
+  seed: number;
+  agent: string;
+  /** 0 none, 1 the file's own noise, 2 double. */
+  noise: number;
+}
+
+export type BackendPref = "auto" | "webgpu" | "webgl";
+
+let ready: Promise<void> | null = null;
+
+/** Loads and instantiates the WASM module once. */
+export function load(): Promise<void> {
+  ready ??= init().then(() => undefined);
+  return ready;
+}
+
+/** A simulation handle (wraps rato_wasm::Sim). */
+export class SimHandle {
+  private constructor(
+    readonly inner: wasm.Sim,
+    readonly source: MazeSource,
+    readonly config: RunConfig,
+  ) {}
+
+  /** Builds a run; throws an Error whose message is the located diagnostic. */
+  static create(source: MazeSource, config: RunConfig): SimHandle {
+    const seed = BigInt(Math.max(0, Math.floor(config.seed)));
+    const inner = wasm.Sim.create(
+      source.lab.file,
+      source.lab.text,
+      source.grid?.file,
+      source.grid?.text,
+      source.params?.file,
+      source.params?.text,
+      seed,
+      config.agent,
+      config.noise,
+    );
+    return new SimHandle(inner, source, config);
+  }
+
+  step(n: number): number {
+    return this.inner.step(n);
+  }
+  reset(): void {
+    this.inner.reset();
+  }
+  get cycle(): number {
+    return this.inner.cycle();
+  }
+  get isOver(): boolean {
+    return this.inner.isOver();
+  }
+  get labName(): string {
+    return this.inner.labName();
+  }
+  get warnings(): string[] {
+    return this.inner.warnings();
+  }
+  summary(): Summary {
+    return this.inner.summary() as Summary;
+  }
+  /** `[x, y, heading, est_x, est_y, est_heading]`. */
+  poses(): Float64Array {
+    return this.inner.poses();
+  }
+  irValues(): Float64Array {
+    return this.inner.irValues();
+  }
+  digest(): string {
+    return this.inner.digest();
+  }
+  /** Flattened walls: `[height, n, x0, y0, …]` per wall. */
+  walls(): Float64Array {
+    return this.inner.walls();
+  }
+  free(): void {
+    this.inner.free();
+  }
+}
+
+/** A renderer bound to a canvas (wraps rato_wasm::Renderer). */
+export class RendererHandle {
+  private constructor(
+    private readonly inner: wasm.Renderer,
+    readonly canvas: HTMLCanvasElement,
+  ) {}
+
+  /**
+   * Binds a renderer: WebGPU when the browser offers a working adapter, else WebGL2. A canvas
+   * that failed with WebGPU is replaced by a fresh one (a canvas keeps its first context type).
+   */
+  static async create(canvas: HTMLCanvasElement, pref: BackendPref): Promise<RendererHandle> {
+    const errors: string[] = [];
+    const order: ("webgpu" | "webgl")[] = pref === "auto" ? ["webgpu", "webgl"] : [pref];
+    let current = canvas;
+    for (const backend of order) {
+      if (backend === "webgpu" && pref === "auto" && !(await webgpuAdapterAvailable())) {
+        errors.push("webgpu: no adapter");
+        continue;
+      }
+      try {
+        const inner = await wasm.Renderer.create(current, backend);
+        return new RendererHandle(inner, current);
+      } catch (e) {
+        errors.push(String(e instanceof Error ? e.message : e));
+        const fresh = current.cloneNode(false) as HTMLCanvasElement;
+        current.replaceWith(fresh);
+        current = fresh;
+      }
+    }
+    throw new Error(`no graphics backend: ${errors.join("; ")}`);
+  }
+
+  get backend(): string {
+    return this.inner.backend();
+  }
+  get adapter(): string {
+    return this.inner.adapter();
+  }
+  resize(width: number, height: number, pixelRatio: number): void {
+    this.inner.resize(width, height, pixelRatio);
+  }
+  draw(sim: SimHandle, layers: number): boolean {
+    return this.inner.draw(sim.inner, layers);
+  }
+  /** CSS px (from the canvas' top-left) of a lab point, in the last drawn frame. */
+  labToCss(x: number, y: number): [number, number] | null {
+    const v = this.inner.labToCss(x, y);
+    return v.length === 2 ? [v[0]!, v[1]!] : null;
+  }
+  /** Lab point under a CSS-px canvas position, in the last drawn frame. */
+  cssToLab(x: number, y: number): [number, number] | null {
+    const v = this.inner.cssToLab(x, y);
+    return v.length === 2 ? [v[0]!, v[1]!] : null;
+  }
+}
+
+async function webgpuAdapterAvailable(): Promise<boolean> {
+  const gpu = (navigator as Navigator & { gpu?: { requestAdapter(): Promise<unknown> } }).gpu;
+  if (!gpu) return false;
+  try {
+    return (await gpu.requestAdapter()) != null;
+  } catch {
+    return false;
+  }
+}
+
+/** Whether Rust has panicked (the UI stops and reports it). */
+export function hasPanicked(): boolean {
+  return wasm.hasPanicked();
+}
+
+export function agentNames(): string[] {
+  return wasm.agentNames();
+}
+
+/** `[name, bit]` of each render layer. */
+export function layers(): [string, number][] {
+  const names = wasm.layerNames();
+  const bits = wasm.layerBits();
+  return names.map((n, i) => [n, bits[i] ?? 0]);
+}
+
+/** `[label, css colour]` legend entries. */
+export function legend(): [string, string][] {
+  const flat = wasm.legend();
+  const out: [string, string][] = [];
+  for (let i = 0; i + 1 < flat.length; i += 2) out.push([flat[i]!, flat[i + 1]!]);
+  return out;
+}
+
+/** sRGB bytes of a palette colour (`floor`, `wall`, `background`, `robot`, `map_unknown`). */
+export function paletteColor(name: string): number[] {
+  return Array.from(wasm.paletteColor(name));
+}

@@ -1,0 +1,113 @@
+// The run controls: buttons, speed, seed, agent, noise, maze picker and "open from disk".
+import type { MazeSource, RunConfig } from "../sim/client";
+import { classify } from "../sim/mazes";
+import { parseSpeed, type Speed } from "../sim/scheduler";
+import type { Mode } from "./controller";
+import { byId, h, setText } from "./dom";
+
+/** What the toolbar drives (the App). */
+export interface ToolbarTarget {
+  play(): void;
+  pause(): void;
+  step(n: number): void;
+  reset(): void;
+  setSpeed(s: Speed): void;
+  configure(c: RunConfig): boolean;
+  loadSource(s: MazeSource): boolean;
+  currentSource(): MazeSource;
+  readonly banner: { show(m: string): void };
+}
+
+export class Toolbar {
+  private readonly play = byId<HTMLButtonElement>("play");
+  private readonly pause = byId<HTMLButtonElement>("pause");
+  private readonly stepBtn = byId<HTMLButtonElement>("step");
+  private readonly stepN = byId<HTMLButtonElement>("step-n");
+  private readonly stepCount = byId<HTMLInputElement>("step-count");
+  private readonly reset = byId<HTMLButtonElement>("reset");
+  private readonly speed = byId<HTMLSelectElement>("speed");
+  private readonly seed = byId<HTMLInputElement>("seed");
+  private readonly agent = byId<HTMLSelectElement>("agent");
+  private readonly noise = byId<HTMLSelectElement>("noise");
+  private readonly maze = byId<HTMLSelectElement>("maze");
+  private readonly file = byId<HTMLInputElement>("file");
+  private readonly mode = byId("mode");
+  private opened: MazeSource[] = [];
+
+  constructor(
+    private readonly app: ToolbarTarget,
+    agents: string[],
+    private readonly mazes: MazeSource[],
+  ) {
+    this.agent.replaceChildren(...agents.map((a) => h("option", { value: a }, a)));
+    this.maze.replaceChildren(...mazes.map((m) => h("option", { value: m.name }, m.name)));
+    this.play.addEventListener("click", () => app.play());
+    this.pause.addEventListener("click", () => app.pause());
+    this.stepBtn.addEventListener("click", () => app.step(1));
+    this.stepN.addEventListener("click", () => app.step(Number(this.stepCount.value) || 1));
+    this.reset.addEventListener("click", () => app.reset());
+    this.speed.addEventListener("change", () => {
+      const s = parseSpeed(this.speed.value);
+      if (s !== null) app.setSpeed(s);
+    });
+    const reconfigure = () => app.configure(this.config());
+    this.seed.addEventListener("change", reconfigure);
+    this.agent.addEventListener("change", reconfigure);
+    this.noise.addEventListener("change", reconfigure);
+    this.maze.addEventListener("change", () => {
+      const m = [...this.opened, ...this.mazes].find((x) => x.name === this.maze.value);
+      if (m) app.loadSource(m);
+    });
+    this.file.addEventListener("change", () => void this.openFiles());
+  }
+
+  private config(): RunConfig {
+    const seed = Math.max(0, Math.floor(Number(this.seed.value) || 0));
+    return { seed, agent: this.agent.value, noise: Number(this.noise.value) };
+  }
+
+  /** Shows a run's settings in the controls. */
+  show(maze: string, c: RunConfig, speed: Speed): void {
+    this.maze.value = maze;
+    this.seed.value = String(c.seed);
+    this.agent.value = c.agent;
+    this.noise.value = String(c.noise);
+    const sv = String(speed);
+    if (![...this.speed.options].some((o) => o.value === sv)) this.speed.append(h("option", { value: sv }, `${sv}×`));
+    this.speed.value = sv;
+  }
+
+  /** Enables the buttons that are legal in `mode`. */
+  reflect(mode: Mode): void {
+    setText(this.mode, mode);
+    const editing = mode === "Editing";
+    this.play.disabled = editing || mode === "Running" || mode === "Finished";
+    this.pause.disabled = mode !== "Running";
+    this.stepBtn.disabled = !(mode === "Idle" || mode === "Paused");
+    this.stepN.disabled = this.stepBtn.disabled;
+    this.reset.disabled = editing;
+    document.body.dataset.mode = mode;
+  }
+
+  /** A CiberRato lab (+ grid, + parameters) or a micromouse file from disk. */
+  private async openFiles(): Promise<void> {
+    const list = Array.from(this.file.files ?? []);
+    this.file.value = "";
+    if (list.length === 0) return;
+    const texts = await Promise.all(list.map(async (f) => ({ file: f.name, text: await f.text() })));
+    const pick = (kinds: string[]) => texts.find((t) => kinds.includes(classify(t.text)));
+    const lab = pick(["lab", "micromouse"]) ?? texts.find((t) => !["grid", "params"].includes(classify(t.text)));
+    if (!lab) {
+      this.app.banner.show(`no lab among ${texts.map((t) => t.file).join(", ")}: open a Lab XML or a micromouse text file`);
+      return;
+    }
+    const source: MazeSource = { name: `file:${lab.file}`, lab, grid: pick(["grid"]), params: pick(["params"]) };
+    if (this.app.loadSource(source)) {
+      this.opened = [source, ...this.opened.filter((o) => o.name !== source.name)];
+      if (![...this.maze.options].some((o) => o.value === source.name)) {
+        this.maze.prepend(h("option", { value: source.name }, source.name));
+      }
+      this.maze.value = source.name;
+    }
+  }
+}
