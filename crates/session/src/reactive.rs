@@ -88,6 +88,9 @@ impl Agent for ReactiveAgent {
         if m.ground.is_some_and(|g| g >= 0) && !self.visited {
             self.visited = true;
             actions.visiting_led = Some(true);
+        } else if m.leds.visiting {
+            // The visit is counted once; a VisitingLed left on off-target costs 5 points a cycle.
+            actions.visiting_led = Some(false);
         }
         if self.visited && m.ground.is_some_and(|g| g >= 0) {
             self.state = 3;
@@ -165,6 +168,14 @@ mod tests {
         let mut a = ReactiveAgent::new();
         assert_eq!(a.step(&measures([0.3; 4], -1)).visiting_led, None);
         assert_eq!(a.step(&measures([0.3; 4], 0)).visiting_led, Some(true));
+        assert_eq!(a.step(&measures([0.3; 4], 0)).visiting_led, None);
+        let mut lit = measures([0.3; 4], -1);
+        lit.leds.visiting = true;
+        assert_eq!(
+            a.step(&lit).visiting_led,
+            Some(false),
+            "switched off once counted"
+        );
         assert_eq!(a.step(&measures([0.3; 4], 0)).visiting_led, None);
         assert_eq!(a.status().map(|s| s.state), Some("ON_TARGET".to_string()));
     }

@@ -55,11 +55,11 @@ struct Line {
     truth: [f64; 3],
 }
 
+/// Commands by cycle: `t` → (L, R), each optional.
+type Commands = BTreeMap<u32, (Option<f64>, Option<f64>)>;
+
 /// Parse the commands: `t` → (L, R), each optional.
-fn parse_commands(
-    name: &str,
-    text: &str,
-) -> Result<BTreeMap<u32, (Option<f64>, Option<f64>)>, CliError> {
+fn parse_commands(name: &str, text: &str) -> Result<Commands, CliError> {
     let mut out = BTreeMap::new();
     for (i, line) in text.lines().enumerate() {
         let line = line.trim();

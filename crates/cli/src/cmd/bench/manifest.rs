@@ -73,18 +73,9 @@ pub fn from_manifest(path: &Path) -> Result<Vec<Entry>, CliError> {
         .collect())
 }
 
-/// The lab "stem" of a file name, if it names a lab: `X_lab.xml`, `Xlab.xml`, `X.xml`.
+/// The stem of an XML file name (`X_lab.xml` → `X_lab`).
 fn lab_stem(file: &str) -> Option<&str> {
-    let stem = file.strip_suffix(".xml")?;
-    let lower = stem.to_ascii_lowercase();
-    if lower.ends_with("grid")
-        || lower.ends_with("params")
-        || lower.ends_with("config")
-        || lower.ends_with("param")
-    {
-        return None;
-    }
-    Some(stem)
+    file.strip_suffix(".xml")
 }
 
 /// Companion files of a lab: grid and params next to it, by the naming rule.
@@ -126,6 +117,7 @@ fn is_maze_file(path: &Path) -> bool {
     if file.ends_with(".txt") {
         return true;
     }
+    // Grids and parameter files sit next to labs; only the root element tells them apart.
     lab_stem(file).is_some() && read_text(path).map(|t| t.contains("<Lab")).unwrap_or(false)
 }
 
@@ -187,10 +179,25 @@ mod tests {
     #[test]
     fn lab_names_and_companions() {
         assert_eq!(lab_stem("a_lab.xml"), Some("a_lab"));
-        assert_eq!(lab_stem("a_grid.xml"), None);
-        assert_eq!(lab_stem("pathGrid0.xml"), None);
-        assert_eq!(lab_stem("C2-config.xml"), None);
         assert_eq!(lab_stem("a.txt"), None);
+        let dir = std::env::temp_dir().join(format!("ratolab-companions-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).ok();
+        for f in [
+            "x_lab.xml",
+            "x_grid.xml",
+            "x_params.xml",
+            "y.xml",
+            "yGrid.xml",
+        ] {
+            std::fs::write(dir.join(f), "<Lab/>").ok();
+        }
+        let x = companions(&dir.join("x_lab.xml"));
+        assert_eq!(x.grid, Some(dir.join("x_grid.xml")));
+        assert_eq!(x.params, Some(dir.join("x_params.xml")));
+        let y = companions(&dir.join("y.xml"));
+        assert_eq!(y.grid, Some(dir.join("yGrid.xml")));
+        assert_eq!(y.params, None);
+        std::fs::remove_dir_all(&dir).ok();
     }
 
     #[test]

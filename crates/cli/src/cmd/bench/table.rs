@@ -22,8 +22,8 @@ pub struct Row {
     pub median_exploration_cycles: Option<f64>,
     /// Median return cycles (successful returns).
     pub median_return_cycles: Option<f64>,
-    /// Return lower bound in cycles (disc shortest path at 0.15 per cycle).
-    pub return_lower_bound_cycles: Option<u32>,
+    /// Median return lower bound in cycles (disc shortest path at 0.15 per cycle).
+    pub return_lower_bound_cycles: Option<f64>,
     /// Median of return cycles / lower bound over the runs that returned.
     pub return_ratio: Option<f64>,
     /// Median score (penalty: lower is better).
@@ -85,7 +85,12 @@ pub fn row(name: &str, runs: &[&RunStats]) -> Row {
                 .map(f64::from)
                 .collect(),
         ),
-        return_lower_bound_cycles: runs.iter().find_map(|r| r.return_cycles_lower_bound),
+        return_lower_bound_cycles: median(
+            runs.iter()
+                .filter_map(|r| r.return_cycles_lower_bound)
+                .map(f64::from)
+                .collect(),
+        ),
         return_ratio: median(runs.iter().filter_map(|r| r.return_ratio()).collect()),
         median_score: median(runs.iter().map(|r| r.score).collect()),
         final_states: states,
@@ -228,9 +233,9 @@ mod tests {
             r.final_states,
             vec![("EXPLORING".to_string(), 1), ("FINISHED".to_string(), 2)]
         );
-        let t = text(&[r.clone()], &r);
+        let t = text(std::slice::from_ref(&r), &r);
         assert!(t.lines().count() == 5 && t.contains("66.7%"), "{t}");
-        let md = markdown(&[r.clone()], &r);
+        let md = markdown(std::slice::from_ref(&r), &r);
         assert!(md.starts_with("| maze |") && md.contains("**m**"), "{md}");
     }
 }
