@@ -8,8 +8,8 @@
 use std::path::{Path, PathBuf};
 
 use rato_sim::format::{
-    check_file, decode_text, parse_grid, parse_lab, parse_micromouse, parse_params, write_grid, write_lab, write_micromouse, write_params,
-    FileKind, MicromouseOptions,
+    check_file, decode_text, parse_grid, parse_lab, parse_micromouse, parse_params, write_grid,
+    write_lab, write_micromouse, write_params, FileKind, MicromouseOptions,
 };
 
 fn repo_root() -> PathBuf {
@@ -17,7 +17,9 @@ fn repo_root() -> PathBuf {
 }
 
 fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
-    let Ok(rd) = std::fs::read_dir(dir) else { return };
+    let Ok(rd) = std::fs::read_dir(dir) else {
+        return;
+    };
     let mut entries: Vec<PathBuf> = rd.filter_map(|e| e.ok().map(|e| e.path())).collect();
     entries.sort();
     for p in entries {
@@ -52,7 +54,12 @@ fn check_corpus(dirs: &[PathBuf]) -> Tally {
     for d in dirs {
         walk(d, &mut files);
     }
-    let mut t = Tally { files: files.len(), ok: 0, expected_failures: 0, exported_identically: 0 };
+    let mut t = Tally {
+        files: files.len(),
+        ok: 0,
+        expected_failures: 0,
+        exported_identically: 0,
+    };
     for path in files {
         let name = path.display().to_string();
         let bytes = std::fs::read(&path).expect("readable corpus file");
@@ -61,14 +68,30 @@ fn check_corpus(dirs: &[PathBuf]) -> Tally {
         match expected_failure(&path, &text) {
             Some(msg) => {
                 assert!(!report.is_valid(), "{name} should fail");
-                let first = report.diagnostics.iter().find(|d| d.is_error()).expect("an error");
-                assert!(first.message.starts_with(msg), "{name}: unexpected error {first}");
-                assert!(first.line >= 1 || report.kind == FileKind::Micromouse, "{name}: error not located: {first}");
+                let first = report
+                    .diagnostics
+                    .iter()
+                    .find(|d| d.is_error())
+                    .expect("an error");
+                assert!(
+                    first.message.starts_with(msg),
+                    "{name}: unexpected error {first}"
+                );
+                assert!(
+                    first.line >= 1 || report.kind == FileKind::Micromouse,
+                    "{name}: error not located: {first}"
+                );
                 t.expected_failures += 1;
                 if report.kind == FileKind::Micromouse {
-                    let opts = MicromouseOptions { default_start_goal: true };
-                    let m = parse_micromouse(&name, &text, &opts).expect("imports with the default start and goal");
-                    assert_eq!(m.value.grid.positions[0].position.x, 1.0, "{name}: default start bottom-left");
+                    let opts = MicromouseOptions {
+                        default_start_goal: true,
+                    };
+                    let m = parse_micromouse(&name, &text, &opts)
+                        .expect("imports with the default start and goal");
+                    assert_eq!(
+                        m.value.grid.positions[0].position.x, 1.0,
+                        "{name}: default start bottom-left"
+                    );
                 }
             }
             None => {
@@ -88,29 +111,64 @@ fn round_trip(name: &str, text: &str, kind: FileKind) -> bool {
     match kind {
         FileKind::Lab => {
             let lab = parse_lab(name, text).expect("valid").value;
-            assert_eq!(parse_lab(name, &write_lab(&lab)).expect("written lab parses").value, lab, "{name}");
+            assert_eq!(
+                parse_lab(name, &write_lab(&lab))
+                    .expect("written lab parses")
+                    .value,
+                lab,
+                "{name}"
+            );
         }
         FileKind::Grid => {
             let g = parse_grid(name, text).expect("valid").value;
-            assert_eq!(parse_grid(name, &write_grid(&g)).expect("written grid parses").value, g, "{name}");
+            assert_eq!(
+                parse_grid(name, &write_grid(&g))
+                    .expect("written grid parses")
+                    .value,
+                g,
+                "{name}"
+            );
         }
         FileKind::Params => {
             let p = parse_params(name, text).expect("valid").value;
-            assert_eq!(parse_params(name, &write_params(&p)).expect("written params parse").value, p, "{name}");
+            assert_eq!(
+                parse_params(name, &write_params(&p))
+                    .expect("written params parse")
+                    .value,
+                p,
+                "{name}"
+            );
         }
         FileKind::Micromouse => {
-            let m = parse_micromouse(name, text, &MicromouseOptions::default()).expect("valid").value;
+            let m = parse_micromouse(name, text, &MicromouseOptions::default())
+                .expect("valid")
+                .value;
             let lab = &m.lab;
-            assert_eq!(parse_lab(name, &write_lab(lab)).expect("written lab parses").value, *lab, "{name}");
+            assert_eq!(
+                parse_lab(name, &write_lab(lab))
+                    .expect("written lab parses")
+                    .value,
+                *lab,
+                "{name}"
+            );
             let back = write_micromouse(&m).expect("micromouse imports are on the lattice");
             let goals = text.matches('G').count();
-            if matches!(goals, 1 | 2 | 4) && text.matches('S').count() == 1 && !has_border_gap(text) {
-                assert_eq!(back, normalise(text), "{name}: export differs from the original");
+            if matches!(goals, 1 | 2 | 4) && text.matches('S').count() == 1 && !has_border_gap(text)
+            {
+                assert_eq!(
+                    back,
+                    normalise(text),
+                    "{name}: export differs from the original"
+                );
             }
-            let again = parse_micromouse(name, &back, &MicromouseOptions::default()).expect("export re-imports").value;
+            let again = parse_micromouse(name, &back, &MicromouseOptions::default())
+                .expect("export re-imports")
+                .value;
             assert_eq!(again.lab.walls, m.lab.walls, "{name}");
             assert_eq!(again.grid, m.grid, "{name}");
-            return matches!(goals, 1 | 2 | 4) && text.matches('S').count() == 1 && !has_border_gap(text);
+            return matches!(goals, 1 | 2 | 4)
+                && text.matches('S').count() == 1
+                && !has_border_gap(text);
         }
         FileKind::Unknown => panic!("{name}: unknown kind"),
     }
@@ -118,15 +176,28 @@ fn round_trip(name: &str, text: &str, kind: FileKind) -> bool {
 }
 
 fn normalise(text: &str) -> String {
-    let mut out: String = text.lines().map(|l| l.trim_end()).filter(|l| !l.is_empty()).collect::<Vec<_>>().join("\n");
+    let mut out: String = text
+        .lines()
+        .map(|l| l.trim_end())
+        .filter(|l| !l.is_empty())
+        .collect::<Vec<_>>()
+        .join("\n");
     out.push('\n');
     out
 }
 
 fn has_border_gap(text: &str) -> bool {
-    let lines: Vec<&str> = text.lines().map(|l| l.trim_end()).filter(|l| !l.is_empty()).collect();
+    let lines: Vec<&str> = text
+        .lines()
+        .map(|l| l.trim_end())
+        .filter(|l| !l.is_empty())
+        .collect();
     let (first, last) = (lines[0], lines[lines.len() - 1]);
-    first.contains("o   o") || last.contains("o   o") || lines.iter().any(|l| l.starts_with(' ') || l.len() < first.len())
+    first.contains("o   o")
+        || last.contains("o   o")
+        || lines
+            .iter()
+            .any(|l| l.starts_with(' ') || l.len() < first.len())
 }
 
 #[test]
@@ -145,21 +216,41 @@ fn shared_ciberrato_data() {
         return;
     }
     let t = check_corpus(&[dir]);
-    println!("ciberrato-data: {} files, {} parsed, {} expected failures", t.files, t.ok, t.expected_failures);
-    assert!(t.files >= 380, "the shared corpus has 389 xml files, found {}", t.files);
-    assert_eq!(t.expected_failures, 6, "4 Viewer configs and 2 Actions samples");
+    println!(
+        "ciberrato-data: {} files, {} parsed, {} expected failures",
+        t.files, t.ok, t.expected_failures
+    );
+    assert!(
+        t.files >= 380,
+        "the shared corpus has 389 xml files, found {}",
+        t.files
+    );
+    assert_eq!(
+        t.expected_failures, 6,
+        "4 Viewer configs and 2 Actions samples"
+    );
 }
 
 #[test]
 fn shared_micromouse() {
     let dir = repo_root().join("../shared/micromouse");
     if !dir.is_dir() {
-        println!("note: {} is absent; micromouse corpus skipped", dir.display());
+        println!(
+            "note: {} is absent; micromouse corpus skipped",
+            dir.display()
+        );
         return;
     }
     let t = check_corpus(&[dir]);
-    println!("micromouse: {} files, {} imported ({} exported back identically), {} without S/G", t.files, t.ok, t.exported_identically, t.expected_failures);
+    println!(
+        "micromouse: {} files, {} imported ({} exported back identically), {} without S/G",
+        t.files, t.ok, t.exported_identically, t.expected_failures
+    );
     assert!(t.files >= 60);
     assert!(t.ok >= 48);
-    assert!(t.exported_identically >= 40, "only {} exports compared", t.exported_identically);
+    assert!(
+        t.exported_identically >= 40,
+        "only {} exports compared",
+        t.exported_identically
+    );
 }

@@ -36,9 +36,17 @@ pub fn default_maze() -> Maze {
     static CELL: OnceLock<Maze> = OnceLock::new();
     CELL.get_or_init(|| {
         // Built-in constants, checked by the unit tests below: parsing cannot fail.
-        let lab = parse_lab("default-lab.xml", DEFAULT_LAB_XML).map(|p| p.value).unwrap_or_default();
-        let grid = parse_grid("default-grid.xml", DEFAULT_GRID_XML).map(|p| p.value).unwrap_or_default();
-        Maze { lab, grid, params: SimParams::default() }
+        let lab = parse_lab("default-lab.xml", DEFAULT_LAB_XML)
+            .map(|p| p.value)
+            .unwrap_or_default();
+        let grid = parse_grid("default-grid.xml", DEFAULT_GRID_XML)
+            .map(|p| p.value)
+            .unwrap_or_default();
+        Maze {
+            lab,
+            grid,
+            params: SimParams::default(),
+        }
     })
     .clone()
 }
@@ -58,7 +66,12 @@ pub struct LoadOptions {
 ///   [`SimParams::default`] (XML).
 ///
 /// Warnings of all files are returned together; a start position outside the lab is a warning.
-pub fn load_maze(lab_file: &str, lab_text: &str, grid: Option<(&str, &str)>, params: Option<(&str, &str)>) -> Result<Parsed<Maze>, FormatError> {
+pub fn load_maze(
+    lab_file: &str,
+    lab_text: &str,
+    grid: Option<(&str, &str)>,
+    params: Option<(&str, &str)>,
+) -> Result<Parsed<Maze>, FormatError> {
     load_maze_with(lab_file, lab_text, grid, params, &LoadOptions::default())
 }
 
@@ -78,7 +91,11 @@ pub fn load_maze_with(
     } else {
         let p = parse_lab(lab_file, lab_text)?;
         warnings.extend(p.warnings);
-        Maze { lab: p.value, grid: default_maze().grid, params: SimParams::default() }
+        Maze {
+            lab: p.value,
+            grid: default_maze().grid,
+            params: SimParams::default(),
+        }
     };
     if let Some((file, text)) = grid {
         let p = parse_grid(file, text)?;
@@ -94,11 +111,22 @@ pub fn load_maze_with(
     for (i, p) in maze.grid.positions.iter().enumerate() {
         let (x, y) = (p.position.x, p.position.y);
         if x < 0.0 || y < 0.0 || x > maze.lab.width || y > maze.lab.height {
-            d.warn((0, 0), format!("start position {} at ({x}, {y}) is outside the {}×{} lab", i + 1, maze.lab.width, maze.lab.height));
+            d.warn(
+                (0, 0),
+                format!(
+                    "start position {} at ({x}, {y}) is outside the {}×{} lab",
+                    i + 1,
+                    maze.lab.width,
+                    maze.lab.height
+                ),
+            );
         }
     }
     warnings.extend(d.list);
-    Ok(Parsed { value: maze, warnings })
+    Ok(Parsed {
+        value: maze,
+        warnings,
+    })
 }
 
 #[cfg(test)]
@@ -116,17 +144,29 @@ mod tests {
         assert_eq!(m.lab.targets[0].center, rato_types::Point::new(25.0, 7.0));
         assert_eq!(m.lab.targets[0].radius, 1.0);
         assert_eq!(m.lab.beacons[0].height, 4.0);
-        let starts: Vec<(f64, f64)> = m.grid.positions.iter().map(|p| (p.position.x, p.position.y)).collect();
-        assert_eq!(starts, vec![(5.0, 7.0), (9.0, 11.0), (7.0, 9.0), (7.0, 5.0), (9.0, 3.0)]);
+        let starts: Vec<(f64, f64)> = m
+            .grid
+            .positions
+            .iter()
+            .map(|p| (p.position.x, p.position.y))
+            .collect();
+        assert_eq!(
+            starts,
+            vec![(5.0, 7.0), (9.0, 11.0), (7.0, 9.0), (7.0, 5.0), (9.0, 3.0)]
+        );
         assert_eq!(m.params, SimParams::default());
     }
 
     #[test]
     fn load_maze_defaults_to_the_default_grid() {
-        let m = load_maze("d.xml", DEFAULT_LAB_XML, None, None).expect("loads").value;
+        let m = load_maze("d.xml", DEFAULT_LAB_XML, None, None)
+            .expect("loads")
+            .value;
         assert_eq!(m, default_maze());
         let p = "<Parameters SimTime=\"5000\"/>";
-        let m = load_maze("d.xml", DEFAULT_LAB_XML, None, Some(("p.xml", p))).expect("loads").value;
+        let m = load_maze("d.xml", DEFAULT_LAB_XML, None, Some(("p.xml", p)))
+            .expect("loads")
+            .value;
         assert_eq!(m.params.sim_time, 5000);
     }
 }

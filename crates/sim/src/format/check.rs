@@ -55,7 +55,11 @@ pub fn detect_kind(text: &str) -> FileKind {
     loop {
         rest = rest.trim_start();
         if rest.starts_with("<?") || rest.starts_with("<!") {
-            let end = if rest.starts_with("<!--") { rest.find("-->").map(|i| i + 3) } else { rest.find('>').map(|i| i + 1) };
+            let end = if rest.starts_with("<!--") {
+                rest.find("-->").map(|i| i + 3)
+            } else {
+                rest.find('>').map(|i| i + 1)
+            };
             match end {
                 Some(e) => rest = &rest[e..],
                 None => return FileKind::Unknown,
@@ -64,8 +68,13 @@ pub fn detect_kind(text: &str) -> FileKind {
             break;
         }
     }
-    let Some(tag) = rest.strip_prefix('<') else { return FileKind::Unknown };
-    let name: String = tag.chars().take_while(|c| c.is_alphanumeric() || *c == '_' || *c == ':').collect();
+    let Some(tag) = rest.strip_prefix('<') else {
+        return FileKind::Unknown;
+    };
+    let name: String = tag
+        .chars()
+        .take_while(|c| c.is_alphanumeric() || *c == '_' || *c == ':')
+        .collect();
     match name.as_str() {
         "Lab" => FileKind::Lab,
         "Grid" => FileKind::Grid,
@@ -78,7 +87,11 @@ pub fn detect_kind(text: &str) -> FileKind {
 pub fn check_file(file: &str, bytes: &[u8]) -> CheckReport {
     match decode_text(file, bytes) {
         Ok(text) => check_text(file, &text),
-        Err(e) => CheckReport { file: file.to_string(), kind: FileKind::Unknown, diagnostics: e.diagnostics },
+        Err(e) => CheckReport {
+            file: file.to_string(),
+            kind: FileKind::Unknown,
+            diagnostics: e.diagnostics,
+        },
     }
 }
 
@@ -89,19 +102,25 @@ pub fn check_text(file: &str, text: &str) -> CheckReport {
         FileKind::Lab => parse_lab(file, text).map(|p| p.warnings),
         FileKind::Grid => parse_grid(file, text).map(|p| p.warnings),
         FileKind::Params => parse_params(file, text).map(|p| p.warnings),
-        FileKind::Micromouse => parse_micromouse(file, text, &MicromouseOptions::default()).map(|p| p.warnings),
+        FileKind::Micromouse => {
+            parse_micromouse(file, text, &MicromouseOptions::default()).map(|p| p.warnings)
+        }
         FileKind::Unknown => Err(FormatError::single(file, 1, 1, unknown_reason(text))),
     };
     let diagnostics = result.unwrap_or_else(|e| e.diagnostics);
-    CheckReport { file: file.to_string(), kind, diagnostics }
+    CheckReport {
+        file: file.to_string(),
+        kind,
+        diagnostics,
+    }
 }
 
 fn unknown_reason(text: &str) -> String {
     let t = text.trim_start();
     if t.is_empty() {
         "the file is empty".into()
-    } else if t.starts_with('<') {
-        let name: String = t[1..].chars().take_while(|c| c.is_alphanumeric()).collect();
+    } else if let Some(rest) = t.strip_prefix('<') {
+        let name: String = rest.chars().take_while(|c| c.is_alphanumeric()).collect();
         format!("not a lab, grid or parameters file: the root element is <{name}> (expected <Lab>, <Grid> or <Parameters>)")
     } else {
         "not a CiberRato XML file (no '<' at the start) nor a micromouse maze (no 'o' post at the start)".into()
@@ -133,13 +152,28 @@ pub struct Conversion {
 }
 
 /// Converts one input file (see [`OutputFormat`]).
-pub fn convert(file: &str, text: &str, to: OutputFormat, opts: &MicromouseOptions) -> Result<Conversion, FormatError> {
+pub fn convert(
+    file: &str,
+    text: &str,
+    to: OutputFormat,
+    opts: &MicromouseOptions,
+) -> Result<Conversion, FormatError> {
     let kind = detect_kind(text);
-    let done = |main: String, warnings| Conversion { main, grid: None, params: None, warnings };
+    let done = |main: String, warnings| Conversion {
+        main,
+        grid: None,
+        params: None,
+        warnings,
+    };
     match (kind, to) {
         (FileKind::Micromouse, OutputFormat::Xml) => {
             let p = parse_micromouse(file, text, opts)?;
-            Ok(Conversion { main: write_lab(&p.value.lab), grid: Some(write_grid(&p.value.grid)), params: Some(write_params(&p.value.params)), warnings: p.warnings })
+            Ok(Conversion {
+                main: write_lab(&p.value.lab),
+                grid: Some(write_grid(&p.value.grid)),
+                params: Some(write_params(&p.value.params)),
+                warnings: p.warnings,
+            })
         }
         (FileKind::Micromouse, OutputFormat::Micromouse) => {
             let p = parse_micromouse(file, text, opts)?;
@@ -151,14 +185,25 @@ pub fn convert(file: &str, text: &str, to: OutputFormat, opts: &MicromouseOption
         }
         (FileKind::Lab, OutputFormat::Micromouse) => {
             let p = parse_lab(file, text)?;
-            let maze = Maze { lab: p.value, grid: default_maze().grid, params: default_maze().params };
+            let maze = Maze {
+                lab: p.value,
+                grid: default_maze().grid,
+                params: default_maze().params,
+            };
             Ok(done(write_micromouse(&maze)?, p.warnings))
         }
-        (FileKind::Grid, OutputFormat::Xml) => parse_grid(file, text).map(|p| done(write_grid(&p.value), p.warnings)),
-        (FileKind::Params, OutputFormat::Xml) => parse_params(file, text).map(|p| done(write_params(&p.value), p.warnings)),
-        (FileKind::Grid | FileKind::Params, OutputFormat::Micromouse) => {
-            Err(FormatError::single(file, 1, 1, "only a lab or a micromouse maze can be written as micromouse text"))
+        (FileKind::Grid, OutputFormat::Xml) => {
+            parse_grid(file, text).map(|p| done(write_grid(&p.value), p.warnings))
         }
+        (FileKind::Params, OutputFormat::Xml) => {
+            parse_params(file, text).map(|p| done(write_params(&p.value), p.warnings))
+        }
+        (FileKind::Grid | FileKind::Params, OutputFormat::Micromouse) => Err(FormatError::single(
+            file,
+            1,
+            1,
+            "only a lab or a micromouse maze can be written as micromouse text",
+        )),
         (FileKind::Unknown, _) => Err(FormatError::single(file, 1, 1, unknown_reason(text))),
     }
 }
@@ -167,7 +212,10 @@ pub fn convert(file: &str, text: &str, to: OutputFormat, opts: &MicromouseOption
 /// (with `role` = "grid" or "params").
 pub fn companion_path(lab_path: &str, role: &str) -> String {
     let stem = lab_path.strip_suffix(".xml").unwrap_or(lab_path);
-    let stem = stem.strip_suffix("-lab").or_else(|| stem.strip_suffix("_lab")).unwrap_or(stem);
+    let stem = stem
+        .strip_suffix("-lab")
+        .or_else(|| stem.strip_suffix("_lab"))
+        .unwrap_or(stem);
     format!("{stem}-{role}.xml")
 }
 
@@ -177,7 +225,10 @@ mod tests {
 
     #[test]
     fn kinds() {
-        assert_eq!(detect_kind("<?xml version=\"1.0\"?>\n<!-- c -->\n<Lab/>"), FileKind::Lab);
+        assert_eq!(
+            detect_kind("<?xml version=\"1.0\"?>\n<!-- c -->\n<Lab/>"),
+            FileKind::Lab
+        );
         assert_eq!(detect_kind("<Grid>\\n\"</Grid>"), FileKind::Grid);
         assert_eq!(detect_kind(" <Parameters/>"), FileKind::Params);
         assert_eq!(detect_kind("o---o\n|   |\no---o\n"), FileKind::Micromouse);
@@ -198,7 +249,10 @@ mod tests {
 
     #[test]
     fn companion_paths() {
-        assert_eq!(companion_path("mazes/koh-lab.xml", "grid"), "mazes/koh-grid.xml");
+        assert_eq!(
+            companion_path("mazes/koh-lab.xml", "grid"),
+            "mazes/koh-grid.xml"
+        );
         assert_eq!(companion_path("out.xml", "params"), "out-params.xml");
     }
 }

@@ -42,12 +42,24 @@ pub struct Diagnostic {
 impl Diagnostic {
     /// An error at `line:column` of `file`.
     pub fn error(file: &str, line: u32, column: u32, message: impl Into<String>) -> Self {
-        Self { file: file.to_string(), line, column, severity: Severity::Error, message: message.into() }
+        Self {
+            file: file.to_string(),
+            line,
+            column,
+            severity: Severity::Error,
+            message: message.into(),
+        }
     }
 
     /// A warning at `line:column` of `file`.
     pub fn warning(file: &str, line: u32, column: u32, message: impl Into<String>) -> Self {
-        Self { file: file.to_string(), line, column, severity: Severity::Warning, message: message.into() }
+        Self {
+            file: file.to_string(),
+            line,
+            column,
+            severity: Severity::Warning,
+            message: message.into(),
+        }
     }
 
     /// True for [`Severity::Error`].
@@ -58,7 +70,11 @@ impl Diagnostic {
 
 impl fmt::Display for Diagnostic {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}:{}:{}: {}: {}", self.file, self.line, self.column, self.severity, self.message)
+        write!(
+            f,
+            "{}:{}:{}: {}: {}",
+            self.file, self.line, self.column, self.severity, self.message
+        )
     }
 }
 
@@ -74,7 +90,10 @@ pub struct Parsed<T> {
 impl<T> Parsed<T> {
     /// Transform the value, keeping the warnings.
     pub fn map<U>(self, f: impl FnOnce(T) -> U) -> Parsed<U> {
-        Parsed { value: f(self.value), warnings: self.warnings }
+        Parsed {
+            value: f(self.value),
+            warnings: self.warnings,
+        }
     }
 }
 
@@ -95,7 +114,9 @@ fn render(diagnostics: &[Diagnostic]) -> String {
 impl FormatError {
     /// A failure with a single error.
     pub fn single(file: &str, line: u32, column: u32, message: impl Into<String>) -> Self {
-        Self { diagnostics: vec![Diagnostic::error(file, line, column, message)] }
+        Self {
+            diagnostics: vec![Diagnostic::error(file, line, column, message)],
+        }
     }
 
     /// The errors only.
@@ -118,15 +139,20 @@ pub(crate) struct Diags {
 
 impl Diags {
     pub fn new(file: &str) -> Self {
-        Self { file: file.to_string(), list: Vec::new() }
+        Self {
+            file: file.to_string(),
+            list: Vec::new(),
+        }
     }
 
     pub fn error(&mut self, pos: (u32, u32), message: impl Into<String>) {
-        self.list.push(Diagnostic::error(&self.file, pos.0, pos.1, message));
+        self.list
+            .push(Diagnostic::error(&self.file, pos.0, pos.1, message));
     }
 
     pub fn warn(&mut self, pos: (u32, u32), message: impl Into<String>) {
-        self.list.push(Diagnostic::warning(&self.file, pos.0, pos.1, message));
+        self.list
+            .push(Diagnostic::warning(&self.file, pos.0, pos.1, message));
     }
 
     pub fn has_errors(&self) -> bool {
@@ -136,14 +162,21 @@ impl Diags {
     /// `Ok(Parsed)` when no error was recorded, else `Err` with everything.
     pub fn finish<T>(self, value: T) -> Result<Parsed<T>, FormatError> {
         if self.has_errors() {
-            Err(FormatError { diagnostics: self.list })
+            Err(FormatError {
+                diagnostics: self.list,
+            })
         } else {
-            Ok(Parsed { value, warnings: self.list })
+            Ok(Parsed {
+                value,
+                warnings: self.list,
+            })
         }
     }
 
     /// Give up now with everything collected so far.
     pub fn fail(self) -> FormatError {
-        FormatError { diagnostics: self.list }
+        FormatError {
+            diagnostics: self.list,
+        }
     }
 }

@@ -15,14 +15,23 @@ pub fn parse_grid(file: &str, text: &str) -> Result<Parsed<Grid>, FormatError> {
     let doc = parse_document(&d, text)?;
     let root = doc.root_element();
     if root.tag_name().name() != "Grid" {
-        d.error(node_pos(&doc, root), format!("expected a <Grid> root element, found <{}>", root.tag_name().name()));
+        d.error(
+            node_pos(&doc, root),
+            format!(
+                "expected a <Grid> root element, found <{}>",
+                root.tag_name().name()
+            ),
+        );
         return Err(d.fail());
     }
     let mut grid = Grid::default();
     for node in root.descendants().skip(1).filter(|n| n.is_element()) {
         let pos = node_pos(&doc, node);
         if !node.has_tag_name("Position") {
-            d.warn(pos, format!("unknown element <{}> ignored", node.tag_name().name()));
+            d.warn(
+                pos,
+                format!("unknown element <{}> ignored", node.tag_name().name()),
+            );
             continue;
         }
         let get = |name: &str, d: &mut Diags| {
@@ -34,10 +43,16 @@ pub fn parse_grid(file: &str, text: &str) -> Result<Parsed<Grid>, FormatError> {
         let x = get("X", &mut d);
         let y = get("Y", &mut d);
         let heading_deg = get("Dir", &mut d);
-        grid.positions.push(GridPosition { position: Point::new(x, y), heading_deg });
+        grid.positions.push(GridPosition {
+            position: Point::new(x, y),
+            heading_deg,
+        });
     }
     if grid.positions.is_empty() {
-        d.error(node_pos(&doc, root), "the grid has no <Position>: no robot could start");
+        d.error(
+            node_pos(&doc, root),
+            "the grid has no <Position>: no robot could start",
+        );
     }
     d.finish(grid)
 }
@@ -58,6 +73,10 @@ mod tests {
     #[test]
     fn empty_grid_is_an_error() {
         let e = parse_grid("g.xml", "<Grid></Grid>").unwrap_err();
-        assert!(e.to_string().starts_with("g.xml:1:1: error: the grid has no <Position>"), "{e}");
+        assert!(
+            e.to_string()
+                .starts_with("g.xml:1:1: error: the grid has no <Position>"),
+            "{e}"
+        );
     }
 }

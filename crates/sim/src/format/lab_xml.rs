@@ -40,12 +40,22 @@ pub fn parse_lab(file: &str, text: &str) -> Result<Parsed<Lab>, FormatError> {
 }
 
 /// Parses a Lab XML document.
-pub fn parse_lab_with(file: &str, text: &str, opts: &LabOptions) -> Result<Parsed<Lab>, FormatError> {
+pub fn parse_lab_with(
+    file: &str,
+    text: &str,
+    opts: &LabOptions,
+) -> Result<Parsed<Lab>, FormatError> {
     let mut d = Diags::new(file);
     let doc = parse_document(&d, text)?;
     let root = doc.root_element();
     if root.tag_name().name() != "Lab" {
-        d.error(node_pos(&doc, root), format!("expected a <Lab> root element, found <{}>", root.tag_name().name()));
+        d.error(
+            node_pos(&doc, root),
+            format!(
+                "expected a <Lab> root element, found <{}>",
+                root.tag_name().name()
+            ),
+        );
         return Err(d.fail());
     }
     let mut lab = lab_header(&mut d, &doc, root);
@@ -71,7 +81,10 @@ pub fn parse_lab_with(file: &str, text: &str, opts: &LabOptions) -> Result<Parse
                 }
             }
             "Lab" => d.warn(node_pos(&doc, node), "nested <Lab> element ignored"),
-            other => d.warn(node_pos(&doc, node), format!("unknown element <{other}> ignored (the official loader ignores it too)")),
+            other => d.warn(
+                node_pos(&doc, node),
+                format!("unknown element <{other}> ignored (the official loader ignores it too)"),
+            ),
         }
     }
     check_placement(&mut d, &doc, root, &lab);
@@ -81,41 +94,78 @@ pub fn parse_lab_with(file: &str, text: &str, opts: &LabOptions) -> Result<Parse
 /// The iris grammar is chosen when any Row uses something only iris reads: a `Height`, a
 /// diagonal, a `|` in an odd row or a `-` run mark in an even row.
 fn uses_iris_rows(root: Node) -> bool {
-    root.descendants().filter(|n| n.has_tag_name("Row")).any(|n| {
-        let pattern = n.attribute("Pattern").unwrap_or("");
-        let odd = n.attribute("Pos").and_then(|p| p.trim().parse::<i64>().ok()).unwrap_or(0).rem_euclid(2) == 1;
-        let marks = pattern.chars().enumerate().any(|(c, ch)| (odd && ch == '|') || (!odd && ch == '-' && c % 3 == 0));
-        n.attribute("Height").is_some() || pattern.contains('/') || pattern.contains('\\') || marks
-    })
+    root.descendants()
+        .filter(|n| n.has_tag_name("Row"))
+        .any(|n| {
+            let pattern = n.attribute("Pattern").unwrap_or("");
+            let odd = n
+                .attribute("Pos")
+                .and_then(|p| p.trim().parse::<i64>().ok())
+                .unwrap_or(0)
+                .rem_euclid(2)
+                == 1;
+            let marks = pattern
+                .chars()
+                .enumerate()
+                .any(|(c, ch)| (odd && ch == '|') || (!odd && ch == '-' && c % 3 == 0));
+            n.attribute("Height").is_some()
+                || pattern.contains('/')
+                || pattern.contains('\\')
+                || marks
+        })
 }
 
 fn lab_header(d: &mut Diags, doc: &Document, root: Node) -> Lab {
     let pos = node_pos(doc, root);
-    let name = root.attribute("Name").unwrap_or(DEFAULT_LAB_NAME).to_string();
+    let name = root
+        .attribute("Name")
+        .unwrap_or(DEFAULT_LAB_NAME)
+        .to_string();
     let side = |attr: &str, d: &mut Diags| match num_attr(d, doc, root, attr, MAX_COORD) {
         Some(v) if v > 0.0 => v,
         Some(v) => {
-            let p = find_attr(root, attr).map(|a| value_pos(doc, &a)).unwrap_or(pos);
-            d.error(p, format!("{attr}=\"{v}\": the lab {} must be positive", attr.to_lowercase()));
+            let p = find_attr(root, attr)
+                .map(|a| value_pos(doc, &a))
+                .unwrap_or(pos);
+            d.error(
+                p,
+                format!(
+                    "{attr}=\"{v}\": the lab {} must be positive",
+                    attr.to_lowercase()
+                ),
+            );
             DEFAULT_LAB_SIDE
         }
         None => {
             if find_attr(root, attr).is_none() {
-                d.warn(pos, format!("<Lab> has no {attr}; the official default {DEFAULT_LAB_SIDE} is used"));
+                d.warn(
+                    pos,
+                    format!("<Lab> has no {attr}; the official default {DEFAULT_LAB_SIDE} is used"),
+                );
             }
             DEFAULT_LAB_SIDE
         }
     };
     let width = side("Width", d);
     let height = side("Height", d);
-    Lab { name, width, height, walls: Vec::new(), targets: Vec::new(), beacons: Vec::new() }
+    Lab {
+        name,
+        width,
+        height,
+        walls: Vec::new(),
+        targets: Vec::new(),
+        beacons: Vec::new(),
+    }
 }
 
 fn point(d: &mut Diags, doc: &Document, node: Node) -> Point {
     let pos = node_pos(doc, node);
     let coord = |name: &str, d: &mut Diags| {
         if find_attr(node, name).is_none() {
-            d.warn(pos, format!("<{}> has no {name}; 0 is used", node.tag_name().name()));
+            d.warn(
+                pos,
+                format!("<{}> has no {name}; 0 is used", node.tag_name().name()),
+            );
         }
         num_attr(d, doc, node, name, MAX_COORD).unwrap_or(0.0)
     };
@@ -134,7 +184,10 @@ fn target(d: &mut Diags, doc: &Document, node: Node) -> Target {
     let center = point(d, doc, node);
     let radius = num_attr(d, doc, node, "Radius", MAX_COORD).unwrap_or(DEFAULT_TARGET_RADIUS);
     if radius < 0.0 {
-        d.error(node_pos(doc, node), format!("Radius=\"{radius}\": a target radius cannot be negative"));
+        d.error(
+            node_pos(doc, node),
+            format!("Radius=\"{radius}\": a target radius cannot be negative"),
+        );
     } else if radius < 0.5 {
         d.warn(node_pos(doc, node), format!("target radius {radius} is below the robot radius 0.5: the ground sensor can never report it"));
     }
@@ -164,10 +217,20 @@ fn wall(d: &mut Diags, doc: &Document, node: Node) -> Option<Wall> {
     }
 }
 
-fn row(d: &mut Diags, doc: &Document, node: Node, grammar: RowGrammar, cells: usize, walls: &mut Vec<Wall>) {
+fn row(
+    d: &mut Diags,
+    doc: &Document,
+    node: Node,
+    grammar: RowGrammar,
+    cells: usize,
+    walls: &mut Vec<Wall>,
+) {
     let pos_at = node_pos(doc, node);
     if find_attr(node, "Pos").is_none() {
-        d.warn(pos_at, "<Row> has no Pos; 0 is used as the official loader does");
+        d.warn(
+            pos_at,
+            "<Row> has no Pos; 0 is used as the official loader does",
+        );
     }
     let pos = int_attr(d, doc, node, "Pos", -100_000, 100_000).unwrap_or(0);
     let height = num_attr(d, doc, node, "Height", MAX_COORD);
@@ -176,9 +239,15 @@ fn row(d: &mut Diags, doc: &Document, node: Node, grammar: RowGrammar, cells: us
         return;
     };
     let start = value_pos(doc, &pattern_attr);
-    let spec = RowSpec { pos, pattern: pattern_attr.value(), height };
+    let spec = RowSpec {
+        pos,
+        pattern: pattern_attr.value(),
+        height,
+    };
     for note in expand_row(&spec, grammar, cells, walls) {
-        let col = start.1.saturating_add(u32::try_from(note.column).unwrap_or(u32::MAX));
+        let col = start
+            .1
+            .saturating_add(u32::try_from(note.column).unwrap_or(u32::MAX));
         d.warn((start.0, col), format!("Row Pos={pos}: {}", note.message));
     }
 }
@@ -187,18 +256,36 @@ fn row(d: &mut Diags, doc: &Document, node: Node, grammar: RowGrammar, cells: us
 fn check_placement(d: &mut Diags, doc: &Document, root: Node, lab: &Lab) {
     let inside = |p: Point| p.x >= 0.0 && p.y >= 0.0 && p.x <= lab.width && p.y <= lab.height;
     let pos = node_pos(doc, root);
-    let targets: Vec<Node> = root.descendants().filter(|n| n.has_tag_name("Target")).collect();
+    let targets: Vec<Node> = root
+        .descendants()
+        .filter(|n| n.has_tag_name("Target"))
+        .collect();
     for (i, t) in lab.targets.iter().enumerate() {
         if !inside(t.center) {
             let at = targets.get(i).map(|n| node_pos(doc, *n)).unwrap_or(pos);
-            d.warn(at, format!("target {i} at ({}, {}) is outside the {}×{} lab: no robot can reach it", t.center.x, t.center.y, lab.width, lab.height));
+            d.warn(
+                at,
+                format!(
+                    "target {i} at ({}, {}) is outside the {}×{} lab: no robot can reach it",
+                    t.center.x, t.center.y, lab.width, lab.height
+                ),
+            );
         }
     }
-    let beacons: Vec<Node> = root.descendants().filter(|n| n.has_tag_name("Beacon")).collect();
+    let beacons: Vec<Node> = root
+        .descendants()
+        .filter(|n| n.has_tag_name("Beacon"))
+        .collect();
     for (i, b) in lab.beacons.iter().enumerate() {
         if !inside(b.position) {
             let at = beacons.get(i).map(|n| node_pos(doc, *n)).unwrap_or(pos);
-            d.warn(at, format!("beacon {i} at ({}, {}) is outside the lab", b.position.x, b.position.y));
+            d.warn(
+                at,
+                format!(
+                    "beacon {i} at ({}, {}) is outside the lab",
+                    b.position.x, b.position.y
+                ),
+            );
         }
     }
     if lab.targets.is_empty() {
@@ -220,8 +307,16 @@ mod tests {
         assert_eq!(p.value.walls[0].corners[0], Point::new(2.0, 1.0));
         assert_eq!(p.value.walls[0].height, 2.0);
         let w: Vec<String> = p.warnings.iter().map(|w| w.to_string()).collect();
-        assert!(w.iter().any(|w| w.starts_with("t.xml:4:1: warning: wall with 2 corner(s)")), "{w:?}");
-        assert!(w.iter().any(|w| w.starts_with("t.xml:5:1: warning: unknown element <Foo>")), "{w:?}");
+        assert!(
+            w.iter()
+                .any(|w| w.starts_with("t.xml:4:1: warning: wall with 2 corner(s)")),
+            "{w:?}"
+        );
+        assert!(
+            w.iter()
+                .any(|w| w.starts_with("t.xml:5:1: warning: unknown element <Foo>")),
+            "{w:?}"
+        );
     }
 
     #[test]
@@ -230,7 +325,10 @@ mod tests {
         let e = parse_lab("x.xml", text).unwrap_err();
         let msgs: Vec<String> = e.errors().map(|d| d.to_string()).collect();
         assert_eq!(msgs.len(), 2, "{msgs:?}");
-        assert!(msgs[0].starts_with("x.xml:2:14: error: X=\"abc\""), "{msgs:?}");
+        assert!(
+            msgs[0].starts_with("x.xml:2:14: error: X=\"abc\""),
+            "{msgs:?}"
+        );
         assert!(msgs[1].contains("finite"), "{msgs:?}");
     }
 

@@ -55,7 +55,11 @@ pub(crate) struct Walls {
 }
 
 /// Imports a micromouse text maze.
-pub fn parse_micromouse(file: &str, text: &str, opts: &MicromouseOptions) -> Result<Parsed<Maze>, FormatError> {
+pub fn parse_micromouse(
+    file: &str,
+    text: &str,
+    opts: &MicromouseOptions,
+) -> Result<Parsed<Maze>, FormatError> {
     if text.len() > MAX_TEXT_BYTES {
         return Err(too_big(file, text.len()));
     }
@@ -66,7 +70,10 @@ pub fn parse_micromouse(file: &str, text: &str, opts: &MicromouseOptions) -> Res
         .map(|(i, l)| (i + 1, l.trim_end().chars().collect::<Vec<char>>()))
         .skip_while(|(_, l)| l.is_empty())
         .collect();
-    let last = lines.iter().rposition(|(_, l)| !l.is_empty()).map_or(0, |p| p + 1);
+    let last = lines
+        .iter()
+        .rposition(|(_, l)| !l.is_empty())
+        .map_or(0, |p| p + 1);
     let lines = &lines[..last];
     let Some((first_no, first)) = lines.first() else {
         return Err(FormatError::single(file, 1, 1, "the file is empty"));
@@ -82,14 +89,30 @@ pub fn parse_micromouse(file: &str, text: &str, opts: &MicromouseOptions) -> Res
     }
     let (rows, cols) = ((lines.len() - 1) / 2, (width - 1) / 4);
     if rows > MAX_CELLS || cols > MAX_CELLS {
-        return Err(FormatError::single(file, u(*first_no), 1, format!("the maze is {cols}×{rows} cells; at most {MAX_CELLS} per side are accepted")));
+        return Err(FormatError::single(
+            file,
+            u(*first_no),
+            1,
+            format!("the maze is {cols}×{rows} cells; at most {MAX_CELLS} per side are accepted"),
+        ));
     }
-    let mut w = Walls { rows, cols, h: vec![vec![false; cols]; rows + 1], v: vec![vec![false; cols + 1]; rows] };
+    let mut w = Walls {
+        rows,
+        cols,
+        h: vec![vec![false; cols]; rows + 1],
+        v: vec![vec![false; cols + 1]; rows],
+    };
     let mut starts = Vec::new();
     let mut goals = Vec::new();
     for (idx, (no, line)) in lines.iter().enumerate() {
         if line.len() > width {
-            d.error((u(*no), u(width + 1)), format!("line is {} characters long; the first line has {width}", line.len()));
+            d.error(
+                (u(*no), u(width + 1)),
+                format!(
+                    "line is {} characters long; the first line has {width}",
+                    line.len()
+                ),
+            );
             continue;
         }
         let at = |c: usize| line.get(c).copied().unwrap_or(' ');
@@ -118,7 +141,10 @@ fn post_line(d: &mut Diags, no: usize, i: usize, at: &dyn Fn(usize) -> char, w: 
     for c in 0..=w.cols {
         let ch = at(4 * c);
         if ch != 'o' && ch != '+' {
-            d.error((u(no), u(4 * c + 1)), format!("expected a post 'o' at column {}, found {ch:?}", 4 * c + 1));
+            d.error(
+                (u(no), u(4 * c + 1)),
+                format!("expected a post 'o' at column {}, found {ch:?}", 4 * c + 1),
+            );
         }
         if c == w.cols {
             break;
@@ -127,17 +153,33 @@ fn post_line(d: &mut Diags, no: usize, i: usize, at: &dyn Fn(usize) -> char, w: 
         match seg.as_str() {
             "---" => w.h[i][c] = true,
             "   " => {}
-            _ => d.error((u(no), u(4 * c + 2)), format!("unknown wall segment {seg:?}: a horizontal wall is '---', an opening '   '")),
+            _ => d.error(
+                (u(no), u(4 * c + 2)),
+                format!(
+                    "unknown wall segment {seg:?}: a horizontal wall is '---', an opening '   '"
+                ),
+            ),
         }
     }
 }
 
-fn cell_line(d: &mut Diags, no: usize, r: usize, at: &dyn Fn(usize) -> char, w: &mut Walls, starts: &mut Vec<(usize, usize, usize)>, goals: &mut Vec<(usize, usize)>) {
+fn cell_line(
+    d: &mut Diags,
+    no: usize,
+    r: usize,
+    at: &dyn Fn(usize) -> char,
+    w: &mut Walls,
+    starts: &mut Vec<(usize, usize, usize)>,
+    goals: &mut Vec<(usize, usize)>,
+) {
     for k in 0..=w.cols {
         match at(4 * k) {
             '|' => w.v[r][k] = true,
             ' ' => {}
-            ch => d.error((u(no), u(4 * k + 1)), format!("unknown character {ch:?} on a wall position: expected '|' or a space")),
+            ch => d.error(
+                (u(no), u(4 * k + 1)),
+                format!("unknown character {ch:?} on a wall position: expected '|' or a space"),
+            ),
         }
         if k == w.cols {
             break;
@@ -173,7 +215,10 @@ fn check_border(d: &mut Diags, lines: &[(usize, Vec<char>)], w: &Walls) {
         }
     }
     if let Some((no, col)) = first {
-        d.warn((u(no), u(col)), format!("the outer wall has {gaps} opening(s); the lab border closes them"));
+        d.warn(
+            (u(no), u(col)),
+            format!("the outer wall has {gaps} opening(s); the lab border closes them"),
+        );
     }
 }
 
@@ -182,7 +227,14 @@ fn cell_centre(w: &Walls, r: usize, c: usize) -> Point {
     Point::new(2.0 * c as f64 + 1.0, 2.0 * (w.rows - 1 - r) as f64 + 1.0)
 }
 
-fn build(d: &mut Diags, file: &str, w: &Walls, starts: &[(usize, usize, usize)], goals: &[(usize, usize)], opts: &MicromouseOptions) -> Option<Maze> {
+fn build(
+    d: &mut Diags,
+    file: &str,
+    w: &Walls,
+    starts: &[(usize, usize, usize)],
+    goals: &[(usize, usize)],
+    opts: &MicromouseOptions,
+) -> Option<Maze> {
     let start = match starts {
         [] if opts.default_start_goal => (w.rows - 1, 0),
         [] => {
@@ -191,7 +243,10 @@ fn build(d: &mut Diags, file: &str, w: &Walls, starts: &[(usize, usize, usize)],
         }
         [(r, c, _), rest @ ..] => {
             if let Some((_, _, no)) = rest.first() {
-                d.warn((u(*no), 0), format!("{} start cells 'S'; the first is used", starts.len()));
+                d.warn(
+                    (u(*no), 0),
+                    format!("{} start cells 'S'; the first is used", starts.len()),
+                );
             }
             (*r, *c)
         }
@@ -204,7 +259,10 @@ fn build(d: &mut Diags, file: &str, w: &Walls, starts: &[(usize, usize, usize)],
         Point::new(w.cols as f64, w.rows as f64)
     } else {
         let n = goals.len() as f64;
-        let (sx, sy) = goals.iter().map(|&(r, c)| cell_centre(w, r, c)).fold((0.0, 0.0), |a, p| (a.0 + p.x, a.1 + p.y));
+        let (sx, sy) = goals
+            .iter()
+            .map(|&(r, c)| cell_centre(w, r, c))
+            .fold((0.0, 0.0), |a, p| (a.0 + p.x, a.1 + p.y));
         Point::new(sx / n, sy / n)
     };
     let heading_deg = start_heading(w, start.0, start.1)?;
@@ -216,17 +274,37 @@ fn build(d: &mut Diags, file: &str, w: &Walls, starts: &[(usize, usize, usize)],
         width: 2.0 * w.cols as f64,
         height: 2.0 * w.rows as f64,
         walls: walls(w),
-        targets: vec![Target { center: centre, radius: GOAL_RADIUS }],
-        beacons: vec![Beacon { position: centre, height: ROW_WALL_HEIGHT }],
+        targets: vec![Target {
+            center: centre,
+            radius: GOAL_RADIUS,
+        }],
+        beacons: vec![Beacon {
+            position: centre,
+            height: ROW_WALL_HEIGHT,
+        }],
     };
-    let grid = Grid { positions: vec![GridPosition { position: p0, heading_deg }] };
-    Some(Maze { lab, grid, params: scaled_params(w.rows * w.cols) })
+    let grid = Grid {
+        positions: vec![GridPosition {
+            position: p0,
+            heading_deg,
+        }],
+    };
+    Some(Maze {
+        lab,
+        grid,
+        params: scaled_params(w.rows * w.cols),
+    })
 }
 
 /// First open side of the start cell among north, east, south, west, as a heading in degrees.
 /// An enclosed start cell faces north (with a warning).
 fn start_heading(w: &Walls, r: usize, c: usize) -> Option<f64> {
-    let open = [(!w.h[r][c], 90.0), (!w.v[r][c + 1], 0.0), (!w.h[r + 1][c], -90.0), (!w.v[r][c], 180.0)];
+    let open = [
+        (!w.h[r][c], 90.0),
+        (!w.v[r][c + 1], 0.0),
+        (!w.h[r + 1][c], -90.0),
+        (!w.v[r][c], 180.0),
+    ];
     Some(open.iter().find(|(o, _)| *o).map_or(90.0, |(_, h)| *h))
 }
 
@@ -235,12 +313,24 @@ pub fn scaled_params(cells: usize) -> SimParams {
     let base = SimParams::default();
     let scaled = (1800 * cells as u64).div_ceil(98).div_ceil(100) * 100;
     let sim_time = u32::try_from(scaled.max(1800)).unwrap_or(u32::MAX);
-    SimParams { sim_time, key_time: sim_time / 4 * 3, ..base }
+    SimParams {
+        sim_time,
+        key_time: sim_time / 4 * 3,
+        ..base
+    }
 }
 
 fn rect(x0: f64, x1: f64, y0: f64, y1: f64) -> Wall {
-    let corners = vec![Point::new(x0, y0), Point::new(x1, y0), Point::new(x1, y1), Point::new(x0, y1)];
-    Wall { height: ROW_WALL_HEIGHT, corners }
+    let corners = vec![
+        Point::new(x0, y0),
+        Point::new(x1, y0),
+        Point::new(x1, y1),
+        Point::new(x0, y1),
+    ];
+    Wall {
+        height: ROW_WALL_HEIGHT,
+        corners,
+    }
 }
 
 /// Interior walls as merged runs: horizontals first (north to south), then verticals.

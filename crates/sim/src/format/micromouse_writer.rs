@@ -23,12 +23,22 @@ fn lattice(v: f64) -> Option<usize> {
 pub fn write_micromouse(maze: &Maze) -> Result<String, FormatError> {
     let lab = &maze.lab;
     let (Some(cols), Some(rows)) = (lattice(lab.width), lattice(lab.height)) else {
-        return Err(err(format!("the lab is {}×{}: both sides must be multiples of the 2-unit cell", lab.width, lab.height)));
+        return Err(err(format!(
+            "the lab is {}×{}: both sides must be multiples of the 2-unit cell",
+            lab.width, lab.height
+        )));
     };
     if cols == 0 || rows == 0 || cols > MAX_CELLS || rows > MAX_CELLS {
-        return Err(err(format!("the lab is {cols}×{rows} cells; 1 to {MAX_CELLS} per side can be written")));
+        return Err(err(format!(
+            "the lab is {cols}×{rows} cells; 1 to {MAX_CELLS} per side can be written"
+        )));
     }
-    let mut w = Walls { rows, cols, h: vec![vec![false; cols]; rows + 1], v: vec![vec![false; cols + 1]; rows] };
+    let mut w = Walls {
+        rows,
+        cols,
+        h: vec![vec![false; cols]; rows + 1],
+        v: vec![vec![false; cols + 1]; rows],
+    };
     for c in 0..cols {
         w.h[0][c] = true;
         w.h[rows][c] = true;
@@ -38,12 +48,24 @@ pub fn write_micromouse(maze: &Maze) -> Result<String, FormatError> {
         w.v[r][cols] = true;
     }
     for (i, wall) in lab.walls.iter().enumerate().filter(|(_, w)| w.height > 0.0) {
-        mark(&mut w, wall).ok_or_else(|| err(format!("wall {i} is not a 0.2-thick rectangle on the 2-unit cell boundaries")))?;
+        mark(&mut w, wall).ok_or_else(|| {
+            err(format!(
+                "wall {i} is not a 0.2-thick rectangle on the 2-unit cell boundaries"
+            ))
+        })?;
     }
-    let start = maze.grid.positions.first().ok_or_else(|| err("the grid has no start position".into()))?;
-    let s = cell_of(&w, start.position.x, start.position.y).ok_or_else(|| err("start position 1 is outside the lab".into()))?;
+    let start = maze
+        .grid
+        .positions
+        .first()
+        .ok_or_else(|| err("the grid has no start position".into()))?;
+    let s = cell_of(&w, start.position.x, start.position.y)
+        .ok_or_else(|| err("start position 1 is outside the lab".into()))?;
     if lab.targets.len() != 1 {
-        return Err(err(format!("micromouse text has one goal area; this lab has {} targets", lab.targets.len())));
+        return Err(err(format!(
+            "micromouse text has one goal area; this lab has {} targets",
+            lab.targets.len()
+        )));
     }
     let t = lab.targets[0].center;
     let goals = goal_cells(&w, t.x, t.y);
@@ -60,9 +82,18 @@ fn mark(w: &mut Walls, wall: &rato_types::Wall) -> Option<()> {
     }
     let xs = wall.corners.iter().map(|p| p.x);
     let ys = wall.corners.iter().map(|p| p.y);
-    let (x0, x1) = (xs.clone().fold(f64::INFINITY, f64::min), xs.fold(f64::NEG_INFINITY, f64::max));
-    let (y0, y1) = (ys.clone().fold(f64::INFINITY, f64::min), ys.fold(f64::NEG_INFINITY, f64::max));
-    let axis_aligned = wall.corners.iter().all(|p| ((p.x - x0).abs() < EPS || (p.x - x1).abs() < EPS) && ((p.y - y0).abs() < EPS || (p.y - y1).abs() < EPS));
+    let (x0, x1) = (
+        xs.clone().fold(f64::INFINITY, f64::min),
+        xs.fold(f64::NEG_INFINITY, f64::max),
+    );
+    let (y0, y1) = (
+        ys.clone().fold(f64::INFINITY, f64::min),
+        ys.fold(f64::NEG_INFINITY, f64::max),
+    );
+    let axis_aligned = wall.corners.iter().all(|p| {
+        ((p.x - x0).abs() < EPS || (p.x - x1).abs() < EPS)
+            && ((p.y - y0).abs() < EPS || (p.y - y1).abs() < EPS)
+    });
     if !axis_aligned {
         return None;
     }
@@ -129,7 +160,13 @@ fn render(w: &Walls, s: (usize, usize), goals: &[(usize, usize)]) -> String {
         for k in 0..=w.cols {
             out.push(if w.v[i][k] { '|' } else { ' ' });
             if k < w.cols {
-                let mark = if (i, k) == s { " S " } else if goals.contains(&(i, k)) { " G " } else { "   " };
+                let mark = if (i, k) == s {
+                    " S "
+                } else if goals.contains(&(i, k)) {
+                    " G "
+                } else {
+                    "   "
+                };
                 out.push_str(mark);
             }
         }

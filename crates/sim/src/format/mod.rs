@@ -28,15 +28,23 @@ mod winding;
 mod writer;
 mod xml;
 
-pub use bundle::{default_maze, load_maze, load_maze_with, LoadOptions, Maze, DEFAULT_GRID_XML, DEFAULT_LAB_XML};
-pub use check::{check_file, check_text, companion_path, convert, detect_kind, CheckReport, Conversion, FileKind, OutputFormat};
+pub use bundle::{
+    default_maze, load_maze, load_maze_with, LoadOptions, Maze, DEFAULT_GRID_XML, DEFAULT_LAB_XML,
+};
+pub use check::{
+    check_file, check_text, companion_path, convert, detect_kind, CheckReport, Conversion,
+    FileKind, OutputFormat,
+};
 pub use diagnostic::{Diagnostic, FormatError, Parsed, Severity};
 pub use grid_xml::parse_grid;
 pub use lab_xml::{
-    parse_lab, parse_lab_with, LabOptions, DEFAULT_BEACON_HEIGHT, DEFAULT_LAB_NAME, DEFAULT_LAB_SIDE, DEFAULT_TARGET_RADIUS,
-    DEFAULT_WALL_HEIGHT,
+    parse_lab, parse_lab_with, LabOptions, DEFAULT_BEACON_HEIGHT, DEFAULT_LAB_NAME,
+    DEFAULT_LAB_SIDE, DEFAULT_TARGET_RADIUS, DEFAULT_WALL_HEIGHT,
 };
-pub use micromouse::{looks_like_micromouse, parse_micromouse, scaled_params, MicromouseOptions, GOAL_RADIUS, MAX_CELLS};
+pub use micromouse::{
+    looks_like_micromouse, parse_micromouse, scaled_params, MicromouseOptions, GOAL_RADIUS,
+    MAX_CELLS,
+};
 pub use micromouse_writer::write_micromouse;
 pub use params_xml::{parse_params, parse_params_onto};
 pub use row_pattern::RowGrammar;

@@ -34,14 +34,27 @@ pub fn parse_params(file: &str, text: &str) -> Result<Parsed<SimParams>, FormatE
 }
 
 /// Parses a Parameters document on top of `base` (the third layer of §5).
-pub fn parse_params_onto(file: &str, text: &str, base: SimParams) -> Result<Parsed<SimParams>, FormatError> {
+pub fn parse_params_onto(
+    file: &str,
+    text: &str,
+    base: SimParams,
+) -> Result<Parsed<SimParams>, FormatError> {
     let mut d = Diags::new(file);
     let doc = parse_document(&d, text)?;
     let root = doc.root_element();
     let mut p = base;
-    let nodes: Vec<Node> = root.descendants().filter(|n| n.has_tag_name("Parameters")).collect();
+    let nodes: Vec<Node> = root
+        .descendants()
+        .filter(|n| n.has_tag_name("Parameters"))
+        .collect();
     if nodes.is_empty() {
-        d.error(node_pos(&doc, root), format!("expected a <Parameters> element, found <{}>", root.tag_name().name()));
+        d.error(
+            node_pos(&doc, root),
+            format!(
+                "expected a <Parameters> element, found <{}>",
+                root.tag_name().name()
+            ),
+        );
         return Err(d.fail());
     }
     for node in nodes {
@@ -103,7 +116,10 @@ fn ignored(d: &mut Diags, doc: &Document, a: &Attribute) {
                 d.warn(pos, format!("{n}=\"{}\": {why}", a.value()));
             }
         }
-        None => d.warn(pos, format!("unknown parameter {}=\"{}\" ignored", a.name(), a.value())),
+        None => d.warn(
+            pos,
+            format!("unknown parameter {}=\"{}\" ignored", a.name(), a.value()),
+        ),
     }
 }
 
@@ -124,7 +140,10 @@ impl Reader<'_, '_, '_> {
     }
 
     fn bad(&self, d: &mut Diags, what: &str) {
-        d.error(value_pos(self.doc, self.a), format!("{}=\"{}\": expected {what}", self.a.name(), self.a.value()));
+        d.error(
+            value_pos(self.doc, self.a),
+            format!("{}=\"{}\": expected {what}", self.a.name(), self.a.value()),
+        );
     }
 
     fn uint(&self, d: &mut Diags) -> Option<u32> {
@@ -144,7 +163,11 @@ impl Reader<'_, '_, '_> {
     }
 
     fn real(&self, d: &mut Diags) -> Option<f64> {
-        let v = self.raw().parse::<f64>().ok().filter(|v| v.is_finite() && v.abs() <= 1e9);
+        let v = self
+            .raw()
+            .parse::<f64>()
+            .ok()
+            .filter(|v| v.is_finite() && v.abs() <= 1e9);
         if v.is_none() {
             self.bad(d, "a finite number");
         }
@@ -154,7 +177,13 @@ impl Reader<'_, '_, '_> {
     fn flag(&self, d: &mut Diags) -> bool {
         let v = self.a.value();
         if v != "On" && !v.eq_ignore_ascii_case("off") {
-            d.warn(value_pos(self.doc, self.a), format!("{}=\"{v}\": only exactly \"On\" switches it on; read as Off", self.a.name()));
+            d.warn(
+                value_pos(self.doc, self.a),
+                format!(
+                    "{}=\"{v}\": only exactly \"On\" switches it on; read as Off",
+                    self.a.name()
+                ),
+            );
         }
         v == "On"
     }
@@ -180,9 +209,16 @@ mod tests {
 
     #[test]
     fn wrong_types_are_located_errors() {
-        let e = parse_params("p.xml", "<Parameters\n  SimTime=\"-5\" MotorsNoise=\"inf\"/>").unwrap_err();
+        let e = parse_params(
+            "p.xml",
+            "<Parameters\n  SimTime=\"-5\" MotorsNoise=\"inf\"/>",
+        )
+        .unwrap_err();
         let v: Vec<String> = e.errors().map(|d| d.to_string()).collect();
         assert_eq!(v.len(), 2);
-        assert!(v[0].starts_with("p.xml:2:12: error: SimTime=\"-5\""), "{v:?}");
+        assert!(
+            v[0].starts_with("p.xml:2:12: error: SimTime=\"-5\""),
+            "{v:?}"
+        );
     }
 }

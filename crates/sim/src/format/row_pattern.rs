@@ -55,10 +55,19 @@ pub struct RowNote {
 
 /// Expands one row, appending walls in the official order (left to right as found).
 /// `lab_cells` is the lab width in cells (for the column-39 note).
-pub fn expand_row(row: &RowSpec, grammar: RowGrammar, lab_cells: usize, walls: &mut Vec<Wall>) -> Vec<RowNote> {
+pub fn expand_row(
+    row: &RowSpec,
+    grammar: RowGrammar,
+    lab_cells: usize,
+    walls: &mut Vec<Wall>,
+) -> Vec<RowNote> {
     let iris = grammar == RowGrammar::Iris;
     let mut notes = Vec::new();
-    let height = if iris { row.height.unwrap_or(ROW_WALL_HEIGHT) } else { ROW_WALL_HEIGHT };
+    let height = if iris {
+        row.height.unwrap_or(ROW_WALL_HEIGHT)
+    } else {
+        ROW_WALL_HEIGHT
+    };
     let odd = row.pos.rem_euclid(2) == 1;
     let p = row.pos as f64;
     let mut open: Option<usize> = None;
@@ -106,7 +115,10 @@ pub fn expand_row(row: &RowSpec, grammar: RowGrammar, lab_cells: usize, walls: &
             let h = if odd { height } else { 0.0 };
             walls.push(horizontal(start, end, p, h, iris));
         } else if odd && ch != '-' && ch != ' ' {
-            notes.push(note(col, format!("'{ch}' at column {col} neither starts nor ends a horizontal wall")));
+            notes.push(note(
+                col,
+                format!("'{ch}' at column {col} neither starts nor ends a horizontal wall"),
+            ));
         }
     }
     if let Some(start) = open {
@@ -126,7 +138,12 @@ fn note(column: usize, message: String) -> RowNote {
 fn rect(x0: f64, x1: f64, y0: f64, y1: f64, height: f64) -> Wall {
     Wall {
         height,
-        corners: vec![Point::new(x0, y0), Point::new(x1, y0), Point::new(x1, y1), Point::new(x0, y1)],
+        corners: vec![
+            Point::new(x0, y0),
+            Point::new(x1, y0),
+            Point::new(x1, y1),
+            Point::new(x0, y1),
+        ],
     }
 }
 
@@ -136,7 +153,11 @@ fn vertical(col: usize, pos: f64, height: f64, iris: bool) -> Wall {
     let k = (col as f64 + 1.0) / 3.0;
     let y0 = (pos * 0.5) * CELL;
     let y1 = (pos * 0.5 + 1.0) * CELL;
-    let (x0, x1) = if iris { (k * CELL - 0.1, k * CELL + 0.1) } else { ((k - 0.05) * CELL, (k + 0.05) * CELL) };
+    let (x0, x1) = if iris {
+        (k * CELL - 0.1, k * CELL + 0.1)
+    } else {
+        ((k - 0.05) * CELL, (k + 0.05) * CELL)
+    };
     rect(x0, x1, y0, y1, height)
 }
 
@@ -145,9 +166,15 @@ fn horizontal(start: usize, end: usize, pos: f64, height: f64, iris: bool) -> Wa
     let x0 = (start as f64 / 3.0) * CELL;
     let x1 = (end as f64 / 3.0 + 1.0) * CELL;
     let (y0, y1) = if iris {
-        ((pos + 1.0) * 0.5 * CELL - 0.1, (pos + 1.0) * 0.5 * CELL + 0.1)
+        (
+            (pos + 1.0) * 0.5 * CELL - 0.1,
+            (pos + 1.0) * 0.5 * CELL + 0.1,
+        )
     } else {
-        (((pos + 1.0) * 0.5 - 0.05) * CELL, ((pos + 1.0) * 0.5 + 0.05) * CELL)
+        (
+            ((pos + 1.0) * 0.5 - 0.05) * CELL,
+            ((pos + 1.0) * 0.5 + 0.05) * CELL,
+        )
     };
     rect(x0, x1, y0, y1, height)
 }
@@ -183,14 +210,33 @@ fn diagonal(col: usize, pos: f64, height: f64, rising: bool) -> Wall {
 mod tests {
     use super::*;
 
-    fn expand(pos: i64, pattern: &str, grammar: RowGrammar, cells: usize) -> (Vec<Wall>, Vec<RowNote>) {
+    fn expand(
+        pos: i64,
+        pattern: &str,
+        grammar: RowGrammar,
+        cells: usize,
+    ) -> (Vec<Wall>, Vec<RowNote>) {
         let mut walls = Vec::new();
-        let notes = expand_row(&RowSpec { pos, pattern, height: None }, grammar, cells, &mut walls);
+        let notes = expand_row(
+            &RowSpec {
+                pos,
+                pattern,
+                height: None,
+            },
+            grammar,
+            cells,
+            &mut walls,
+        );
         (walls, notes)
     }
 
     fn xs(w: &Wall) -> (f64, f64, f64, f64) {
-        (w.corners[0].x, w.corners[2].x, w.corners[0].y, w.corners[2].y)
+        (
+            w.corners[0].x,
+            w.corners[2].x,
+            w.corners[0].y,
+            w.corners[2].y,
+        )
     }
 
     #[test]
@@ -198,7 +244,10 @@ mod tests {
         let (w, n) = expand(2, "     |  ", RowGrammar::Classic, 3);
         assert_eq!(w.len(), 1);
         let (x0, x1, y0, y1) = xs(&w[0]);
-        assert!((x0 - 3.9).abs() < 1e-12 && (x1 - 4.1).abs() < 1e-12 && y0 == 2.0 && y1 == 4.0, "{w:?}");
+        assert!(
+            (x0 - 3.9).abs() < 1e-12 && (x1 - 4.1).abs() < 1e-12 && y0 == 2.0 && y1 == 4.0,
+            "{w:?}"
+        );
         assert!(n.is_empty(), "{n:?}");
         let (w, _) = expand(1, "--+     ", RowGrammar::Classic, 3);
         assert_eq!(w.len(), 1);
@@ -259,8 +308,13 @@ mod tests {
         assert!((floor.corners[0].y - 2.9).abs() < 1e-12);
         for d in w.iter().filter(|w| w.height != 0.0) {
             let c = &d.corners;
-            let area2: f64 = (0..4).map(|i| c[i].x * c[(i + 1) % 4].y - c[(i + 1) % 4].x * c[i].y).sum();
-            assert!((area2 / 2.0 - 0.2 * 8f64.sqrt()).abs() < 1e-9, "band 0.2 x 2√2, ccw: {area2}");
+            let area2: f64 = (0..4)
+                .map(|i| c[i].x * c[(i + 1) % 4].y - c[(i + 1) % 4].x * c[i].y)
+                .sum();
+            assert!(
+                (area2 / 2.0 - 0.2 * 8f64.sqrt()).abs() < 1e-9,
+                "band 0.2 x 2√2, ccw: {area2}"
+            );
         }
     }
 }

@@ -82,13 +82,26 @@ mod tests {
 
     #[test]
     fn concave_is_kept_bowtie_and_lines_are_dropped() {
-        let mut l = pts(&[(0.0, 0.0), (2.0, 0.0), (2.0, 1.0), (1.0, 1.0), (1.0, 2.0), (0.0, 2.0)]);
+        let mut l = pts(&[
+            (0.0, 0.0),
+            (2.0, 0.0),
+            (2.0, 1.0),
+            (1.0, 1.0),
+            (1.0, 2.0),
+            (0.0, 2.0),
+        ]);
         assert_eq!(order_counter_clockwise(&mut l), Winding::CounterClockwise);
         let mut bow = pts(&[(0.0, 0.0), (1.0, 1.0), (1.0, 0.0), (0.0, 1.0)]);
-        assert!(matches!(order_counter_clockwise(&mut bow), Winding::NotSimple(_)));
+        assert!(matches!(
+            order_counter_clockwise(&mut bow),
+            Winding::NotSimple(_)
+        ));
         let mut two = pts(&[(0.0, 0.0), (1.0, 1.0)]);
         assert_eq!(order_counter_clockwise(&mut two), Winding::TooFewCorners);
         let mut line = pts(&[(0.0, 0.0), (1.0, 0.0), (2.0, 0.0)]);
-        assert!(matches!(order_counter_clockwise(&mut line), Winding::NotSimple(_)));
+        assert!(matches!(
+            order_counter_clockwise(&mut line),
+            Winding::NotSimple(_)
+        ));
     }
 }

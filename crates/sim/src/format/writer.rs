@@ -17,12 +17,30 @@ use super::xml::{escape_attr, fmt_num as n};
 pub fn write_lab(lab: &Lab) -> String {
     let mut s = String::new();
     let name = clean_text(&lab.name);
-    let _ = writeln!(s, "<Lab Name=\"{}\" Height=\"{}\" Width=\"{}\">", escape_attr(&name), n(lab.height), n(lab.width));
+    let _ = writeln!(
+        s,
+        "<Lab Name=\"{}\" Height=\"{}\" Width=\"{}\">",
+        escape_attr(&name),
+        n(lab.height),
+        n(lab.width)
+    );
     for b in &lab.beacons {
-        let _ = writeln!(s, "\t<Beacon X=\"{}\" Y=\"{}\" Height=\"{}\"/>", n(b.position.x), n(b.position.y), n(b.height));
+        let _ = writeln!(
+            s,
+            "\t<Beacon X=\"{}\" Y=\"{}\" Height=\"{}\"/>",
+            n(b.position.x),
+            n(b.position.y),
+            n(b.height)
+        );
     }
     for t in &lab.targets {
-        let _ = writeln!(s, "\t<Target X=\"{}\" Y=\"{}\" Radius=\"{}\"/>", n(t.center.x), n(t.center.y), n(t.radius));
+        let _ = writeln!(
+            s,
+            "\t<Target X=\"{}\" Y=\"{}\" Radius=\"{}\"/>",
+            n(t.center.x),
+            n(t.center.y),
+            n(t.radius)
+        );
     }
     for w in &lab.walls {
         let _ = writeln!(s, "\t<Wall Height=\"{}\">", n(w.height));
@@ -38,7 +56,16 @@ pub fn write_lab(lab: &Lab) -> String {
 /// Characters XML 1.0 cannot carry at all are replaced by U+FFFD.
 fn clean_text(s: &str) -> String {
     s.chars()
-        .map(|c| if (c as u32) < 0x20 && !matches!(c, '\t' | '\n' | '\r') || c == '\u{FFFE}' || c == '\u{FFFF}' { '\u{FFFD}' } else { c })
+        .map(|c| {
+            if (c as u32) < 0x20 && !matches!(c, '\t' | '\n' | '\r')
+                || c == '\u{FFFE}'
+                || c == '\u{FFFF}'
+            {
+                '\u{FFFD}'
+            } else {
+                c
+            }
+        })
         .collect()
 }
 
@@ -46,7 +73,13 @@ fn clean_text(s: &str) -> String {
 pub fn write_grid(grid: &Grid) -> String {
     let mut s = String::from("<Grid>\n");
     for p in &grid.positions {
-        let _ = writeln!(s, "\t<Position X=\"{}\" Y=\"{}\" Dir=\"{}\"/>", n(p.position.x), n(p.position.y), n(p.heading_deg));
+        let _ = writeln!(
+            s,
+            "\t<Position X=\"{}\" Y=\"{}\" Dir=\"{}\"/>",
+            n(p.position.x),
+            n(p.position.y),
+            n(p.heading_deg)
+        );
     }
     s.push_str("</Grid>\n");
     s
@@ -76,7 +109,10 @@ pub fn write_params(p: &SimParams) -> String {
         ("BeaconRequestable", onoff(p.beacon_requestable).into()),
         ("GroundRequestable", onoff(p.ground_requestable).into()),
         ("CompassRequestable", onoff(p.compass_requestable).into()),
-        ("CollisionRequestable", onoff(p.collision_requestable).into()),
+        (
+            "CollisionRequestable",
+            onoff(p.collision_requestable).into(),
+        ),
         ("ObstacleLatency", p.obstacle_latency.to_string()),
         ("BeaconLatency", p.beacon_latency.to_string()),
         ("GroundLatency", p.ground_latency.to_string()),
@@ -86,7 +122,10 @@ pub fn write_params(p: &SimParams) -> String {
         ("ReturnTimePenalty", p.return_time_penalty.to_string()),
         ("ArrivalTimePenalty", p.arrival_time_penalty.to_string()),
         ("CollisionWallPenalty", p.collision_wall_penalty.to_string()),
-        ("CollisionRobotPenalty", p.collision_robot_penalty.to_string()),
+        (
+            "CollisionRobotPenalty",
+            p.collision_robot_penalty.to_string(),
+        ),
         ("TargetReward", p.target_reward.to_string()),
         ("HomeReward", p.home_reward.to_string()),
     ];

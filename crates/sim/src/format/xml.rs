@@ -50,7 +50,9 @@ fn declares_latin1(bytes: &[u8]) -> bool {
     let head: String = bytes.iter().take(120).map(|&b| b as char).collect();
     let head = head.to_ascii_lowercase();
     head.starts_with("<?xml")
-        && ["iso-8859-1", "latin1", "latin-1", "iso8859-1"].iter().any(|e| head.contains(e))
+        && ["iso-8859-1", "latin1", "latin-1", "iso8859-1"]
+            .iter()
+            .any(|e| head.contains(e))
 }
 
 pub(crate) fn too_big(file: &str, len: usize) -> FormatError {
@@ -74,14 +76,21 @@ fn clamp_u32(v: usize) -> u32 {
 }
 
 /// Parses `text` as XML, or fails with one located error.
-pub(crate) fn parse_document<'a>(diags: &Diags, text: &'a str) -> Result<Document<'a>, FormatError> {
+pub(crate) fn parse_document<'a>(
+    diags: &Diags,
+    text: &'a str,
+) -> Result<Document<'a>, FormatError> {
     if text.len() > MAX_TEXT_BYTES {
         return Err(too_big(&diags.file, text.len()));
     }
     if text.trim().is_empty() {
         return Err(FormatError::single(&diags.file, 1, 1, "the file is empty"));
     }
-    let opts = ParsingOptions { allow_dtd: true, nodes_limit: 1_000_000, ..ParsingOptions::default() };
+    let opts = ParsingOptions {
+        allow_dtd: true,
+        nodes_limit: 1_000_000,
+        ..ParsingOptions::default()
+    };
     Document::parse_with_options(text, opts).map_err(|e| {
         let p = e.pos();
         FormatError::single(&diags.file, p.row, p.col, format!("malformed XML: {e}"))
@@ -105,42 +114,71 @@ pub(crate) fn value_pos(doc: &Document, attr: &Attribute) -> (u32, u32) {
 }
 
 pub(crate) fn find_attr<'a, 'i>(node: Node<'a, 'i>, name: &str) -> Option<Attribute<'a, 'i>> {
-    node.attributes().find(|a| a.name() == name && a.namespace().is_none())
+    node.attributes()
+        .find(|a| a.name() == name && a.namespace().is_none())
 }
 
 /// Reads a finite number attribute; `None` when absent or invalid (invalid is reported).
-pub(crate) fn num_attr(diags: &mut Diags, doc: &Document, node: Node, name: &str, max_abs: f64) -> Option<f64> {
+pub(crate) fn num_attr(
+    diags: &mut Diags,
+    doc: &Document,
+    node: Node,
+    name: &str,
+    max_abs: f64,
+) -> Option<f64> {
     let attr = find_attr(node, name)?;
     let raw = attr.value().trim();
     match raw.parse::<f64>() {
         Ok(v) if !v.is_finite() => {
-            diags.error(value_pos(doc, &attr), format!("{name}=\"{raw}\": the value must be a finite number"));
+            diags.error(
+                value_pos(doc, &attr),
+                format!("{name}=\"{raw}\": the value must be a finite number"),
+            );
             None
         }
         Ok(v) if v.abs() > max_abs => {
-            diags.error(value_pos(doc, &attr), format!("{name}=\"{raw}\": the value is out of range (at most ±{max_abs:e})"));
+            diags.error(
+                value_pos(doc, &attr),
+                format!("{name}=\"{raw}\": the value is out of range (at most ±{max_abs:e})"),
+            );
             None
         }
         Ok(v) => Some(v),
         Err(_) => {
-            diags.error(value_pos(doc, &attr), format!("{name}=\"{raw}\": expected a number"));
+            diags.error(
+                value_pos(doc, &attr),
+                format!("{name}=\"{raw}\": expected a number"),
+            );
             None
         }
     }
 }
 
 /// Reads an integer attribute (`i64` range checked against `lo..=hi`).
-pub(crate) fn int_attr(diags: &mut Diags, doc: &Document, node: Node, name: &str, lo: i64, hi: i64) -> Option<i64> {
+pub(crate) fn int_attr(
+    diags: &mut Diags,
+    doc: &Document,
+    node: Node,
+    name: &str,
+    lo: i64,
+    hi: i64,
+) -> Option<i64> {
     let attr = find_attr(node, name)?;
     let raw = attr.value().trim();
     match raw.parse::<i64>() {
         Ok(v) if (lo..=hi).contains(&v) => Some(v),
         Ok(_) => {
-            diags.error(value_pos(doc, &attr), format!("{name}=\"{raw}\": the value must be between {lo} and {hi}"));
+            diags.error(
+                value_pos(doc, &attr),
+                format!("{name}=\"{raw}\": the value must be between {lo} and {hi}"),
+            );
             None
         }
         Err(_) => {
-            diags.error(value_pos(doc, &attr), format!("{name}=\"{raw}\": expected a whole number"));
+            diags.error(
+                value_pos(doc, &attr),
+                format!("{name}=\"{raw}\": expected a whole number"),
+            );
             None
         }
     }
