@@ -50,6 +50,10 @@ subcommands! {
     Convert => convert,
     /// Run an agent over many mazes × seeds in parallel and print the results table.
     Bench => bench,
+    /// Serve a lab over CiberRato's UDP protocol (existing agents and the official Viewer).
+    Serve => serve,
+    /// Drive a robot of a CiberRato simulator (official or `serve`) with a RatoLab agent.
+    Connect => connect,
 }
 
 /// RatoLab: the CiberRato maze-robot simulator and the 2016 pathfinder agent, headless.

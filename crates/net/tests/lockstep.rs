@@ -65,6 +65,10 @@ fn connect_against_lockstep_serve_matches_the_in_process_run() {
             served.lockstep_timeouts, 0,
             "the client answered every cycle"
         );
+        assert!(
+            got.success,
+            "seed {seed}: the agent completes the default maze"
+        );
         if want.finish_cycle.is_some() {
             assert!(report.finished, "the client saw its EndLed");
         }

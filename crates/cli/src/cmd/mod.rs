@@ -2,6 +2,8 @@
 
 pub mod bench;
 pub mod check;
+pub mod connect;
 pub mod convert;
 pub mod drive;
 pub mod run;
+pub mod serve;

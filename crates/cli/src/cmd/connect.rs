@@ -1,0 +1,74 @@
+//! `ratolab connect`: RatoLab's agent as a client of a CiberRato simulator (the official one or
+//! `ratolab serve`).
+
+use std::net::{SocketAddr, ToSocketAddrs};
+use std::time::Duration;
+
+use rato_net::client::{connect, ConnectConfig};
+use rato_session::agents;
+
+use crate::error::{CliError, CliResult};
+
+/// Drive a robot of a CiberRato simulator with a RatoLab agent.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Simulator host.
+    #[arg(long, default_value = "127.0.0.1")]
+    pub host: String,
+    /// Simulator registration port.
+    #[arg(long, default_value_t = 6000)]
+    pub port: u16,
+    /// Robot name (default: the agent's own).
+    #[arg(long)]
+    pub name: Option<String>,
+    /// Grid position (1-based; 0 = the first free one).
+    #[arg(long, default_value_t = 0)]
+    pub pos: u32,
+    /// Agent name (see `ratolab run --list-agents`).
+    #[arg(long, default_value = agents::DEFAULT_AGENT)]
+    pub agent: String,
+    /// Give up when no Measures arrives for this many seconds.
+    #[arg(long, default_value_t = 10)]
+    pub idle_timeout: u64,
+    /// Print only errors.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+/// Run the subcommand.
+pub fn run(args: Args) -> CliResult {
+    let mut agent =
+        agents::by_name(&args.agent).map_err(|e| CliError::usage(format!("error: {e}")))?;
+    let server: SocketAddr = (args.host.as_str(), args.port)
+        .to_socket_addrs()
+        .ok()
+        .and_then(|mut a| a.next())
+        .ok_or_else(|| {
+            CliError::usage(format!("error: cannot resolve {}:{}", args.host, args.port))
+        })?;
+    let config = ConnectConfig {
+        server,
+        name: args.name.clone(),
+        position: args.pos,
+        idle_timeout: Duration::from_secs(args.idle_timeout.max(1)),
+        ..ConnectConfig::default()
+    };
+    let report =
+        connect(agent.as_mut(), &config).map_err(|e| CliError::failed(format!("error: {e}")))?;
+    if !args.quiet {
+        eprintln!(
+            "connect: {} after Time {} ({} Measures, {} agent steps, {} ignored){}",
+            if report.finished { "finished" } else { "ended" },
+            report.last_time,
+            report.measures,
+            report.agent_steps,
+            report.ignored,
+            if report.timed_out {
+                ", simulator went silent"
+            } else {
+                ""
+            }
+        );
+    }
+    Ok(())
+}
