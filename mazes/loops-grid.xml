@@ -1,0 +1,3 @@
+<Grid>
+	<Position X="3" Y="1" Dir="90.0"/>
+</Grid>
