@@ -290,3 +290,33 @@ fn non_utf8_file() {
     let r = check_file("l1.xml", b"<?xml version=\"1.0\" encoding=\"ISO-8859-1\"?><Lab Name=\"Ciber\xe7\" Width=\"2\" Height=\"2\"><Target X=\"1\" Y=\"1\"/></Lab>");
     assert!(r.is_valid(), "{:?}", r.diagnostics);
 }
+
+#[test]
+fn hostile_sizes_are_bounded() {
+    let long = format!(
+        "<Lab Width=\"28\" Height=\"14\"><Row Pos=\"0\" Pattern=\"{}\"/></Lab>",
+        "|".repeat(5000)
+    );
+    let e = parse_lab("l.xml", &long).unwrap_err();
+    assert!(first_error(&e).contains("at most 4096"), "{e}");
+    let rows: String = (0..30)
+        .map(|i| format!("<Row Pos=\"{i}\" Pattern=\"{}\"/>", "|".repeat(4000)))
+        .collect();
+    let many = format!("<Lab Width=\"28\" Height=\"14\">{rows}</Lab>");
+    let e = parse_lab("m.xml", &many).unwrap_err();
+    assert!(
+        e.to_string().contains("more than 100000 walls"),
+        "{}",
+        first_error(&e)
+    );
+    let junk: String = (0..500).map(|_| "<Foo/>").collect();
+    let p = parse_lab(
+        "j.xml",
+        &format!("<Lab Width=\"2\" Height=\"2\"><Target X=\"1\" Y=\"1\"/>{junk}</Lab>"),
+    )
+    .expect("parses");
+    assert_eq!(p.warnings.len(), 201, "200 kept and a note");
+    assert!(p.warnings[200]
+        .message
+        .starts_with("300 more diagnostic(s)"));
+}

@@ -130,11 +130,19 @@ impl FormatError {
     }
 }
 
-/// A diagnostics collector used while parsing one file.
+/// Most errors, and most warnings, kept for one file; further ones are counted in a final note.
+pub const MAX_DIAGNOSTICS: usize = 200;
+
+/// A diagnostics collector used while parsing one file (bounded: at most
+/// [`MAX_DIAGNOSTICS`] errors and as many warnings are kept, so hostile input cannot flood
+/// memory).
 #[derive(Debug, Clone)]
 pub(crate) struct Diags {
     pub file: String,
     pub list: Vec<Diagnostic>,
+    suppressed: usize,
+    errors: usize,
+    warnings: usize,
 }
 
 impl Diags {
@@ -142,33 +150,57 @@ impl Diags {
         Self {
             file: file.to_string(),
             list: Vec::new(),
+            suppressed: 0,
+            errors: 0,
+            warnings: 0,
+        }
+    }
+
+    /// Errors and warnings are capped separately, so an error is never hidden by warnings.
+    fn push(&mut self, d: Diagnostic) {
+        let count = if d.is_error() {
+            &mut self.errors
+        } else {
+            &mut self.warnings
+        };
+        *count += 1;
+        if *count <= MAX_DIAGNOSTICS {
+            self.list.push(d);
+        } else {
+            self.suppressed += 1;
         }
     }
 
     pub fn error(&mut self, pos: (u32, u32), message: impl Into<String>) {
-        self.list
-            .push(Diagnostic::error(&self.file, pos.0, pos.1, message));
+        self.push(Diagnostic::error(&self.file, pos.0, pos.1, message));
     }
 
     pub fn warn(&mut self, pos: (u32, u32), message: impl Into<String>) {
-        self.list
-            .push(Diagnostic::warning(&self.file, pos.0, pos.1, message));
+        self.push(Diagnostic::warning(&self.file, pos.0, pos.1, message));
     }
 
     pub fn has_errors(&self) -> bool {
-        self.list.iter().any(|d| d.is_error())
+        self.errors > 0
+    }
+
+    fn into_list(mut self) -> Vec<Diagnostic> {
+        if self.suppressed > 0 {
+            let note = format!("{} more diagnostic(s) not shown", self.suppressed);
+            self.list.push(Diagnostic::warning(&self.file, 0, 0, note));
+        }
+        self.list
     }
 
     /// `Ok(Parsed)` when no error was recorded, else `Err` with everything.
     pub fn finish<T>(self, value: T) -> Result<Parsed<T>, FormatError> {
         if self.has_errors() {
             Err(FormatError {
-                diagnostics: self.list,
+                diagnostics: self.into_list(),
             })
         } else {
             Ok(Parsed {
                 value,
-                warnings: self.list,
+                warnings: self.into_list(),
             })
         }
     }
@@ -176,7 +208,7 @@ impl Diags {
     /// Give up now with everything collected so far.
     pub fn fail(self) -> FormatError {
         FormatError {
-            diagnostics: self.list,
+            diagnostics: self.into_list(),
         }
     }
 }

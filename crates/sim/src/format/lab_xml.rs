@@ -26,6 +26,11 @@ pub const DEFAULT_WALL_HEIGHT: f64 = 4.0;
 pub const DEFAULT_TARGET_RADIUS: f64 = 2.0;
 /// Default `<Beacon>` height.
 pub const DEFAULT_BEACON_HEIGHT: f64 = 0.0;
+/// Most walls accepted in one lab (polygons plus expanded row walls); the official labs have
+/// at most a few hundred.
+pub const MAX_WALLS: usize = 100_000;
+/// Longest accepted `Pattern`, in characters (a 28-wide lab needs 41).
+pub const MAX_PATTERN_CHARS: usize = 4096;
 
 /// Options for [`parse_lab_with`].
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -85,6 +90,13 @@ pub fn parse_lab_with(
                 node_pos(&doc, node),
                 format!("unknown element <{other}> ignored (the official loader ignores it too)"),
             ),
+        }
+        if lab.walls.len() > MAX_WALLS {
+            d.error(
+                node_pos(&doc, node),
+                format!("more than {MAX_WALLS} walls: the lab is too large to simulate"),
+            );
+            return Err(d.fail());
         }
     }
     check_placement(&mut d, &doc, root, &lab);
@@ -239,6 +251,14 @@ fn row(
         return;
     };
     let start = value_pos(doc, &pattern_attr);
+    let len = pattern_attr.value().chars().count();
+    if len > MAX_PATTERN_CHARS {
+        d.error(
+            start,
+            format!("the pattern has {len} characters; at most {MAX_PATTERN_CHARS} are accepted"),
+        );
+        return;
+    }
     let spec = RowSpec {
         pos,
         pattern: pattern_attr.value(),

@@ -35,11 +35,11 @@ pub use check::{
     check_file, check_text, companion_path, convert, detect_kind, CheckReport, Conversion,
     FileKind, OutputFormat,
 };
-pub use diagnostic::{Diagnostic, FormatError, Parsed, Severity};
+pub use diagnostic::{Diagnostic, FormatError, Parsed, Severity, MAX_DIAGNOSTICS};
 pub use grid_xml::parse_grid;
 pub use lab_xml::{
     parse_lab, parse_lab_with, LabOptions, DEFAULT_BEACON_HEIGHT, DEFAULT_LAB_NAME,
-    DEFAULT_LAB_SIDE, DEFAULT_TARGET_RADIUS, DEFAULT_WALL_HEIGHT,
+    DEFAULT_LAB_SIDE, DEFAULT_TARGET_RADIUS, DEFAULT_WALL_HEIGHT, MAX_PATTERN_CHARS, MAX_WALLS,
 };
 pub use micromouse::{
     looks_like_micromouse, parse_micromouse, scaled_params, MicromouseOptions, GOAL_RADIUS,
