@@ -50,6 +50,8 @@ subcommands! {
     Convert => convert,
     /// Run an agent over many mazes × seeds in parallel and print the results table.
     Bench => bench,
+    /// Generate a random maze (perfect maze plus loops) as Lab + Grid XML.
+    Generate => generate,
     /// Serve a lab over CiberRato's UDP protocol (existing agents and the official Viewer).
     Serve => serve,
     /// Drive a robot of a CiberRato simulator (official or `serve`) with a RatoLab agent.

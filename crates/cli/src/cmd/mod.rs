@@ -5,5 +5,6 @@ pub mod check;
 pub mod connect;
 pub mod convert;
 pub mod drive;
+pub mod generate;
 pub mod run;
 pub mod serve;

@@ -150,3 +150,27 @@ proptest! {
         prop_assert!(m.on_lattice());
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 40, ..ProptestConfig::default() })]
+
+    /// Export then import gives the identical maze: Lab + Grid XML, and micromouse text.
+    #[test]
+    fn export_then_import_gives_the_identical_maze(
+        cols in 1usize..24, rows in 2usize..24, loops in 0.0f64..=1.0, seed in any::<u64>()
+    ) {
+        use crate::format::{parse_grid, parse_lab, parse_micromouse, write_grid, write_lab, write_micromouse};
+        use crate::format::{Maze, MicromouseOptions};
+        let m = generate(opts(cols, rows, loops, seed)).unwrap();
+        let (lab, grid) = (m.to_lab(), m.to_grid());
+        let lab_back = parse_lab("lab.xml", &write_lab(&lab)).unwrap().value;
+        let grid_back = parse_grid("grid.xml", &write_grid(&grid)).unwrap().value;
+        prop_assert_eq!(&lab_back, &lab);
+        prop_assert_eq!(&grid_back, &grid);
+        prop_assert_eq!(&EditMaze::from_lab(&lab_back, &grid_back), &m);
+        let maze = Maze { lab, grid, params: rato_types::SimParams::default() };
+        let text = write_micromouse(&maze).unwrap();
+        let mm = parse_micromouse("maze.txt", &text, &MicromouseOptions::default()).unwrap().value;
+        prop_assert_eq!(&EditMaze::from_lab(&mm.lab, &maze.grid).lattice, &m.lattice);
+    }
+}
