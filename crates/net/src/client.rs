@@ -193,7 +193,7 @@ fn register(
                 continue;
             }
             match unframe(&buf[..n], RECV_BUFFER).and_then(|t| parse_reply(&t)) {
-                Ok(Reply::Ok(params, _)) => return Ok((params, from)),
+                Ok(Reply::Ok(params, _)) => return Ok((*params, from)),
                 Ok(Reply::Refused) => return Err(ConnectError::Refused),
                 Err(_) => continue, // e.g. a Measures racing the Reply: keep waiting
             }

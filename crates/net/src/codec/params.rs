@@ -224,9 +224,11 @@ mod tests {
 
     #[test]
     fn defaults_and_round_trip() {
-        let mut p = SimParams::default();
-        p.lab_file = Some("labs/a.xml".into());
-        p.grid_file = Some("labs/g.xml".into());
+        let p = SimParams {
+            lab_file: Some("labs/a.xml".into()),
+            grid_file: Some("labs/g.xml".into()),
+            ..SimParams::default()
+        };
         let xml = write_parameters(&p, 2, false);
         assert!(xml
             .starts_with("<Parameters SimTime=\"1800\" CycleTime=\"50\"\n\t\tCompassNoise=\"2\""));

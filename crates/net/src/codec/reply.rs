@@ -21,7 +21,7 @@ pub const REPLY_REFUSED: &str = "<Reply Status=\"Refused\"></Reply>\n";
 #[derive(Debug, Clone, PartialEq)]
 pub enum Reply {
     /// Accepted, with the simulator's parameters and the lab's beacon count.
-    Ok(SimParams, usize),
+    Ok(Box<SimParams>, usize),
     /// Refused.
     Refused,
 }
@@ -43,7 +43,7 @@ pub fn parse_reply(text: &str) -> Result<Reply, CodecError> {
                 .find(|n| n.is_element() && n.tag_name().name() == "Parameters")
                 .ok_or(CodecError::Missing("Parameters"))?;
             let (p, nb) = parse_parameters(params)?;
-            Ok(Reply::Ok(p, nb))
+            Ok(Reply::Ok(Box::new(p), nb))
         }
         _ => Ok(Reply::Refused),
     }

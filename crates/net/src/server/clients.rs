@@ -48,7 +48,7 @@ impl Log {
     /// Log an ignored datagram: the first 20, then every 1000th.
     pub fn ignore(&mut self, source: Source, from: SocketAddr, why: &str) {
         self.ignored += 1;
-        if self.ignored <= 20 || self.ignored % 1000 == 0 {
+        if self.ignored <= 20 || self.ignored.is_multiple_of(1000) {
             let why: String = why.chars().take(160).collect();
             eprintln!(
                 "serve: ignored datagram #{} on {source:?} from {from}: {why}",
@@ -318,10 +318,10 @@ impl Clients {
                 ViewerCommand::Start => out.start = true,
                 ViewerCommand::Stop => out.stop = true,
                 ViewerCommand::LabReq => {
-                    let _ = v.socket.send_to(&frame(&write_lab(&sim.lab())), v.peer);
+                    let _ = v.socket.send_to(&frame(&write_lab(sim.lab())), v.peer);
                 }
                 ViewerCommand::GridReq => {
-                    let _ = v.socket.send_to(&frame(&write_grid(&sim.grid())), v.peer);
+                    let _ = v.socket.send_to(&frame(&write_grid(sim.grid())), v.peer);
                 }
                 ViewerCommand::RemoveRobot(_) => {}
                 ViewerCommand::Reset => log.info("viewer Reset ignored (not supported)".into()),
