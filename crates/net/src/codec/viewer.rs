@@ -225,15 +225,6 @@ mod tests {
                     \t</Wall>\n\
                     </Lab>\n";
         assert_eq!(write_lab(&lab), want);
-        let official = std::fs::read_to_string(
-            "../../../shared/conformance/official-traces/default-labreq.xml",
-        )
-        .or_else(|_| {
-            std::fs::read_to_string("/work/shared/conformance/official-traces/default-labreq.xml")
-        });
-        if let Ok(official) = official {
-            assert!(official.starts_with(&want[..want.find("\t</Wall>").unwrap_or(0)]));
-        }
     }
 
     #[test]
@@ -276,5 +267,32 @@ mod tests {
              ReturningTime=\"0\" Collisions=\"0\" Collision=\"False\" VisitedMask=\"0\" \
              State=\"Running\">\n\t<Position X=\"5.075\" Y=\"7\" Dir=\"0\"/>\n</Robot>\n"
         );
+    }
+}
+
+#[cfg(test)]
+mod official {
+    use super::*;
+
+    /// The official simulator's `<LabReq/>` answer for the built-in default lab, recorded in
+    /// `shared/conformance/official-traces/default-labreq.xml`: RatoLab answers byte for byte.
+    #[test]
+    fn default_lab_answer_is_byte_identical_to_the_official_one() {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../../shared/conformance/official-traces/default-labreq.xml"
+        );
+        let Ok(official) = std::fs::read_to_string(path) else {
+            eprintln!("skipped: {path} not found");
+            return;
+        };
+        let ours = write_lab(&rato_sim::format::default_maze().lab);
+        if ours != official {
+            let line = ours.lines().zip(official.lines()).position(|(a, b)| a != b);
+            panic!(
+                "first differing line: {line:?}\nours:\n{}",
+                &ours[..ours.len().min(600)]
+            );
+        }
     }
 }
