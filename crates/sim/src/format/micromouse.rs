@@ -79,7 +79,11 @@ pub fn parse_micromouse(
         return Err(FormatError::single(file, 1, 1, "the file is empty"));
     };
     let width = first.len();
-    if width < 5 || (width - 1) % 4 != 0 || lines.len() < 3 || lines.len() % 2 == 0 {
+    if width < 5
+        || !(width - 1).is_multiple_of(4)
+        || lines.len() < 3
+        || lines.len().is_multiple_of(2)
+    {
         return Err(FormatError::single(
             file,
             u(*first_no),
