@@ -9,6 +9,7 @@ use rato_sim::world::Simulator;
 use rato_types::{Actions, Buttons};
 
 use super::inbox::{Inbox, Source};
+pub(super) use super::log::Log;
 use super::world;
 use crate::codec::actions::parse_actions;
 use crate::codec::measures::write_measures;
@@ -23,40 +24,6 @@ const MAX_PENDING_REGISTRATIONS: usize = 64;
 const MAX_PENDING_ACTIONS: usize = 256;
 /// Viewer commands kept per cycle.
 const MAX_PENDING_COMMANDS: usize = 256;
-
-/// Stderr log with a cap on repeated "ignored datagram" lines.
-pub(super) struct Log {
-    verbose: bool,
-    /// Datagrams ignored so far.
-    pub ignored: u64,
-}
-
-impl Log {
-    pub fn new(verbose: bool) -> Self {
-        Self {
-            verbose,
-            ignored: 0,
-        }
-    }
-
-    pub fn info(&self, msg: String) {
-        if self.verbose {
-            eprintln!("serve: {msg}");
-        }
-    }
-
-    /// Log an ignored datagram: the first 20, then every 1000th.
-    pub fn ignore(&mut self, source: Source, from: SocketAddr, why: &str) {
-        self.ignored += 1;
-        if self.ignored <= 20 || self.ignored.is_multiple_of(1000) {
-            let why: String = why.chars().take(160).collect();
-            eprintln!(
-                "serve: ignored datagram #{} on {source:?} from {from}: {why}",
-                self.ignored
-            );
-        }
-    }
-}
 
 struct RobotClient {
     id: u32,

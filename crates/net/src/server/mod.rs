@@ -16,6 +16,7 @@
 mod clients;
 mod driver;
 mod inbox;
+mod log;
 mod world;
 
 use std::net::{IpAddr, Ipv4Addr, SocketAddr, UdpSocket};
