@@ -18,6 +18,7 @@ pub mod sensor;
 pub mod shortest_path;
 pub mod simulator;
 pub mod wall_geometry;
+pub mod wall_grid;
 
 pub use shortest_path::{shortest_disc_path, PathGraph, ShortestPath};
 pub use simulator::Simulator;

@@ -13,6 +13,7 @@
 //! Walls with `height <= 0` are iris floor lines: they neither block nor reflect (§3.1).
 //! Depends only on `rato-types`, `glam` and `libm`.
 
+use super::wall_grid::WallGrid;
 use glam::DVec2;
 use rato_types::Lab;
 use std::f64::consts::PI;
@@ -37,6 +38,7 @@ pub struct WallSet {
     walls: Vec<WallGeom>,
     width: f64,
     height: f64,
+    grid: WallGrid,
 }
 
 impl WallSet {
@@ -64,10 +66,18 @@ impl WallSet {
                 walls.push(WallGeom::new(wall.height, corners));
             }
         }
+        let boxes: Vec<_> = walls
+            .iter()
+            .enumerate()
+            .skip(1)
+            .map(|(i, g)| (i, g.min, g.max))
+            .collect();
+        let grid = WallGrid::new(w, h, &boxes);
         Self {
             walls,
             width: w,
             height: h,
+            grid,
         }
     }
 
@@ -86,7 +96,7 @@ impl WallSet {
     pub fn distance(&self, p: DVec2) -> f64 {
         let mut min = self.width + self.height;
         for wall in &self.walls {
-            if wall.box_distance(p) >= min {
+            if wall.box_distance2(p) >= min * min {
                 continue; // the box distance is a lower bound: this wall cannot lower `min`
             }
             let d = wall.distance(p);
@@ -102,12 +112,49 @@ impl WallSet {
     /// ignored (pass 0 for all walls; beacons pass their height).
     pub fn ray_distance(&self, p: DVec2, theta: f64, min_height: f64) -> f64 {
         let ray = Ray::new(p, theta);
+        let border = &self.walls[0];
+        let inside = p.x >= 0.0 && p.y >= 0.0 && p.x <= self.width && p.y <= self.height;
+        let bound = if inside && border.height >= min_height {
+            border.ray_distance(&ray)
+        } else {
+            -1.0
+        };
+        if bound < 0.0 {
+            return self.ray_distance_all(&ray, min_height);
+        }
+        // From inside, every ray meets the border: walk the grid only up to the nearest hit.
+        let mut min = bound;
+        let mut seen = [u32::MAX; 32];
+        let mut n_seen = 0;
+        self.grid.traverse(p, ray.d, bound, |w| {
+            if seen[..n_seen].contains(&w) {
+                return min;
+            }
+            if n_seen < seen.len() {
+                seen[n_seen] = w;
+                n_seen += 1;
+            }
+            let wall = &self.walls[w as usize];
+            if wall.height >= min_height && wall.ray_may_hit(&ray) {
+                let d = wall.ray_distance(&ray);
+                if d != -1.0 && d < min {
+                    min = d;
+                }
+            }
+            min
+        });
+        min
+    }
+
+    /// [`ray_distance`](Self::ray_distance) by testing every wall (no grid).
+    fn ray_distance_all(&self, ray: &Ray, min_height: f64) -> f64 {
+        let ray = ray;
         let mut min = -1.0;
         for wall in &self.walls {
-            if wall.height < min_height || !wall.ray_may_hit(&ray) {
+            if wall.height < min_height || !wall.ray_may_hit(ray) {
                 continue;
             }
-            let d = wall.ray_distance(&ray);
+            let d = wall.ray_distance(ray);
             if d != -1.0 && (min == -1.0 || d < min) {
                 min = d;
             }
@@ -124,7 +171,7 @@ impl WallSet {
         let mut min = -1.0;
         for wall in &self.walls {
             let limit = if min != -1.0 { min } else { bound };
-            if limit >= 0.0 && wall.box_distance(p) >= limit {
+            if limit >= 0.0 && wall.box_distance2(p) >= limit * limit {
                 continue;
             }
             for &c in &wall.corners {
@@ -184,6 +231,8 @@ struct Ray {
     theta: f64,
     tan: f64,
     d: DVec2,
+    /// Component-wise inverse of `d` (for the slab test).
+    inv: DVec2,
 }
 
 impl Ray {
@@ -194,11 +243,13 @@ impl Ray {
         while theta < -PI {
             theta += 2.0 * PI;
         }
+        let d = DVec2::new(libm::cos(theta), libm::sin(theta));
         Self {
             p,
             theta,
             tan: libm::tan(theta),
-            d: DVec2::new(libm::cos(theta), libm::sin(theta)),
+            d,
+            inv: DVec2::new(1.0 / d.x, 1.0 / d.y),
         }
     }
 }
@@ -225,11 +276,12 @@ impl WallGeom {
         }
     }
 
-    /// Distance from `p` to the bounding box (0 inside): a lower bound of every edge distance.
-    fn box_distance(&self, p: DVec2) -> f64 {
+    /// Squared distance from `p` to the bounding box (0 inside): a lower bound of the square of
+    /// every edge distance.
+    fn box_distance2(&self, p: DVec2) -> f64 {
         let dx = (self.min.x - p.x).max(p.x - self.max.x).max(0.0);
         let dy = (self.min.y - p.y).max(p.y - self.max.y).max(0.0);
-        (dx * dx + dy * dy).sqrt()
+        dx * dx + dy * dy
     }
 
     /// cbWall::distance(p): minimum over faces, nearest point clamped to the face.
@@ -258,20 +310,30 @@ impl WallGeom {
     /// Conservative slab test: false only when the ray clearly misses the bounding box.
     fn ray_may_hit(&self, ray: &Ray) -> bool {
         let (mut t0, mut t1) = (0.0f64, f64::INFINITY);
-        for axis in 0..2 {
-            let (o, dir, lo, hi) = match axis {
-                0 => (ray.p.x, ray.d.x, self.min.x - TIE_EPS, self.max.x + TIE_EPS),
-                _ => (ray.p.y, ray.d.y, self.min.y - TIE_EPS, self.max.y + TIE_EPS),
-            };
+        let axes = [
+            (
+                ray.p.x,
+                ray.d.x,
+                ray.inv.x,
+                self.min.x - TIE_EPS,
+                self.max.x + TIE_EPS,
+            ),
+            (
+                ray.p.y,
+                ray.d.y,
+                ray.inv.y,
+                self.min.y - TIE_EPS,
+                self.max.y + TIE_EPS,
+            ),
+        ];
+        for (o, dir, inv, lo, hi) in axes {
             if dir.abs() < 1e-12 {
                 if o < lo || o > hi {
                     return false;
                 }
             } else {
-                let (mut ta, mut tb) = ((lo - o) / dir, (hi - o) / dir);
-                if ta > tb {
-                    std::mem::swap(&mut ta, &mut tb);
-                }
+                let (ta, tb) = ((lo - o) * inv, (hi - o) * inv);
+                let (ta, tb) = if ta > tb { (tb, ta) } else { (ta, tb) };
                 t0 = t0.max(ta);
                 t1 = t1.min(tb);
                 if t0 > t1 + TIE_EPS {
@@ -303,8 +365,8 @@ impl WallGeom {
 fn face_hit(ray: &Ray, a: DVec2, b: DVec2) -> Option<f64> {
     let (u, v) = (a - ray.p, b - ray.p);
     let (cu, cv) = (ray.d.perp_dot(u), ray.d.perp_dot(v));
-    let tol_u = TIE_EPS * (1.0 + u.length());
-    let tol_v = TIE_EPS * (1.0 + v.length());
+    let tol_u = TIE_EPS * (1.0 + u.x.abs() + u.y.abs());
+    let tol_v = TIE_EPS * (1.0 + v.x.abs() + v.y.abs());
     // Both endpoints clearly on one side of the ray's line: the bearings cannot straddle θ.
     if (cu > tol_u && cv > tol_v) || (cu < -tol_u && cv < -tol_v) {
         return None;
