@@ -299,10 +299,10 @@ impl Clients {
 
     fn remove_robot(&mut self, sim: &mut Simulator, id: u32, log: &mut Log) {
         if let Some(r) = self.robots.iter_mut().find(|r| r.id == id && !r.removed) {
+            sim.remove(id);
             r.final_stats = Some(world::run_stats(sim, id, &r.name));
             r.removed = true;
             r.pending.clear();
-            sim.remove(id);
             log.info(format!("robot {id} removed by a viewer"));
         }
     }
