@@ -363,6 +363,19 @@ mod tests {
     }
 
     #[test]
+    fn columns_count_characters_not_bytes() {
+        // Two 2-byte '·' before the run: the warning column counts them as one each.
+        let text = "<Lab Width=\"6\" Height=\"4\"><Target X=\"1\" Y=\"1\"/>\n<Row Pos=\"1\" Pattern=\"  ·  ·--\"/></Lab>";
+        let p = parse_lab("c.xml", text).expect("parses");
+        assert_eq!(
+            (p.warnings[0].line, p.warnings[0].column),
+            (2, 29),
+            "{}",
+            p.warnings[0]
+        );
+    }
+
+    #[test]
     fn wrong_root_and_malformed_xml() {
         let e = parse_lab("g.xml", "<Grid/>").unwrap_err();
         assert!(e.to_string().contains("expected a <Lab> root"));

@@ -46,7 +46,7 @@ pub use micromouse::{
     MAX_CELLS,
 };
 pub use micromouse_writer::write_micromouse;
-pub use params_xml::{parse_params, parse_params_onto};
+pub use params_xml::{parse_params, parse_params_onto, static_defaults, BUILTIN_SIMPARAM_XML};
 pub use row_pattern::RowGrammar;
 pub use winding::{order_counter_clockwise, turning_sum, Winding};
 pub use writer::{write_grid, write_lab, write_params};

@@ -28,6 +28,23 @@ const IGNORED: &[(&str, &str)] = &[
     ("RequestsPerCycle", "a typo in official samples: the parser reads NRequestsPerCycle, so this value is ignored and the request limit stays as it was"),
 ];
 
+/// Layer 2 of §5: the built-in `SIMPARAM` settings the official simulator applies at start-up
+/// over its static C++ defaults (only the attributes whose value differs are listed).
+pub const BUILTIN_SIMPARAM_XML: &str =
+    "<Parameters SimTime=\"1800\" KeyTime=\"1350\" NRequestsPerCycle=\"0\"/>";
+
+/// Layer 1 of §5: the static C++ defaults (SimTime 2000, KeyTime 1500, 4 requests per cycle;
+/// the rest as in [`SimParams::default`]). Layer 1 overlaid with [`BUILTIN_SIMPARAM_XML`] is
+/// [`SimParams::default`], the base [`parse_params`] applies a file to (layer 3).
+pub fn static_defaults() -> SimParams {
+    SimParams {
+        sim_time: 2000,
+        key_time: 1500,
+        n_requests_per_cycle: 4,
+        ..SimParams::default()
+    }
+}
+
 /// Parses a Parameters document on top of [`SimParams::default`].
 pub fn parse_params(file: &str, text: &str) -> Result<Parsed<SimParams>, FormatError> {
     parse_params_onto(file, text, SimParams::default())
@@ -205,6 +222,17 @@ mod tests {
         assert!(!v.obstacle_requestable, "only exactly On is on");
         assert_eq!(v.key_time, 1350, "missing attributes keep the default");
         assert_eq!(p.warnings.len(), 3, "{:?}", p.warnings);
+    }
+
+    #[test]
+    fn three_layers() {
+        let layer2 = parse_params_onto("SIMPARAM", BUILTIN_SIMPARAM_XML, static_defaults())
+            .expect("built-in");
+        assert_eq!(layer2.value, SimParams::default());
+        let layer3 = parse_params("p.xml", "<Parameters KeyTime=\"7\"/>")
+            .expect("parses")
+            .value;
+        assert_eq!((layer3.sim_time, layer3.key_time), (1800, 7));
     }
 
     #[test]
