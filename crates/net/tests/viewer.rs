@@ -76,17 +76,15 @@ fn stop_start_remove_and_optional_sensors() {
                 phase = 1;
                 paused_at = 0;
             }
-            1 => {
-                if m.contains("<Buttons Start=\"Off\" Stop=\"On\"/>") {
-                    if paused_at == 0 {
-                        paused_at = t;
-                    }
-                    assert_eq!(t, paused_at, "time stands still while stopped");
-                    paused_count += 1;
-                    if paused_count == 10 {
-                        viewer.send(vport, "<Start/>");
-                        phase = 2;
-                    }
+            1 if m.contains("<Buttons Start=\"Off\" Stop=\"On\"/>") => {
+                if paused_at == 0 {
+                    paused_at = t;
+                }
+                assert_eq!(t, paused_at, "time stands still while stopped");
+                paused_count += 1;
+                if paused_count == 10 {
+                    viewer.send(vport, "<Start/>");
+                    phase = 2;
                 }
             }
             2 if t > paused_at + 5 => {
