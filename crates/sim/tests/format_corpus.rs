@@ -254,3 +254,91 @@ fn shared_micromouse() {
         t.exported_identically
     );
 }
+
+fn shared(rel: &str) -> Option<String> {
+    let path = repo_root().join("../shared").join(rel);
+    std::fs::read_to_string(&path).ok()
+}
+
+#[test]
+fn shared_files_read_as_the_official_simulator_reads_them() {
+    let Some(pathfinder) =
+        shared("ciberrato-data/nunolau-ciberRatoTools/Labs/PathFinder/pathFinderDefault_lab.xml")
+    else {
+        println!("note: ../shared is absent; specific corpus checks skipped");
+        return;
+    };
+    let default = rato_sim::format::default_maze();
+    assert_eq!(
+        parse_lab("pf", &pathfinder).expect("parses").value,
+        default.lab
+    );
+
+    // param4.xml: RequestsPerCycle is a typo (ignored), CollisionLatency the writer's spelling (ignored).
+    let p4 = shared("ciberrato-data/nunolau-ciberRatoTools/simulator/param4.xml").expect("present");
+    let p = parse_params("param4.xml", &p4).expect("parses");
+    assert_eq!(p.value.n_requests_per_cycle, 0);
+    assert!(p.value.obstacle_requestable);
+    assert_eq!(
+        (
+            p.value.compass_latency,
+            p.value.collision_latency,
+            p.value.cycle_time_ms
+        ),
+        (5, 0, 25)
+    );
+    assert_eq!(p.warnings.len(), 2, "{:?}", p.warnings);
+
+    // An iris line maze with diagonals: every segment is a height-0 floor line, some oblique.
+    let c1 =
+        shared("ciberrato-data/iris-ua-ciberRatoTools/Labs/rmi-2324/C1-lab.xml").expect("present");
+    let lab = parse_lab("C1-lab.xml", &c1).expect("parses").value;
+    assert!(lab.walls.iter().all(|w| w.height == 0.0));
+    let oblique = lab
+        .walls
+        .iter()
+        .filter(|w| w.corners[0].x != w.corners[3].x && w.corners[0].y != w.corners[1].y)
+        .count();
+    assert!(oblique >= 8, "{oblique} diagonal bands");
+
+    // pc-2425: 4-high row walls plus iris floor lines drawn by '-' runs in cell rows.
+    let pc =
+        shared("ciberrato-data/iris-ua-ciberRatoTools/Labs/pc-2425/C1-lab.xml").expect("present");
+    let lab = parse_lab("pc.xml", &pc).expect("parses").value;
+    let floor = lab.walls.iter().filter(|w| w.height == 0.0).count();
+    assert!(
+        floor == 5 && lab.walls.iter().any(|w| w.height == 4.0),
+        "{floor} floor lines"
+    );
+
+    // A 1998 polygon arena and a grid with a 360-degree heading.
+    let mr =
+        shared("ciberrato-data/nunolau-ciberRatoTools/Labs/wallsMicRato98.xml").expect("present");
+    let lab = parse_lab("mr98", &mr).expect("parses").value;
+    assert_eq!(
+        (lab.width, lab.walls.len(), lab.targets[0].radius),
+        (17.5, 2, 2.0)
+    );
+    let g =
+        shared("ciberrato-data/nunolau-ciberRatoTools/Labs/CiberRato2005/Ciber2005_Manga3Grid.xml")
+            .expect("present");
+    assert_eq!(
+        parse_grid("g", &g).expect("parses").value.positions[0].heading_deg,
+        360.0
+    );
+
+    // A classic 16 x 16 micromouse maze.
+    let jp = shared("micromouse/classic/japan2000.txt").expect("present");
+    let m = parse_micromouse("japan2000.txt", &jp, &MicromouseOptions::default())
+        .expect("imports")
+        .value;
+    assert_eq!((m.lab.width, m.lab.height), (32.0, 32.0));
+    assert_eq!(m.lab.targets[0].center, rato_types::Point::new(16.0, 16.0));
+    assert_eq!(m.lab.targets[0].radius, 1.0);
+    let start = m.grid.positions[0];
+    assert_eq!(
+        (start.position.x, start.position.y, start.heading_deg),
+        (1.0, 1.0, 90.0)
+    );
+    assert_eq!(m.params.sim_time, 4800);
+}
