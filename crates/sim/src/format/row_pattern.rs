@@ -183,24 +183,27 @@ fn horizontal(start: usize, end: usize, pos: f64, height: f64, iris: bool) -> Wa
 /// 0.2 wide. Corners are listed counter-clockwise (iris lists `\` clockwise; the winding does
 /// not change any distance, ray or corner computation).
 fn diagonal(col: usize, pos: f64, height: f64, rising: bool) -> Wall {
-    let h = 0.1 * libm::cos(std::f64::consts::FRAC_PI_4);
+    // Offsets across the band: the official code uses cos for x and sin for y (they differ
+    // in the last bit at π/4).
+    let hx = 0.1 * libm::cos(std::f64::consts::FRAC_PI_4);
+    let hy = 0.1 * libm::sin(std::f64::consts::FRAC_PI_4);
     let xa = (col as f64 / 3.0) * CELL;
     let xb = ((col as f64 + 3.0) / 3.0) * CELL;
     let ylo = (pos * 0.5) * CELL;
     let yhi = (pos * 0.5 + 1.0) * CELL;
     let corners = if rising {
         vec![
-            Point::new(xa - h, ylo + h),
-            Point::new(xa + h, ylo - h),
-            Point::new(xb + h, yhi - h),
-            Point::new(xb - h, yhi + h),
+            Point::new(xa - hx, ylo + hy),
+            Point::new(xa + hx, ylo - hy),
+            Point::new(xb + hx, yhi - hy),
+            Point::new(xb - hx, yhi + hy),
         ]
     } else {
         vec![
-            Point::new(xb - h, ylo - h),
-            Point::new(xb + h, ylo + h),
-            Point::new(xa + h, yhi + h),
-            Point::new(xa - h, yhi - h),
+            Point::new(xb - hx, ylo - hy),
+            Point::new(xb + hx, ylo + hy),
+            Point::new(xa + hx, yhi + hy),
+            Point::new(xa - hx, yhi - hy),
         ]
     };
     Wall { height, corners }
