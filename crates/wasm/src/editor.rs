@@ -35,9 +35,17 @@ fn js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsError> {
         .map_err(|e| JsError::new(&e.to_string()))
 }
 
-fn load(lab_file: &str, lab_text: &str, grid_file: Option<String>, grid_text: Option<String>) -> Result<EditMaze, JsError> {
-    let grid = grid_text.as_deref().map(|t| (grid_file.as_deref().unwrap_or("grid.xml"), t));
-    let parsed = format::load_maze(lab_file, lab_text, grid, None).map_err(|e| JsError::new(&e.to_string()))?;
+fn load(
+    lab_file: &str,
+    lab_text: &str,
+    grid_file: Option<String>,
+    grid_text: Option<String>,
+) -> Result<EditMaze, JsError> {
+    let grid = grid_text
+        .as_deref()
+        .map(|t| (grid_file.as_deref().unwrap_or("grid.xml"), t));
+    let parsed = format::load_maze(lab_file, lab_text, grid, None)
+        .map_err(|e| JsError::new(&e.to_string()))?;
     Ok(EditMaze::from_lab(&parsed.value.lab, &parsed.value.grid))
 }
 
@@ -52,19 +60,43 @@ impl MazeEditor {
     /// An empty maze of `cols` × `rows` cells (start bottom-left, target top-right).
     #[wasm_bindgen(constructor)]
     pub fn new(cols: usize, rows: usize) -> MazeEditor {
-        MazeEditor { editor: Editor::new(EditMaze::empty(cols, rows)) }
+        MazeEditor {
+            editor: Editor::new(EditMaze::empty(cols, rows)),
+        }
     }
 
     /// An editor on a lab file (CiberRato XML or micromouse text) and an optional grid file.
     /// Errors carry the located message (`file:line:col: error: …`).
     #[wasm_bindgen(js_name = fromFiles)]
-    pub fn from_files(lab_file: &str, lab_text: &str, grid_file: Option<String>, grid_text: Option<String>) -> Result<MazeEditor, JsError> {
-        Ok(MazeEditor { editor: Editor::new(load(lab_file, lab_text, grid_file, grid_text)?) })
+    pub fn from_files(
+        lab_file: &str,
+        lab_text: &str,
+        grid_file: Option<String>,
+        grid_text: Option<String>,
+    ) -> Result<MazeEditor, JsError> {
+        Ok(MazeEditor {
+            editor: Editor::new(load(lab_file, lab_text, grid_file, grid_text)?),
+        })
+    }
+
+    /// An editor on a share code (the URL fragment). Errors say where the code is broken.
+    #[wasm_bindgen(js_name = fromShare)]
+    pub fn from_share(code: &str) -> Result<MazeEditor, JsError> {
+        let maze = share::decode(code).map_err(|e| JsError::new(&e.to_string()))?;
+        Ok(MazeEditor {
+            editor: Editor::new(maze),
+        })
     }
 
     /// Replaces the maze by files (one undo step); on error the maze is unchanged.
     #[wasm_bindgen(js_name = loadFiles)]
-    pub fn load_files(&mut self, lab_file: &str, lab_text: &str, grid_file: Option<String>, grid_text: Option<String>) -> Result<(), JsError> {
+    pub fn load_files(
+        &mut self,
+        lab_file: &str,
+        lab_text: &str,
+        grid_file: Option<String>,
+        grid_text: Option<String>,
+    ) -> Result<(), JsError> {
         let maze = load(lab_file, lab_text, grid_file, grid_text)?;
         self.replace(maze)
     }
@@ -78,23 +110,41 @@ impl MazeEditor {
 
     /// Replaces the maze by a generated one (one undo step): `cols` × `rows` cells, `loops`
     /// share of walls removed (0..1), `seed`.
-    pub fn generate(&mut self, cols: usize, rows: usize, loops: f64, seed: u64) -> Result<(), JsError> {
-        let maze = generate(GenerateOptions { cols, rows, loops, seed }).map_err(|e| JsError::new(&e.to_string()))?;
+    pub fn generate(
+        &mut self,
+        cols: usize,
+        rows: usize,
+        loops: f64,
+        seed: u64,
+    ) -> Result<(), JsError> {
+        let maze = generate(GenerateOptions {
+            cols,
+            rows,
+            loops,
+            seed,
+        })
+        .map_err(|e| JsError::new(&e.to_string()))?;
         self.replace(maze)
     }
 
     fn replace(&mut self, maze: EditMaze) -> Result<(), JsError> {
-        self.apply_op(Op::Replace { maze: Box::new(maze) }).map(|_| ())
+        self.apply_op(Op::Replace {
+            maze: Box::new(maze),
+        })
+        .map(|_| ())
     }
 
     fn apply_op(&mut self, op: Op) -> Result<bool, JsError> {
-        self.editor.apply(op).map_err(|e| JsError::new(&e.to_string()))
+        self.editor
+            .apply(op)
+            .map_err(|e| JsError::new(&e.to_string()))
     }
 
     /// Applies one edit, given as `{op: "toggle_wall", edge: {orient, i, j}}` and so on
     /// (`rato_sim::edit::Op`, snake_case). Returns whether the maze changed.
     pub fn apply(&mut self, op: JsValue) -> Result<bool, JsError> {
-        let op: Op = serde_wasm_bindgen::from_value(op).map_err(|e| JsError::new(&format!("bad edit: {e}")))?;
+        let op: Op = serde_wasm_bindgen::from_value(op)
+            .map_err(|e| JsError::new(&format!("bad edit: {e}")))?;
         self.apply_op(op)
     }
 
@@ -167,7 +217,11 @@ impl MazeEditor {
     /// The maze as micromouse text (only for mazes on the lattice).
     pub fn micromouse(&self) -> Result<String, JsError> {
         let m = self.editor.maze();
-        let maze = Maze { lab: m.to_lab(), grid: m.to_grid(), params: SimParams::default() };
+        let maze = Maze {
+            lab: m.to_lab(),
+            grid: m.to_grid(),
+            params: SimParams::default(),
+        };
         format::write_micromouse(&maze).map_err(|e| JsError::new(&e.to_string()))
     }
 
@@ -181,13 +235,21 @@ impl MazeEditor {
     /// units of its line, or `null`.
     #[wasm_bindgen(js_name = nearestEdge)]
     pub fn nearest_edge(&self, x: f64, y: f64, tolerance: f64) -> Result<JsValue, JsError> {
-        js(&self.editor.maze().lattice.nearest_edge(Point::new(x, y), tolerance))
+        js(&self
+            .editor
+            .maze()
+            .lattice
+            .nearest_edge(Point::new(x, y), tolerance))
     }
 
     /// Whether a segment carries a wall (`orient` is "horizontal" or "vertical").
     #[wasm_bindgen(js_name = hasWall)]
     pub fn has_wall(&self, orient: &str, i: usize, j: usize) -> bool {
-        let orient = if orient == "horizontal" { Orient::Horizontal } else { Orient::Vertical };
+        let orient = if orient == "horizontal" {
+            Orient::Horizontal
+        } else {
+            Orient::Vertical
+        };
         self.editor.maze().lattice.wall(Edge { orient, i, j })
     }
 }

@@ -11,6 +11,7 @@
 #![cfg(target_arch = "wasm32")]
 #![warn(missing_docs)]
 
+mod editor;
 pub mod renderer;
 pub mod sim;
 
