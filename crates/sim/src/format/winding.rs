@@ -17,8 +17,18 @@ pub enum Winding {
     NotSimple(f64),
 }
 
+/// The official `cbPoint::angle`: ±π/2 when x is exactly 0 (−π/2 for the zero vector), else
+/// `atan2(y, x)`.
 fn angle(x: f64, y: f64) -> f64 {
-    libm::atan2(y, x)
+    if x == 0.0 {
+        if y > 0.0 {
+            std::f64::consts::FRAC_PI_2
+        } else {
+            -std::f64::consts::FRAC_PI_2
+        }
+    } else {
+        libm::atan2(y, x)
+    }
 }
 
 /// Angle of `(x, y)` rotated by `-by` (the official `rotate(-ang).angle()`).
