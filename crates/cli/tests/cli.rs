@@ -236,3 +236,70 @@ fn bench_prints_a_table_and_writes_json_and_markdown() {
     let md = std::fs::read_to_string(&md).unwrap_or_default();
     assert!(md.starts_with("| maze |"), "{md}");
 }
+
+fn repo(rel: &str) -> String {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .join(rel)
+        .display()
+        .to_string()
+}
+
+#[test]
+fn every_shipped_maze_checks_and_every_manifest_entry_exists() {
+    let dir = PathBuf::from(repo("mazes"));
+    let mut files: Vec<String> = std::fs::read_dir(&dir)
+        .map(|rd| {
+            rd.filter_map(Result::ok)
+                .map(|e| e.path())
+                .filter(|p| p.is_file())
+                .collect::<Vec<_>>()
+        })
+        .unwrap_or_default()
+        .into_iter()
+        .filter(|p| p.extension().is_some_and(|e| e == "xml" || e == "txt"))
+        .map(|p| p.display().to_string())
+        .collect();
+    files.sort();
+    assert!(
+        files.len() >= 10,
+        "mazes/ holds the shipped labs: {files:?}"
+    );
+    let mut args = vec!["check", "--quiet"];
+    args.extend(files.iter().map(String::as_str));
+    let o = ratolab(&args);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for m in ["mazes.json", "unreachable.json"] {
+        let path = dir.join("manifests").join(m);
+        let items: Value =
+            serde_json::from_str(&std::fs::read_to_string(&path).unwrap_or_default())
+                .unwrap_or(Value::Null);
+        let items = items.as_array().cloned().unwrap_or_default();
+        assert!(!items.is_empty(), "{m}");
+        for it in items {
+            for key in ["lab", "grid", "params"] {
+                if let Some(rel) = it[key].as_str() {
+                    assert!(dir.join("manifests").join(rel).is_file(), "{m}: {rel}");
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn convert_normalises_a_lab() {
+    let out = tmp("default-normalised.xml");
+    let o = ratolab(&[
+        "convert",
+        &repo("mazes/default-lab.xml"),
+        &out.display().to_string(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&out).unwrap_or_default();
+    assert!(
+        text.contains("<Lab") && text.contains("<Wall") && !text.contains("<Row"),
+        "{text}"
+    );
+    let o = ratolab(&["check", &out.display().to_string()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+}
