@@ -61,6 +61,8 @@ pub struct PathfinderAgent {
     pub(crate) return_waypoints: Vec<Point>,
     pub(crate) settle: u32,
     pub(crate) probe: Option<Probe>,
+    /// Consecutive flood fills that found nothing (unreachable-target confirmation).
+    pub(crate) empty_floods: u32,
     /// Stuck guard: where and when the robot last made progress.
     pub(crate) anchor: (Point, u32),
     pub(crate) replans: u64,
@@ -111,6 +113,7 @@ impl PathfinderAgent {
             return_waypoints: Vec::new(),
             settle: 0,
             probe: None,
+            empty_floods: 0,
             anchor: (Point::default(), 0),
             replans: 0,
             last_replan_reason: String::new(),

@@ -82,15 +82,20 @@ pub struct AgentConfig {
     /// Also mark every cell under the robot's body as visited (improvement). Paper: false (only
     /// the centre cell).
     pub mark_footprint: bool,
+    /// Walls exist only on maze-cell boundaries (row labs, micromouse): a hit whose end point is
+    /// farther than 0.3 from every boundary line of the start-centred lattice adds no wall
+    /// observation (it is one of the cone's ±30° sub-rays painting the arc short of the real
+    /// wall). Paper: false.
+    pub wall_lines_only: bool,
     /// Maze-cell side, units. Default 2.0.
     pub square_size: f64,
     /// Flood fill ignores UNKNOWN cells nearer than this many grid cells. Default 10.
     pub explore_min_cost_cells: u32,
     /// Clearance radii (cells) the flood fill tries in order, largest first: a cell is usable if
     /// its (2r+1)² neighbourhood holds no WALL. Paper text: robot diameter first (2), then the
-    /// minimal size. The minimal size here is 1 (a 3 × 3 square), not the text's 0: with 0 the
-    /// flood fill leaks through one-cell holes of the evidence grid's wall lines and never ends
-    /// in a closed maze. (The author's final code used only 0.)
+    /// minimal size (0). (The author's final code used only 0.) With 0 the flood fill can leak
+    /// through one-cell holes of the evidence grid's wall lines; the blocked-path and stuck
+    /// guards close such holes.
     pub flood_clearance_cells: Vec<usize>,
     /// Within this many grid cells of the search start the clearance rule is relaxed to 0, so a
     /// robot standing next to over-marked wall arcs can still leave (fix; the original had no
@@ -135,9 +140,18 @@ pub struct AgentConfig {
     pub reverse_power: f64,
     /// Side-wall position correction.
     pub correction: CorrectionConfig,
+    /// Lattice localisation ([`crate::lattice`]); `None` disables it (paper).
+    pub lattice: Option<crate::lattice::LatticeConfig>,
     /// Cycles an unreachable-looking exploration goal is probed by rotating in place before it is
     /// given up (the fix for the post-visit trap; 0 disables the guard). Default 24.
     pub probe_cycles: u32,
+    /// Look-arounds in place before an empty flood fill is believed and the agent ends in
+    /// TARGET_UNREACHABLE (spurious wall rings from over-marked arcs wash out meanwhile).
+    /// Default 3.
+    pub unreachable_confirm_probes: u32,
+    /// The blocked-path guard ([`crate::blocked`]): paint the wall the front sensor or bumper
+    /// reports across a waypoint ahead, and replan return paths (fix). Default true.
+    pub blocked_path_guard: bool,
     /// Cycles without moving 0.5 units in an exploring state before the robot stops to look
     /// around in place (stuck guard; 0 disables). Default 60.
     pub stuck_cycles: u32,
@@ -175,9 +189,10 @@ impl AgentConfig {
             ray_range: 1.0,
             sensor_offset: 0.5,
             mark_footprint: false,
+            wall_lines_only: false,
             square_size: 2.0,
             explore_min_cost_cells: 10,
-            flood_clearance_cells: vec![2, 1],
+            flood_clearance_cells: vec![2, 0],
             clearance_relax_cells: 2,
             astar_clearance_cells: vec![0],
             waypoint_reached: 0.2,
@@ -198,9 +213,12 @@ impl AgentConfig {
             reverse_distance: 0.2,
             reverse_power: -0.1,
             correction: CorrectionConfig::code(),
+            lattice: None,
             probe_cycles: 24,
             replan_cooldown_cycles: 0,
             stuck_cycles: 60,
+            blocked_path_guard: true,
+            unreachable_confirm_probes: 3,
         }
     }
 
@@ -213,11 +231,14 @@ impl AgentConfig {
         }
     }
 
-    /// Improvements beyond the paper: footprint marking, derivative reset, clearance-aware A*.
+    /// Improvements beyond the paper: walls only on the maze lattice, lattice localisation,
+    /// footprint marking, derivative reset, clearance-aware A*.
     pub fn tuned() -> Self {
         Self {
             name: "tuned".into(),
             mark_footprint: true,
+            wall_lines_only: true,
+            lattice: Some(crate::lattice::LatticeConfig::default()),
             reset_derivative: true,
             astar_clearance_cells: vec![2, 0],
             replan_cooldown_cycles: 0,

@@ -88,6 +88,7 @@ impl PathfinderAgent {
         if let Some(out) = self.probing() {
             return out;
         }
+        self.blocked_ahead();
         if let Some(reason) = self.replan_trigger() {
             self.replanned(reason);
             let c = &self.config;
@@ -101,6 +102,18 @@ impl PathfinderAgent {
                 &mut self.scratch,
             );
             match found {
+                None if self.empty_floods < self.config.unreachable_confirm_probes => {
+                    // Possibly a spurious wall ring (over-marked arcs): look around in place,
+                    // which adds ground evidence, then try again.
+                    self.empty_floods += 1;
+                    self.waypoints.clear();
+                    self.replanned("nothing to explore: looking around");
+                    self.probe = Some(Probe {
+                        cycles_left: self.config.probe_cycles.max(1),
+                        mark: false,
+                    });
+                    return (0.0, 0.0);
+                }
                 None => {
                     self.waypoints.clear();
                     self.exploration_cells.clear();
@@ -109,7 +122,10 @@ impl PathfinderAgent {
                     self.leds.end = Some(true);
                     return (0.0, 0.0);
                 }
-                Some((cells, _)) => self.take_exploration_path(cells),
+                Some((cells, _)) => {
+                    self.empty_floods = 0;
+                    self.take_exploration_path(cells)
+                }
             }
         }
         self.follow()
@@ -256,6 +272,7 @@ impl PathfinderAgent {
         if let Some(out) = self.probing() {
             return out;
         }
+        self.blocked_ahead();
         if let Some(reason) = self.replan_trigger() {
             self.replanned(reason);
             let goal = self
@@ -311,6 +328,11 @@ impl PathfinderAgent {
             self.set_state(AgentState::PrepareToReturn);
             return self.prepare_to_return();
         }
+        if self.blocked_ahead() {
+            if let Some(obj) = self.objective {
+                self.replan_known_to(obj);
+            }
+        }
         if self.waypoints.is_empty() {
             if let Some(p) = self.objective_point {
                 return self.pd.follow(self.pose.pose, p, &self.config);
@@ -341,6 +363,10 @@ impl PathfinderAgent {
             self.set_state(AgentState::Finished);
             self.leds.end = Some(true);
             return (0.0, 0.0);
+        }
+        if self.blocked_ahead() {
+            self.replan_known_to(self.start_cell);
+            self.return_waypoints = self.waypoints.clone();
         }
         if self.waypoints.is_empty() {
             return self.pd.follow(self.pose.pose, home, &self.config);

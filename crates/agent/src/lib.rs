@@ -16,12 +16,14 @@
 
 pub mod agent;
 pub mod astar;
+pub mod blocked;
 pub mod config;
 pub mod controller;
 pub mod correction;
 mod debug_view;
 mod decisions;
 pub mod flood_fill;
+pub mod lattice;
 pub mod mapping;
 pub mod occupancy;
 pub mod path;

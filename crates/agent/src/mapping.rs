@@ -35,8 +35,14 @@ pub fn integrate(
             let hit = d < config.ray_range;
             let len = if hit { d } else { config.ray_range };
             touched.clear();
-            if let Some(end) = grid.index_of(Point::new(origin.x + len * c, origin.y + len * s)) {
-                if hit {
+            let end_point = Point::new(origin.x + len * c, origin.y + len * s);
+            if let Some(end) = grid.index_of(end_point) {
+                if hit
+                    && config.wall_lines_only
+                    && !near_lattice_line(end_point, config.square_size)
+                {
+                    // Not a possible wall position: free up to here, nothing learnt at the end.
+                } else if hit {
                     grid.add_wall(end);
                 } else {
                     grid.add_ground(end);
@@ -58,6 +64,17 @@ pub fn integrate(
         }
     }
     visit_body(grid, pose, config);
+}
+
+/// Whether `p` lies within 0.3 of a maze-cell boundary line (odd multiples of half a square,
+/// the start being a cell centre).
+pub fn near_lattice_line(p: Point, square: f64) -> bool {
+    let half = square / 2.0;
+    let off = |v: f64| {
+        let k = libm::round((v - half) / square);
+        (v - half - k * square).abs()
+    };
+    off(p.x) < 0.3 || off(p.y) < 0.3
 }
 
 /// Marks the robot-centre cell visited (and, with `mark_footprint`, every cell whose centre lies

@@ -1,0 +1,89 @@
+//! The blocked-path guard (a fix beyond the paper): when the front sensor sees a wall closer
+//! than the obstacle limit while the next waypoint lies straight ahead beyond it, or the bumper
+//! fires while driving toward it, the map is wrong there (an evidence hole in a wall line). The
+//! cells in front get wall observations until they read WALL, and return paths — which the
+//! original never replanned — are recomputed over known cells.
+
+use rato_types::{CellState, Point};
+
+use crate::agent::{PathfinderAgent, FRONT};
+use crate::astar::astar_with_fallback;
+use crate::controller::heading_error_deg;
+use crate::path::waypoints;
+use crate::search::Traverse;
+
+/// Waypoint bearing tolerance for "straight ahead", degrees.
+const AHEAD_DEG: f64 = 25.0;
+
+impl PathfinderAgent {
+    /// Whether the current waypoint is blocked by what the front sensor (or bumper) reports; if
+    /// so, paints the wall ahead into the map. Returns true when it painted.
+    pub(crate) fn blocked_ahead(&mut self) -> bool {
+        if !self.config.blocked_path_guard {
+            return false;
+        }
+        let Some(&next) = self.waypoints.first() else {
+            return false;
+        };
+        let pose = self.pose.pose;
+        if heading_error_deg(pose, next).abs() > AHEAD_DEG {
+            return false;
+        }
+        let front = self.filters.distance(FRONT).unwrap_or(f64::INFINITY);
+        let sensed = front < self.config.obstacle_limit;
+        if !(sensed || self.bumped) {
+            return false;
+        }
+        let d = if sensed { front } else { 0.05 };
+        let reach = self.config.sensor_offset + d;
+        if pose.position().distance(next) <= reach + 0.25 {
+            return false;
+        }
+        let (c, s) = (libm::cos(pose.heading), libm::sin(pose.heading));
+        let mut painted = false;
+        for lateral in [-0.25, 0.0, 0.25] {
+            for extra in [0.0, 0.1] {
+                let r = reach + extra;
+                let p = Point::new(pose.x + r * c - lateral * s, pose.y + r * s + lateral * c);
+                let Some(idx) = self.grid.index_of(p) else {
+                    continue;
+                };
+                if self.grid.is_visited(idx) {
+                    continue;
+                }
+                let mut guard = 0;
+                while self.grid.state(idx) != CellState::Wall && guard < 64 {
+                    self.grid.add_wall(idx);
+                    guard += 1;
+                }
+                painted = true;
+            }
+        }
+        if painted {
+            self.replanned("path blocked: wall painted");
+        }
+        painted
+    }
+
+    /// Recomputes the known path from the robot to `goal` as the new waypoint list.
+    pub(crate) fn replan_known_to(&mut self, goal: usize) {
+        let (cl, relax) = (
+            &self.config.astar_clearance_cells,
+            self.config.clearance_relax_cells,
+        );
+        let from = self.robot_cell();
+        let cells = astar_with_fallback(
+            &self.grid,
+            from,
+            goal,
+            Traverse::Known,
+            cl,
+            relax,
+            &mut self.scratch,
+        )
+        .unwrap_or_default();
+        let robot = self.pose.pose.position();
+        self.waypoints = waypoints(&self.grid, &cells, robot, self.config.square_size);
+        self.exploration_cells = cells;
+    }
+}
