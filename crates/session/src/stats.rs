@@ -31,7 +31,8 @@ pub struct RunStats {
     pub finish_cycle: Option<u32>,
     /// `finish_cycle − return_start_cycle`, when both exist.
     pub return_cycles: Option<u32>,
-    /// Shortest path of a radius-0.5 disc from the target centre to the start position, units.
+    /// Shortest path of a radius-0.5 disc to the start position from where the return started
+    /// (from the centre of target 0 before a return), units; `None` if unreachable.
     pub return_distance_lower_bound: Option<f64>,
     /// `ceil(return_distance_lower_bound / 0.15)`: the physical lower bound of the return.
     pub return_cycles_lower_bound: Option<u32>,

@@ -32,6 +32,10 @@ pub struct Args {
     /// Print one JSON object with the run statistics.
     #[arg(long)]
     pub json: bool,
+    /// Write the run's event trace (state changes, targets, collisions, LEDs, replans) to FILE
+    /// as JSON lines.
+    #[arg(long, value_name = "FILE")]
+    pub events: Option<PathBuf>,
     /// Print the agent names and exit.
     #[arg(long)]
     pub list_agents: bool,
@@ -50,7 +54,7 @@ pub fn run(args: Args) -> CliResult {
         grid: args.grid.clone(),
         params: args.params.clone(),
     };
-    let mut maze = load_maze(&files, args.json)?;
+    let mut maze = load_maze(&files, false)?;
     args.noise.apply(&mut maze.params);
     let started = Instant::now();
     let mut session = Session::from_names(
@@ -70,6 +74,16 @@ pub fn run(args: Args) -> CliResult {
     stats.wall_ms = wall_ms;
     if let Some(lab) = &args.lab {
         stats.lab = lab.display().to_string();
+    }
+    if let Some(path) = &args.events {
+        let mut text = String::new();
+        for e in session.events() {
+            let line =
+                serde_json::to_string(e).map_err(|e| CliError::failed(format!("error: {e}")))?;
+            text.push_str(&line);
+            text.push('\n');
+        }
+        std::fs::write(path, text).map_err(|e| CliError::io(path, &e))?;
     }
     if args.json {
         let text =
