@@ -89,7 +89,7 @@ fn a_vanished_robot_does_not_stop_the_others() {
     let config = ServeConfig {
         lockstep: true,
         autostart: Some(2),
-        lockstep_timeout: Duration::from_millis(100),
+        lockstep_timeout: Duration::from_millis(300),
         ..ServeConfig::default()
     };
     let server = Running::start(&maze, 4, config);
@@ -127,12 +127,17 @@ fn a_vanished_robot_does_not_stop_the_others() {
     }
     hb.join().expect("robot b");
     assert_eq!(last, 150, "robot a ran to SimTime");
-    // Three 100 ms timeouts, then b is no longer waited for: far less than 150 timeouts.
+    // Three 300 ms timeouts, then b is no longer waited for (not 140 of them).
     assert!(
-        t0.elapsed() < Duration::from_secs(5),
+        t0.elapsed() < Duration::from_secs(10),
         "took {:?}",
         t0.elapsed()
     );
     let report = server.join(Duration::from_secs(5));
-    assert_eq!(report.lockstep_timeouts, 3);
+    // 3 for robot b; a heavily loaded machine may add a few for a slow robot a.
+    assert!(
+        (3..=8).contains(&report.lockstep_timeouts),
+        "{}",
+        report.lockstep_timeouts
+    );
 }

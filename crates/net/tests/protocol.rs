@@ -1,4 +1,4 @@
-//! Integration test: `serve` on a free loopback port, driven by an independent client written
+//! Integration test: `serve --lockstep` on a free loopback port, driven by an independent client written
 //! here (raw UDP and string checks, not `rato_net::codec`): registration, viewer, start, a few
 //! hundred cycles of Actions and Measures, Say range, several Actions per cycle, refusals.
 
@@ -98,7 +98,11 @@ fn register(raw: &Raw, server: std::net::SocketAddr, text: &str) -> (String, std
 
 #[test]
 fn serve_speaks_the_ciberrato_protocol() {
-    let server = Running::start(&maze(), 7, ServeConfig::default());
+    let config = ServeConfig {
+        lockstep: true,
+        ..ServeConfig::default()
+    };
+    let server = Running::start(&maze(), 7, config);
     let reception = server.addr;
 
     // A viewer: Reply with Parameters, then the lab as polygons and the grid.
@@ -154,54 +158,66 @@ fn serve_speaks_the_ciberrato_protocol() {
         assert_eq!(reply, "<Reply Status=\"Refused\"></Reply>\n");
     }
 
-    // Before Start: Time 0, Stop on.
-    let (m, from) = r1.recv_starting("<Measures", T).expect("first Measures");
-    assert_eq!(from, p1, "Measures come from the robot's own port");
-    check_measures(&m);
-    assert_eq!(time_of(&m), 0);
-    assert!(m.contains("<Buttons Start=\"Off\" Stop=\"On\"/>"), "{m}");
-
-    // Robots 2 and 3 and the viewer are drained in threads (socket buffers are finite).
-    let drain = |raw: Raw, prefix: &'static str| {
-        std::thread::spawn(move || {
-            let mut got = Vec::new();
-            while let Some((m, _)) = raw.recv_starting(prefix, T) {
-                got.push(m);
-            }
-            got
-        })
-    };
-    let h2 = drain(r2, "<Measures");
-    let h3 = drain(r3, "<Measures");
-    let viewer_sock = Raw {
+    // Before Start: Time 0, Stop on; each robot answers its first Measures (lock-step).
+    let robots = [(&r1, p1), (&r2, p2), (&r3, p3)];
+    for (raw, port) in robots {
+        let (m, from) = raw.recv_starting("<Measures", T).expect("first Measures");
+        assert_eq!(from, port, "Measures come from the robot's own port");
+        check_measures(&m);
+        assert_eq!(time_of(&m), 0);
+        assert!(m.contains("<Buttons Start=\"Off\" Stop=\"On\"/>"), "{m}");
+        raw.send(port, "<Actions LeftMotor=\"0\" RightMotor=\"0\"/>");
+    }
+    // The viewer is drained in a thread (socket buffers are finite).
+    let viewer_rx = Raw {
         sock: viewer.sock.try_clone().expect("clone"),
     };
-    let hv = drain(viewer_sock, "<Robot ");
+    let hv = std::thread::spawn(move || {
+        let mut got = Vec::new();
+        while let Some((m, _)) = viewer_rx.recv_starting("<Robot ", T) {
+            got.push(m);
+        }
+        got
+    });
     viewer.send(vport, "<Start/>");
-    let mut last_time = 0;
-    let mut said = false;
-    let mut heard_by_1 = Vec::new();
-    let mut finished_seen = false;
-    let mut running_measures = 0;
-    while let Some((m, _)) = r1.recv_starting("<Measures", T) {
-        let (_, msgs) = check_measures(&m);
-        let t = time_of(&m);
-        assert!(
-            t == last_time || t == last_time + 1,
-            "no Measures missed: {last_time} -> {t}"
-        );
-        if t == SIM_TIME && m.contains("<Buttons Start=\"Off\" Stop=\"Off\"/>") {
-            finished_seen = true;
-            break;
+
+    // Lock-step: the cycle waits for all three robots, so robot 1's two Actions datagrams of
+    // cycle 20 (sent before robots 2 and 3 answer) are certainly applied in the same step.
+    let mut heard: [Vec<(u32, String, String)>; 3] = Default::default();
+    for t in 1..=SIM_TIME {
+        for (k, (raw, _)) in robots.iter().enumerate() {
+            let m = loop {
+                let (m, _) = raw
+                    .recv_starting("<Measures", T)
+                    .expect("a Measures every cycle");
+                if time_of(&m) > 0 {
+                    break m;
+                }
+            };
+            assert_eq!(
+                time_of(&m),
+                t,
+                "robot {}: no Measures missed or repeated",
+                k + 1
+            );
+            let (_, msgs) = check_measures(&m);
+            heard[k].extend(msgs.into_iter().map(|(f, b)| (t, f, b)));
+            if t == SIM_TIME {
+                assert!(
+                    m.contains("<Buttons Start=\"Off\" Stop=\"Off\"/>"),
+                    "FINISHED: {m}"
+                );
+            } else {
+                assert!(m.contains("<Buttons Start=\"On\" Stop=\"Off\"/>"), "{m}");
+            }
+            if k == 0 && t > 20 {
+                assert!(
+                    m.contains("VisitingLed=\"Off\""),
+                    "the later VisitingLed wins"
+                );
+            }
         }
-        if t == 0 {
-            continue;
-        }
-        running_measures += 1;
-        assert!(m.contains("<Buttons Start=\"On\" Stop=\"Off\"/>"), "{m}");
-        heard_by_1.extend(msgs.into_iter().map(|(f, b)| (t, f, b)));
-        last_time = t;
-        if t == 20 && !said {
+        if t == 20 {
             // Several Actions in one cycle, in arrival order: the later Say and LED win.
             r1.send(
                 p1,
@@ -211,54 +227,19 @@ fn serve_speaks_the_ciberrato_protocol() {
                 p1,
                 "<Actions VisitingLed=\"Off\"><Say><![CDATA[second]]></Say></Actions>\0",
             );
-            said = true;
         } else {
             r1.send(p1, "<Actions LeftMotor=\"0.02\" RightMotor=\"0.03\"/>");
         }
-        if t == 60 {
-            r1.send(
-                p1,
-                "<Actions EndLed=\"Off\" ReturningLed=\"Off\" VisitingLed=\"Off\"/>",
-            );
-        }
-        if t > 25 {
-            assert!(
-                m.contains("VisitingLed=\"Off\""),
-                "the later VisitingLed wins"
-            );
-        }
+        r2.send(p2, "<Actions LeftMotor=\"0\" RightMotor=\"0\"/>\0");
+        r3.send(p3, "<Actions LeftMotor=\"-0.01\" RightMotor=\"0.01\"/>");
     }
-    assert!(
-        finished_seen,
-        "the run ends at SimTime with both buttons off"
-    );
-    assert!(
-        running_measures >= SIM_TIME - 1,
-        "{running_measures} running Measures"
-    );
+    let said = vec![(21, "1".to_string(), "second".to_string())];
     assert_eq!(
-        heard_by_1,
-        vec![(21, "1".to_string(), "second".to_string())],
+        heard[0], said,
         "the speaker hears its own (last) message, in the next Measures only"
     );
-
-    // Robot 3 (2.8 away) heard it; robot 2 (20 away) did not.
-    let heard = |all: Vec<String>| {
-        let mut heard = Vec::new();
-        for m in &all {
-            let (_, msgs) = check_measures(m);
-            heard.extend(msgs.into_iter().map(|(f, b)| (time_of(m), f, b)));
-        }
-        (all.len(), heard)
-    };
-    let (n3, heard3) = heard(h3.join().expect("robot 3"));
-    let (n2, heard2) = heard(h2.join().expect("robot 2"));
-    assert_eq!(heard3, vec![(21, "1".to_string(), "second".to_string())]);
-    assert!(heard2.is_empty(), "out of range");
-    assert!(
-        n2 > SIM_TIME as usize && n3 > SIM_TIME as usize,
-        "{n2} / {n3} Measures"
-    );
+    assert_eq!(heard[2], said, "robot 3, 2.8 away, hears it");
+    assert!(heard[1].is_empty(), "robot 2, 20 away, does not");
 
     // The viewer got one Robot status per robot and cycle.
     let statuses = hv.join().expect("viewer");

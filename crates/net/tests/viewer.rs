@@ -116,19 +116,25 @@ fn stop_start_remove_and_optional_sensors() {
         report.cycles
     );
     let t2 = h2.join().expect("robot 2");
-    assert!(
-        t2.iter().all(|&t| t <= removed_at + 1),
-        "no Measures after removal: {:?}",
-        t2.last()
-    );
     let statuses = hv.join().expect("viewer");
-    let removed = statuses
+    let removed_in = statuses
         .iter()
-        .any(|s| attr(s, "Id") == Some("2") && s.contains("State=\"Removed\""));
+        .find(|s| attr(s, "Id") == Some("2") && s.contains("State=\"Removed\""))
+        .and_then(|s| attr(s, "Time").and_then(|t| t.parse::<u32>().ok()))
+        .expect("the viewer saw robot 2 Removed");
+    assert!(
+        removed_in > removed_at,
+        "removal applied after the command was sent"
+    );
+    assert_eq!(
+        t2.iter().max(),
+        Some(&(removed_in - 1)),
+        "no Measures from the removal cycle on"
+    );
     let finished = statuses
         .iter()
         .any(|s| attr(s, "Id") == Some("1") && s.contains("State=\"Finished\""));
-    assert!(removed && finished, "viewer saw Removed and Finished");
+    assert!(finished, "viewer saw robot 1 Finished");
     assert_eq!(report.stats.len(), 2);
     assert_eq!(report.stats[1].final_state, "Removed");
     assert_eq!(report.stats[0].final_state, "Finished");
