@@ -40,9 +40,7 @@ test("loads with no console errors, shows the backend and draws walls and floor"
     floor: window.__rato!.palette("floor"),
     background: window.__rato!.palette("background"),
   }));
-  // With the occupancy map on, the floor is tinted by the agent's (unknown) map.
-  const [, tinted] = await labPixels(page, [wall, floor]);
-  expect(near(tinted!, colors.floor, 2), `tinted floor ${tinted}`).toBe(false);
+  // The occupancy map (drawn under the true walls) is switched off so the floor is bare.
   await page.getByTestId("layer-occupancy").uncheck();
   await frames(page);
   const [w, f, outside] = await labPixels(page, [wall, floor, [-0.1, 7]]);

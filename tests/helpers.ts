@@ -25,8 +25,8 @@ export async function boot(page: Page, url = "/"): Promise<Booted> {
   return { errors, firstFrameMs };
 }
 
-/** Waits until the app has drawn at least `n` more frames (so a change reaches the canvas). */
-export async function frames(page: Page, n = 2): Promise<void> {
+/** Waits until the app has drawn `n` more frames (a change redraws once when not running). */
+export async function frames(page: Page, n = 1): Promise<void> {
   const d0 = await page.evaluate(() => window.__rato!.stats().draws);
   await page.waitForFunction((d) => window.__rato!.stats().draws >= d, d0 + n);
 }

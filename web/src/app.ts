@@ -30,7 +30,7 @@ export interface TestHandle {
     fps: number;
     peakCps: number;
     draws: number;
-    run: { ms: number; cycles: number; frames: number; cps: number; fps: number };
+    run: { ms: number; cycles: number; frames: number; simMs: number; drawMs: number; panelMs: number; cps: number; fps: number };
   };
   walls(): Float64Array;
   summary(): client.Summary;
@@ -59,6 +59,9 @@ export class App implements EditorHost {
   private draws = 0;
   private stopped = false;
   private sizeKey = "";
+  private lastPanels = 0;
+  /** Period of the sensor panel and plot refresh while running, ms. */
+  static readonly PANEL_PERIOD_MS = 100;
 
   private constructor(
     private sim: SimHandle,
@@ -219,7 +222,9 @@ export class App implements EditorHost {
     let ran = 0;
     const running = this.controller.mode === "Running";
     if (running) {
+      const t0 = performance.now();
       ran = this.scheduler.tick(dt, (n) => this.sim.step(n));
+      this.stats.run.simMs += performance.now() - t0;
       if (this.sim.isOver) this.controller.send("finish");
     }
     this.resize();
@@ -239,20 +244,28 @@ export class App implements EditorHost {
 
   /** Draws the current frame and updates the panels; false when nothing was drawn. */
   private render(now: number, ran: number): boolean {
+    const t0 = performance.now();
     try {
       if (!this.renderer.draw(this.sim, this.layers.bits)) return false;
     } catch (e) {
       this.fail(e);
       return false;
     }
+    const t1 = performance.now();
+    this.stats.run.drawMs += t1 - t0;
     this.draws += 1;
     this.dirty = false;
     const s = this.sim.summary();
     this.readout.update(s);
-    this.sensors.update(s);
     this.plot.push(s.cycle, this.sim.irValues(), s.robots[0]?.pose_error);
-    this.plot.draw();
+    // The heavier panels follow at most every PANEL_PERIOD_MS while running.
+    if (this.controller.mode !== "Running" || now - this.lastPanels >= App.PANEL_PERIOD_MS) {
+      this.lastPanels = now;
+      this.sensors.update(s);
+      this.plot.draw();
+    }
     this.stats.frame(now, ran);
+    this.stats.run.panelMs += performance.now() - t1;
     return true;
   }
 

@@ -14,7 +14,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     let lab = std::fs::read_to_string(&a[0])?;
     let grid = std::fs::read_to_string(&a[1])?;
-    let (seed, cycles, agent, noise): (u64, u32, &str, f64) = (a[2].parse()?, a[3].parse()?, &a[4], a[5].parse()?);
+    let (seed, cycles, agent, noise): (u64, u32, &str, f64) =
+        (a[2].parse()?, a[3].parse()?, &a[4], a[5].parse()?);
     let file = |p: &str| p.rsplit('/').next().unwrap_or(p).to_string();
     let (lab_file, grid_file) = (file(&a[0]), file(&a[1]));
     let mut maze = load_maze(&lab_file, &lab, Some((&grid_file, &grid)), None)?.value;

@@ -39,13 +39,19 @@ pub fn has_panicked() -> bool {
 /// The agent profiles the session registry knows, default (`paper`) first.
 #[wasm_bindgen(js_name = agentNames)]
 pub fn agent_names() -> Vec<String> {
-    rato_session::names().into_iter().map(String::from).collect()
+    rato_session::names()
+        .into_iter()
+        .map(String::from)
+        .collect()
 }
 
 /// The layer names and bits of the renderer, as `[name, bit, name, bit, …]` strings.
 #[wasm_bindgen(js_name = layerNames)]
 pub fn layer_names() -> Vec<String> {
-    rato_render::Layers::NAMES.iter().map(|(n, _)| (*n).to_string()).collect()
+    rato_render::Layers::NAMES
+        .iter()
+        .map(|(n, _)| (*n).to_string())
+        .collect()
 }
 
 /// The bit of each layer, in the order of [`layer_names`].
@@ -76,7 +82,10 @@ pub fn legend() -> Vec<String> {
         ("IR cone", p::IR_CONE),
         ("collision", p::COLLISION),
     ];
-    items.iter().flat_map(|(n, c)| [(*n).to_string(), c.css()]).collect()
+    items
+        .iter()
+        .flat_map(|(n, c)| [(*n).to_string(), c.css()])
+        .collect()
 }
 
 /// Colours tests sample, as `[r, g, b, a]` sRGB bytes: `floor`, `wall`, `background`, `robot`.

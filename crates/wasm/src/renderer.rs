@@ -22,29 +22,47 @@ impl Renderer {
     /// Binds `canvas` with `backend` (`"webgpu"` or `"webgl"`). The canvas' `width`/`height`
     /// (device pixels) give the initial size. Fails with a message when no adapter is found; a
     /// canvas that failed with one backend cannot be reused for the other (make a new one).
-    pub async fn create(canvas: web_sys::HtmlCanvasElement, backend: String) -> Result<Renderer, JsError> {
+    pub async fn create(
+        canvas: web_sys::HtmlCanvasElement,
+        backend: String,
+    ) -> Result<Renderer, JsError> {
         let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
         desc.backends = match backend.as_str() {
             "webgpu" => wgpu::Backends::BROWSER_WEBGPU,
             "webgl" => wgpu::Backends::GL,
-            other => return Err(JsError::new(&format!("unknown backend '{other}' (webgpu or webgl)"))),
+            other => {
+                return Err(JsError::new(&format!(
+                    "unknown backend '{other}' (webgpu or webgl)"
+                )))
+            }
         };
         let (w, h) = (canvas.width(), canvas.height());
         let instance = wgpu::Instance::new(desc);
         let surface = instance
             .create_surface(wgpu::SurfaceTarget::Canvas(canvas))
             .map_err(|e| JsError::new(&format!("{backend}: cannot use the canvas: {e}")))?;
-        let gpu = rato_render::init(&instance, Some(&surface)).await.map_err(|e| JsError::new(&format!("{backend}: {e}")))?;
-        gpu.device.on_uncaptured_error(std::sync::Arc::new(|e: wgpu::Error| {
-            web_sys::console::error_1(&format!("wgpu: {e}").into());
-        }));
-        let target = SurfaceTarget::new(&gpu, surface, w, h).map_err(|e| JsError::new(&format!("{backend}: {e}")))?;
+        let gpu = rato_render::init(&instance, Some(&surface))
+            .await
+            .map_err(|e| JsError::new(&format!("{backend}: {e}")))?;
+        gpu.device
+            .on_uncaptured_error(std::sync::Arc::new(|e: wgpu::Error| {
+                web_sys::console::error_1(&format!("wgpu: {e}").into());
+            }));
+        let target = SurfaceTarget::new(&gpu, surface, w, h)
+            .map_err(|e| JsError::new(&format!("{backend}: {e}")))?;
         let name = match gpu.info.backend {
             wgpu::Backend::BrowserWebGpu => "WebGPU",
             wgpu::Backend::Gl => "WebGL2",
             _ => "other",
         };
-        Ok(Renderer { target, gpu, _instance: instance, backend: name.into(), pixel_ratio: 1.0, view: None })
+        Ok(Renderer {
+            target,
+            gpu,
+            _instance: instance,
+            backend: name.into(),
+            pixel_ratio: 1.0,
+            view: None,
+        })
     }
 
     /// The backend in use: `"WebGPU"` or `"WebGL2"`.
@@ -68,22 +86,34 @@ impl Renderer {
     pub fn draw(&mut self, sim: &Sim, layers: u32) -> Result<bool, JsError> {
         let (w, h) = self.target.size();
         let frame = sim.frame();
-        let mesh = scene::build(&frame, Layers(layers), Viewport::new(w, h, self.pixel_ratio));
+        let mesh = scene::build(
+            &frame,
+            Layers(layers),
+            Viewport::new(w, h, self.pixel_ratio),
+        );
         self.view = Some(*mesh.view());
-        self.target.draw(&self.gpu, &mesh, palette::BACKGROUND).map_err(|e| JsError::new(&e))
+        self.target
+            .draw(&self.gpu, &mesh, palette::BACKGROUND)
+            .map_err(|e| JsError::new(&e))
     }
 
     /// CSS-pixel position `[x, y]` (from the canvas' top-left) of lab point (`x`, `y`) in the
     /// last drawn frame; empty before the first draw.
     #[wasm_bindgen(js_name = labToCss)]
     pub fn lab_to_css(&self, x: f64, y: f64) -> Vec<f64> {
-        self.view.map(|v| v.to_css(rato_types::Point::new(x, y))).map(|(a, b)| vec![a, b]).unwrap_or_default()
+        self.view
+            .map(|v| v.to_css(rato_types::Point::new(x, y)))
+            .map(|(a, b)| vec![a, b])
+            .unwrap_or_default()
     }
 
     /// The lab point `[x, y]` under CSS-pixel position (`x`, `y`) of the last drawn frame (for
     /// editors); empty before the first draw.
     #[wasm_bindgen(js_name = cssToLab)]
     pub fn css_to_lab(&self, x: f64, y: f64) -> Vec<f64> {
-        self.view.map(|v| v.from_css(x, y)).map(|p| vec![p.x, p.y]).unwrap_or_default()
+        self.view
+            .map(|v| v.from_css(x, y))
+            .map(|p| vec![p.x, p.y])
+            .unwrap_or_default()
     }
 }

@@ -37,14 +37,25 @@ impl Sim {
         agent: &str,
         noise_scale: f64,
     ) -> Result<Sim, JsError> {
-        let grid = grid_text.as_deref().map(|t| (grid_file.as_deref().unwrap_or("grid.xml"), t));
-        let params = params_text.as_deref().map(|t| (params_file.as_deref().unwrap_or("params.xml"), t));
-        let parsed = load_maze(lab_file, lab_text, grid, params).map_err(|e| JsError::new(&e.to_string()))?;
+        let grid = grid_text
+            .as_deref()
+            .map(|t| (grid_file.as_deref().unwrap_or("grid.xml"), t));
+        let params = params_text
+            .as_deref()
+            .map(|t| (params_file.as_deref().unwrap_or("params.xml"), t));
+        let parsed = load_maze(lab_file, lab_text, grid, params)
+            .map_err(|e| JsError::new(&e.to_string()))?;
         let mut maze = parsed.value;
         maze.params = maze.params.with_noise_scale(noise_scale);
         let warnings = parsed.warnings.iter().map(|w| w.to_string()).collect();
         let session = session(&maze, seed, agent)?;
-        Ok(Sim { session, maze, seed, agent: agent.to_string(), warnings })
+        Ok(Sim {
+            session,
+            maze,
+            seed,
+            agent: agent.to_string(),
+            warnings,
+        })
     }
 
     /// Runs up to `n` cycles (fewer once the run is over); returns how many ran.
@@ -111,7 +122,8 @@ impl Sim {
     /// The panel summary (cycle, SimTime, per robot: state, LEDs, score, collisions, sensors,
     /// estimated and true pose, errors, success) as a plain object.
     pub fn summary(&self) -> Result<JsValue, JsError> {
-        serde_wasm_bindgen::to_value(&self.session.summary()).map_err(|e| JsError::new(&e.to_string()))
+        serde_wasm_bindgen::to_value(&self.session.summary())
+            .map_err(|e| JsError::new(&e.to_string()))
     }
 
     /// Robot 1's poses, copied: `[x, y, heading, est_x, est_y, est_heading]` (NaN when no
@@ -132,7 +144,11 @@ impl Sim {
     #[wasm_bindgen(js_name = irValues)]
     pub fn ir_values(&self) -> Float64Array {
         let s = self.session.summary();
-        let v: Vec<f64> = s.robots.first().map(|r| r.ir.iter().map(|x| x.unwrap_or(f64::NAN)).collect()).unwrap_or_default();
+        let v: Vec<f64> = s
+            .robots
+            .first()
+            .map(|r| r.ir.iter().map(|x| x.unwrap_or(f64::NAN)).collect())
+            .unwrap_or_default();
         Float64Array::from(&v[..])
     }
 

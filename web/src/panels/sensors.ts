@@ -26,7 +26,7 @@ export class Sensors {
       const val = h("span", { class: "bar-value" });
       this.bars.push(bar);
       this.values.push(val);
-      this.box.append(h("div", { class: "ir" }, h("span", { class: "bar-label" }, `IR ${name}`), h("div", { class: "bar" }, bar), val));
+      this.box.append(h("div", { class: "ir" }, h("span", { class: "bar-label" }, `IR ${name}`), h("div", { class: "ir-bar" }, bar), val));
     }
     this.box.append(
       h("div", {}, "compass ", this.compass, "°"),

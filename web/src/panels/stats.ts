@@ -12,7 +12,7 @@ export class Stats {
   lastFps = 0;
 
   /** Totals while Running: wall time, cycles and drawn frames (the Targets' measurement). */
-  readonly run = { ms: 0, cycles: 0, frames: 0 };
+  readonly run = { ms: 0, cycles: 0, frames: 0, simMs: 0, drawMs: 0, panelMs: 0 };
 
   constructor(private readonly el: HTMLElement) {}
 
@@ -27,6 +27,9 @@ export class Stats {
     this.run.ms = 0;
     this.run.cycles = 0;
     this.run.frames = 0;
+    this.run.simMs = 0;
+    this.run.drawMs = 0;
+    this.run.panelMs = 0;
   }
 
   frame(now: number, cyclesRun: number): void {

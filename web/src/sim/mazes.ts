@@ -39,9 +39,11 @@ export function group(entries: { file: string; text: string }[]): MazeSource[] {
     const file = e.file.replace(/^.*\//, "");
     if (kind === "grid") grids.set(s, { file, text: e.text });
     else if (kind === "params") params.set(s, { file, text: e.text });
-    else if (kind === "lab" || kind === "micromouse" || kind === "unknown") {
-      byStem.set(s, { name: s, lab: { file, text: e.text } });
-    }
+    else if (kind === "micromouse" || /\.txt$/i.test(file)) {
+      // Self-contained (own start and goal): listed under its file name, e.g. `default.txt`.
+      const name = `${s}.txt`;
+      byStem.set(name, { name, lab: { file, text: e.text } });
+    } else byStem.set(s, { name: s, lab: { file, text: e.text } });
   }
   for (const [s, m] of byStem) {
     m.grid = grids.get(s);

@@ -11,8 +11,11 @@ export class Scheduler {
   private acc = 0;
   /** Never run more than this many frames' worth of backlog (a hidden tab, a slow frame). */
   private static readonly MAX_BACKLOG_S = 0.25;
-  /** Time budget of simulation per animation frame at "max", milliseconds. */
-  static readonly MAX_BUDGET_MS = 11;
+  /**
+   * Time budget of simulation per animation frame at "max", milliseconds: about half of a
+   * 30 fps frame, leaving the rest for drawing and the panels.
+   */
+  static readonly MAX_BUDGET_MS = 16;
   /** Cycles run between clock reads at "max". */
   static readonly MAX_CHUNK = 16;
 
