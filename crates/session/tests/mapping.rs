@@ -7,8 +7,10 @@ use rato_session::{Session, SessionOptions};
 use rato_types::{CellState, Point};
 
 /// Fraction of a map cell's area (sampled on a 5×5 grid) inside walls from which it counts as a
-/// "true wall cell". Row-lab walls are 0.2 thick and map cells 0.25, so a wall covers at most
-/// 80 % of a cell and a wall on a cell boundary 40 % of each neighbour; 0.35 keeps both.
+/// "true wall cell". Row-lab walls are 0.2 thick, centred on the 0.25-unit cell boundaries of an
+/// agent that starts at a cell centre, so a straight wall covers 40 % of the cells on each side
+/// (they hold wall points 0.1 deep: a robot centre there is 0.025 from the wall face) and a
+/// junction 64 % of its corner cells; 0.35 counts both.
 const WALL_CELL_COVER: f64 = 0.35;
 
 #[test]
@@ -18,20 +20,21 @@ fn noise_free_default_lab_map_matches_the_truth() {
     let mut session = Session::from_names(maze, 1, &["paper"], SessionOptions::default())
         .unwrap_or_else(|e| panic!("{e}"));
     session.run_to_end();
+    let pose_error = session.summary().robots[0].pose_error;
     let debug = session
         .agent(0)
         .and_then(|a| a.debug())
         .expect("the paper agent has a debug view");
     let occ = debug.occupancy.expect("the paper agent exposes its map");
     let mut ground_in_wall = Vec::new();
-    let mut known = 0usize;
+    let (mut known, mut wall_cells_seen) = (0usize, 0usize);
     for iy in 0..occ.height {
         for ix in 0..occ.width {
             let state = occ.cells[iy * occ.width + ix];
-            if state != CellState::Ground {
+            if state == CellState::Unknown {
                 continue;
             }
-            known += 1;
+            known += usize::from(state == CellState::Ground);
             let x0 = occ.origin.x + ix as f64 * occ.cell_size;
             let y0 = occ.origin.y + iy as f64 * occ.cell_size;
             let centre = Point::new(x0 + occ.cell_size / 2.0, y0 + occ.cell_size / 2.0);
@@ -49,14 +52,23 @@ fn noise_free_default_lab_map_matches_the_truth() {
                 }
             }
             if covered as f64 / 25.0 >= WALL_CELL_COVER {
-                ground_in_wall.push(centre);
+                wall_cells_seen += 1;
+                if state == CellState::Ground {
+                    ground_in_wall.push(centre);
+                }
             }
         }
     }
     assert!(known > 500, "the agent mapped only {known} GROUND cells");
     assert!(
+        wall_cells_seen > 20,
+        "only {wall_cells_seen} true wall cells observed: the test would be vacuous"
+    );
+    assert!(
         ground_in_wall.is_empty(),
-        "true wall cells marked GROUND at {ground_in_wall:?}"
+        "{} of {wall_cells_seen} observed true wall cells marked GROUND (final pose error \
+         {pose_error:?}), at {ground_in_wall:?}",
+        ground_in_wall.len()
     );
 
     // Free corridor centres: the centre of every 2×2 maze cell at least 0.6 from any wall.
