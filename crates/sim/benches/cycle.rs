@@ -21,7 +21,7 @@ fn one_cycle(c: &mut Criterion) {
         b.iter(|| {
             // A slow arc that keeps turning, so the sensors see ever-changing geometry.
             k += 1;
-            let (l, r) = if (k / 200) % 2 == 0 {
+            let (l, r) = if (k / 200) & 1 == 0 {
                 (0.02, 0.05)
             } else {
                 (0.05, 0.02)

@@ -194,13 +194,13 @@ fn go_to(s: &mut Simulator, id: u32, goal: Point, extra: Actions) {
 
 #[test]
 fn scripted_competitive_run_visits_returns_and_scores_low() {
-    let mut s = open_sim(&[(4.0, 7.0, 0.0)], SimParams::noiseless());
-    let mut lab = s.lab().clone();
+    let base = open_sim(&[(4.0, 7.0, 0.0)], SimParams::noiseless());
+    let mut lab = base.lab().clone();
     lab.targets.push(Target {
         center: Point::new(14.0, 7.0),
         radius: 1.0,
     });
-    let mut s = Simulator::from_parts(lab, s.grid().clone(), SimParams::noiseless(), 1);
+    let mut s = Simulator::from_parts(lab, base.grid().clone(), SimParams::noiseless(), 1);
     let id = s.register(&RobotSpec::default()).expect("reg");
     s.start();
     let st = s.stats(id);

@@ -170,8 +170,10 @@ fn requests_limit_and_requestable_sensors() {
         [None; 4],
         "requestable and not requested"
     );
-    let mut a = Actions::default();
-    a.sensor_requests = vec!["IRSensor0".into(), "IRSensor0".into(), "IRSensor1".into()];
+    let a = Actions {
+        sensor_requests: vec!["IRSensor0".into(), "IRSensor0".into(), "IRSensor1".into()],
+        ..Actions::default()
+    };
     s.queue_actions(id, a);
     s.step();
     let m = s.measures(id);

@@ -6,7 +6,7 @@ use super::motor::Motor;
 use super::noise::{NoiseSource, NoiseStream};
 use super::score::ScoreState;
 use super::RobotState;
-use rato_types::{Leds, Point, Pose, SimParams, NUM_IR_SENSORS};
+use rato_types::{Lab, Leds, Point, Pose, SimParams, NUM_IR_SENSORS};
 
 /// The latency FIFOs of one robot's sensors (the reported values, before requests).
 #[derive(Debug, Clone)]
@@ -147,17 +147,18 @@ pub struct Robot {
 }
 
 impl Robot {
-    /// A robot registered at `start` with IR angles in degrees.
+    /// A robot registered at `start` with IR angles in degrees, in `lab` (its targets and
+    /// beacons size the score and beacon sensors), noise streams derived from `seed`.
     pub fn new(
         id: u32,
         name: &str,
         start: Pose,
         ir_deg: [f64; NUM_IR_SENSORS],
         params: &SimParams,
-        n_targets: usize,
-        n_beacons: usize,
+        lab: &Lab,
         seed: u64,
     ) -> Self {
+        let (n_targets, n_beacons) = (lab.targets.len(), lab.beacons.len());
         Self {
             id,
             name: name.to_string(),

@@ -37,6 +37,9 @@ pub struct ShortestPath {
     pub points: Vec<Point>,
 }
 
+/// Dijkstra result for one start point: (start, distances, predecessors).
+type StartCache = Option<(DVec2, Vec<f64>, Vec<usize>)>;
+
 #[derive(Debug, Clone, Copy)]
 struct Node {
     pos: DVec2,
@@ -51,7 +54,7 @@ pub struct PathGraph {
     obstacles: Vec<(DVec2, DVec2, DVec2, DVec2)>,
     nodes: Vec<Node>,
     adj: Vec<Vec<(usize, f64)>>,
-    cache: RefCell<Option<(DVec2, Vec<f64>, Vec<usize>)>>,
+    cache: RefCell<StartCache>,
 }
 
 impl PathGraph {
@@ -169,7 +172,8 @@ impl PathGraph {
                 }
                 let dir = d / len;
                 let same = a.corner == b.corner;
-                if !same && !(Self::tangent_ok(&a, dir) && Self::tangent_ok(&b, dir)) {
+                let tangent = Self::tangent_ok(&a, dir) && Self::tangent_ok(&b, dir);
+                if !same && !tangent {
                     continue;
                 }
                 if self.segment_free(a.pos, b.pos, if same { chord } else { full }) {
@@ -182,7 +186,7 @@ impl PathGraph {
     }
 
     /// Dijkstra from `from` over the nodes (cached for the last start point).
-    fn from_distances(&self, from: DVec2) -> (Vec<f64>, Vec<usize>) {
+    fn distances_from(&self, from: DVec2) -> (Vec<f64>, Vec<usize>) {
         if let Some((p, d, prev)) = self.cache.borrow().as_ref() {
             if *p == from {
                 return (d.clone(), prev.clone());
@@ -236,7 +240,7 @@ impl PathGraph {
                 points: vec![from, to],
             });
         }
-        let (dist, prev) = self.from_distances(f);
+        let (dist, prev) = self.distances_from(f);
         let mut order: Vec<(f64, usize)> = dist
             .iter()
             .enumerate()

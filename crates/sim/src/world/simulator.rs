@@ -136,8 +136,7 @@ impl Simulator {
             start,
             spec.ir_angles_deg,
             &self.maze.params,
-            self.maze.lab.targets.len(),
-            self.maze.lab.beacons.len(),
+            &self.maze.lab,
             self.seed,
         );
         self.robots[idx] = Some(robot);

@@ -148,7 +148,6 @@ impl WallSet {
 
     /// [`ray_distance`](Self::ray_distance) by testing every wall (no grid).
     fn ray_distance_all(&self, ray: &Ray, min_height: f64) -> f64 {
-        let ray = ray;
         let mut min = -1.0;
         for wall in &self.walls {
             if wall.height < min_height || !wall.ray_may_hit(ray) {
@@ -386,7 +385,9 @@ fn face_hit(ray: &Ray, a: DVec2, b: DVec2) -> Option<f64> {
     official_face_hit(ray, a, b)
 }
 
-/// The exact official face test with bearings (used for near-ties only).
+/// The exact official face test with bearings (used for near-ties only). The skip condition
+/// is kept literally as in the official source, hence no range `contains`.
+#[allow(clippy::manual_range_contains)]
 fn official_face_hit(ray: &Ray, a: DVec2, b: DVec2) -> Option<f64> {
     let theta = ray.theta;
     let alpha = angle(ray.p, a);

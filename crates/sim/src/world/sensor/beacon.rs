@@ -59,6 +59,6 @@ mod tests {
         };
         assert_eq!(beacon_bearing(&ws, pose, &lower), None);
         assert_eq!(beacon_reading(0.0, 0.0, std::f64::consts::PI), Some(0.0));
-        assert_eq!(beacon_reading(2.0, 0.0, 1.5708), None);
+        assert_eq!(beacon_reading(2.0, 0.0, 1.5), None);
     }
 }
