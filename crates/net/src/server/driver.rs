@@ -62,12 +62,7 @@ impl Driver {
         inbox.watch(&reception, Source::Reception, MAX_ROBOT_DATAGRAM)?;
         let log = Log::new(config.verbose);
         Ok(Driver {
-            sim: Simulator::from_parts(
-                maze.lab.clone(),
-                maze.grid.clone(),
-                maze.params.clone(),
-                seed,
-            ),
+            sim: Simulator::new(maze, seed),
             seed,
             clients: Clients::new(config.bind, config.max_viewers),
             config,
