@@ -18,7 +18,10 @@ pub struct Row {
     pub collisions: u32,
     /// Runs without a collision, percent.
     pub collision_free_rate: f64,
-    /// Median cycles before the return started (runs where it started).
+    /// Median cycle of the first target visit (runs that visited).
+    pub median_arrival_cycle: Option<f64>,
+    /// Median cycles before the return started (runs where it started): exploration until the
+    /// target is found plus the search for the best way back.
     pub median_exploration_cycles: Option<f64>,
     /// Median return cycles (successful returns).
     pub median_return_cycles: Option<f64>,
@@ -73,6 +76,12 @@ pub fn row(name: &str, runs: &[&RunStats]) -> Row {
         success_rate: pct(successes),
         collisions: runs.iter().map(|r| r.collisions).sum(),
         collision_free_rate: pct(collision_free),
+        median_arrival_cycle: median(
+            runs.iter()
+                .filter_map(|r| r.arrival_cycle.filter(|_| r.visited))
+                .map(f64::from)
+                .collect(),
+        ),
         median_exploration_cycles: median(
             runs.iter()
                 .filter_map(|r| r.exploration_cycles())
@@ -97,12 +106,13 @@ pub fn row(name: &str, runs: &[&RunStats]) -> Row {
     }
 }
 
-const HEADERS: [&str; 10] = [
+const HEADERS: [&str; 11] = [
     "maze",
     "runs",
     "success",
     "collisions",
     "no-coll",
+    "arrival",
     "explore",
     "return",
     "lower bd",
@@ -110,7 +120,7 @@ const HEADERS: [&str; 10] = [
     "score",
 ];
 
-fn cells(r: &Row) -> [String; 10] {
+fn cells(r: &Row) -> [String; 11] {
     let f0 = |v: Option<f64>| v.map_or("-".into(), |x| format!("{x:.0}"));
     [
         r.name.clone(),
@@ -118,6 +128,7 @@ fn cells(r: &Row) -> [String; 10] {
         format!("{:.1}%", r.success_rate),
         r.collisions.to_string(),
         format!("{:.0}%", r.collision_free_rate),
+        f0(r.median_arrival_cycle),
         f0(r.median_exploration_cycles),
         f0(r.median_return_cycles),
         r.return_lower_bound_cycles
@@ -129,7 +140,7 @@ fn cells(r: &Row) -> [String; 10] {
 
 /// The table as aligned text: one row per maze, then the totals.
 pub fn text(rows: &[Row], total: &Row) -> String {
-    let all: Vec<[String; 10]> = rows
+    let all: Vec<[String; 11]> = rows
         .iter()
         .chain(std::iter::once(total))
         .map(cells)
