@@ -209,3 +209,40 @@ fn switches_gps_beacon_compass() {
     assert_eq!(m.beacons.len(), 1);
     assert_eq!(m.beacons[0].value, Some(180.0), "beacon straight behind");
 }
+
+#[test]
+fn absurd_inputs_never_panic_or_hang() {
+    let spec = RobotSpec {
+        name: "x".into(),
+        ir_angles_deg: [1e300, f64::NAN, -1e20, f64::INFINITY],
+    };
+    for heading in [1e300, f64::NAN, -7.2e9] {
+        let mut s = Simulator::from_parts(
+            corridor(),
+            grid(10.0, 2.0, heading),
+            SimParams::default(),
+            9,
+        );
+        let id = s.register(&spec).expect("register");
+        s.start();
+        for cmd in [f64::NAN, f64::INFINITY, -1e308, 0.1] {
+            s.queue_actions(id, Actions::drive(cmd, -cmd));
+            s.step();
+        }
+        let r = s.robot(id);
+        assert!(r.motor_inputs.iter().all(|m| m.abs() <= 0.15));
+        let _ = s.stats(id);
+    }
+    // A start outside the lab and an empty lab.
+    let empty = Lab {
+        width: 0.0,
+        height: 0.0,
+        ..Lab::default()
+    };
+    let mut s = Simulator::from_parts(empty, grid(5.0, 5.0, 0.0), SimParams::default(), 1);
+    let id = s.register(&RobotSpec::default()).expect("register");
+    s.start();
+    s.step();
+    assert!(s.robot(id).collided);
+    assert_eq!(s.stats(id).return_distance_lower_bound, None);
+}

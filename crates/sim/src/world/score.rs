@@ -209,7 +209,13 @@ impl ScoreState {
     }
 }
 
-/// The robot state machine of modes 0 and 1 (updateStateCompetitive / updateStateControl),
+/// Modes with a return phase: 0 (and unknown modes, which score as 0). Modes 1 (control),
+/// 2 (mapping) and 3 (planning) only finish on EndLed.
+fn returns(mode: u32) -> bool {
+    !matches!(mode, 1..=3)
+}
+
+/// The robot state machine of modes 0 to 3 (updateStateCompetitive / updateStateControl),
 /// given whether the simulator is stopped. Returns the new state.
 pub fn next_state(
     mode: u32,
@@ -229,7 +235,7 @@ pub fn next_state(
             RobotState::Stopped
         }
         RobotState::Running if leds.end => RobotState::Finished,
-        RobotState::Running if mode != 1 && leds.returning => {
+        RobotState::Running if returns(mode) && leds.returning => {
             if on_target_all {
                 RobotState::Returning
             } else {

@@ -13,6 +13,7 @@
 //! step), which is where shortest paths leave a circle. Dijkstra from the query's start;
 //! the end point connects to the first reachable node in order of total length.
 
+use super::wall_grid::WallGrid;
 use glam::DVec2;
 use parry2d_f64::math::Pose as PPose;
 use parry2d_f64::query::details::distance_segment_segment;
@@ -51,6 +52,11 @@ struct Node {
 #[derive(Debug, Clone)]
 pub struct PathGraph {
     radius: f64,
+    width: f64,
+    height: f64,
+    /// Obstacle edges filed by their boxes grown by the clearance: every edge closer than
+    /// the clearance to a point is filed in that point's cell.
+    grid: WallGrid,
     obstacles: Vec<(DVec2, DVec2, DVec2, DVec2)>,
     nodes: Vec<Node>,
     adj: Vec<Vec<(usize, f64)>>,
@@ -85,8 +91,18 @@ impl PathGraph {
                 obstacles.push((a, b, a.min(b), a.max(b)));
             }
         }
+        let pad = DVec2::splat(radius * CLEAR + 1e-6);
+        let boxes: Vec<_> = obstacles
+            .iter()
+            .enumerate()
+            .map(|(i, o)| (i, o.2 - pad, o.3 + pad))
+            .collect();
+        let grid = WallGrid::new(w, h, &boxes);
         let mut g = Self {
             radius,
+            width: w,
+            height: h,
+            grid,
             obstacles,
             nodes: Vec::new(),
             adj: Vec::new(),
@@ -113,7 +129,7 @@ impl PathGraph {
                     let phi = n_in + turn * s as f64 / m as f64;
                     let radial = DVec2::new(libm::cos(phi), libm::sin(phi));
                     let pos = c + radial * radius;
-                    if g.clearance(pos) >= radius * CLEAR && inside(pos, w, h) {
+                    if inside(pos, w, h) && g.clear_at(pos, radius * CLEAR) {
                         g.nodes.push(Node {
                             pos,
                             corner: corner_id,
@@ -130,27 +146,39 @@ impl PathGraph {
     }
 
     /// Distance from `p` to the nearest obstacle edge.
-    fn clearance(&self, p: DVec2) -> f64 {
-        self.obstacles
-            .iter()
-            .map(|&(a, b, _, _)| point_segment(p, a, b))
-            .fold(f64::INFINITY, f64::min)
+    /// Is `p` (inside the lab) at least `min_clear` (≤ the filing clearance) from every edge?
+    fn clear_at(&self, p: DVec2, min_clear: f64) -> bool {
+        self.grid.items_at(p).iter().all(|&i| {
+            point_segment(
+                p,
+                self.obstacles[i as usize].0,
+                self.obstacles[i as usize].1,
+            ) >= min_clear
+        })
     }
 
-    /// Does segment p–q keep at least `min_clear` from every wall edge?
+    /// Does segment p–q (inside the lab) keep at least `min_clear` from every wall edge?
+    /// Walks the grid cells along the segment, stopping at the first blocking edge.
     fn segment_free(&self, p: DVec2, q: DVec2, min_clear: f64) -> bool {
-        let (lo, hi) = (
-            p.min(q) - DVec2::splat(min_clear),
-            p.max(q) + DVec2::splat(min_clear),
-        );
+        let len = p.distance(q);
+        if len == 0.0 {
+            return self.clear_at(p, min_clear);
+        }
         let seg = Segment::new(p, q);
         let id = PPose::identity();
-        self.obstacles.iter().all(|&(a, b, amin, amax)| {
-            if amax.x < lo.x || amin.x > hi.x || amax.y < lo.y || amin.y > hi.y {
-                return true;
+        let mut free = true;
+        self.grid.traverse(p, (q - p) / len, len, |i| {
+            let (a, b, _, _) = self.obstacles[i as usize];
+            if free && distance_segment_segment(&id, &seg, &Segment::new(a, b)) < min_clear {
+                free = false;
             }
-            distance_segment_segment(&id, &seg, &Segment::new(a, b)) >= min_clear
-        })
+            if free {
+                len
+            } else {
+                -1.0
+            }
+        });
+        free
     }
 
     fn tangent_ok(node: &Node, dir: DVec2) -> bool {
@@ -197,7 +225,7 @@ impl PathGraph {
         let mut prev = vec![usize::MAX; n];
         let mut heap = BinaryHeap::new();
         let full = self.radius * CLEAR;
-        if self.clearance(from) >= full {
+        if self.clear_at(from, full) {
             for (i, node) in self.nodes.iter().enumerate() {
                 let d = node.pos - from;
                 let len = d.length();
@@ -230,7 +258,11 @@ impl PathGraph {
     pub fn path(&self, from: Point, to: Point) -> Option<ShortestPath> {
         let (f, t) = (DVec2::new(from.x, from.y), DVec2::new(to.x, to.y));
         let full = self.radius * CLEAR;
-        if !f.is_finite() || !t.is_finite() || self.clearance(t) < full || self.clearance(f) < full
+        let (w, h) = (self.width, self.height);
+        if !inside(f, w, h)
+            || !inside(t, w, h)
+            || !self.clear_at(t, full)
+            || !self.clear_at(f, full)
         {
             return None;
         }

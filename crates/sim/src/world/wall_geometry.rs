@@ -236,6 +236,11 @@ struct Ray {
 
 impl Ray {
     fn new(p: DVec2, mut theta: f64) -> Self {
+        if theta.abs() > 64.0 * PI {
+            // Not reachable from valid data (headings wrap every cycle); keeps the loops finite
+            // for absurd user angles. NaN stays NaN and hits nothing.
+            theta = theta.rem_euclid(2.0 * PI);
+        }
         while theta > PI {
             theta -= 2.0 * PI;
         }

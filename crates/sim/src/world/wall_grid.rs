@@ -53,6 +53,13 @@ impl WallGrid {
         }
     }
 
+    /// The indices filed in the cell containing `p` (clamped to the grid).
+    pub fn items_at(&self, p: DVec2) -> &[u32] {
+        let x = ((p.x / self.cell).floor().max(0.0) as usize).min(self.nx - 1);
+        let y = ((p.y / self.cell).floor().max(0.0) as usize).min(self.ny - 1);
+        self.cell_items(x, y)
+    }
+
     fn cell_items(&self, x: usize, y: usize) -> &[u32] {
         let i = y * self.nx + x;
         &self.items[self.starts[i] as usize..self.starts[i + 1] as usize]
