@@ -416,10 +416,12 @@ impl Simulator {
                 cell: ((pos.x / 2.0) as i64, (pos.y / 2.0) as i64),
                 params: &self.maze.params,
             };
-            let graph = self
-                .graph
-                .get_or_init(|| PathGraph::new(&self.maze.lab, rato_types::ROBOT_RADIUS));
-            let mut dist = || graph.distance(start, pos).unwrap_or(f64::INFINITY);
+            let (graph, lab) = (&self.graph, &self.maze.lab);
+            // Built only when a score term needs a path distance (the return phase).
+            let mut dist = || {
+                let g = graph.get_or_init(|| PathGraph::new(lab, rato_types::ROBOT_RADIUS));
+                g.distance(start, pos).unwrap_or(f64::INFINITY)
+            };
             let mut score = self.robots[i]
                 .as_ref()
                 .map(|r| r.score.clone())
