@@ -14,7 +14,8 @@ fn ang(p: DVec2, q: DVec2) -> f64 {
     libm::atan2(q.y - p.y, q.x - p.x)
 }
 
-/// cbWall::distance(p, θ), literally.
+/// cbWall::distance(p, θ), literally (hence no range `contains`).
+#[allow(clippy::manual_range_contains)]
 fn face_ray(c: &[DVec2], p: DVec2, mut theta: f64) -> f64 {
     while theta > PI {
         theta -= 2.0 * PI;
