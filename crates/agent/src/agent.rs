@@ -206,7 +206,9 @@ impl Agent for PathfinderAgent {
         self.leds = Leds::default();
         let (mut l, mut r) = self.decide();
         if self.state.is_moving() && self.probe.is_none() {
-            if let Some(rev) = reverse_reflex(self.front(), self.bumped, &self.config) {
+            let back = self.filters.nearest(3);
+            let front = self.filters.nearest(FRONT);
+            if let Some(rev) = reverse_reflex(front, back, self.bumped, &self.config) {
                 (l, r) = rev;
             }
         }

@@ -65,6 +65,21 @@ impl PathfinderAgent {
         painted
     }
 
+    /// Whether the front sensor sees a wall closer than the obstacle limit between the robot and
+    /// waypoint `w` lying ahead (within the "ahead" tolerance).
+    pub(crate) fn wall_between(&self, w: Point) -> bool {
+        if !self.config.blocked_path_guard {
+            return false;
+        }
+        let pose = self.pose.pose;
+        let Some(front) = self.filters.nearest(FRONT) else {
+            return false;
+        };
+        front < self.config.obstacle_limit
+            && heading_error_deg(pose, w).abs() <= AHEAD_DEG
+            && pose.position().distance(w) > self.config.sensor_offset + front + 0.25
+    }
+
     /// Recomputes the known path from the robot to `goal` as the new waypoint list.
     pub(crate) fn replan_known_to(&mut self, goal: usize) {
         let (cl, relax) = (

@@ -62,10 +62,23 @@ pub fn rotate_toward(pose: Pose, target: Point, c: &AgentConfig) -> (f64, f64, b
     (-v, v, false)
 }
 
-/// The reverse reflex: both motors back when the front is within `reverse_distance` or bumped.
-pub fn reverse_reflex(front: Option<f64>, bumped: bool, c: &AgentConfig) -> Option<(f64, f64)> {
+/// The reverse reflex: both motors back when the front is within `reverse_distance` or bumped
+/// — unless the back sensor sees a wall as close, then both motors stop (a fix: the original
+/// reversed blindly).
+pub fn reverse_reflex(
+    front: Option<f64>,
+    back: Option<f64>,
+    bumped: bool,
+    c: &AgentConfig,
+) -> Option<(f64, f64)> {
     let near = front.is_some_and(|d| d <= c.reverse_distance);
-    (near || bumped).then_some((c.reverse_power, c.reverse_power))
+    if !(near || bumped) {
+        return None;
+    }
+    if back.is_some_and(|d| d <= c.reverse_distance + 0.1) {
+        return Some((0.0, 0.0));
+    }
+    Some((c.reverse_power, c.reverse_power))
 }
 
 /// Clamps `v` to ±`max` (NaN becomes 0).
@@ -104,9 +117,16 @@ mod tests {
         assert!(!done && l < 0.0 && r > 0.0 && (r - 0.15).abs() < 1e-12);
         let (_, _, done) = rotate_toward(Pose::default(), Point::new(10.0, 0.3), &c);
         assert!(done);
-        assert_eq!(reverse_reflex(Some(0.15), false, &c), Some((-0.1, -0.1)));
-        assert_eq!(reverse_reflex(Some(0.5), false, &c), None);
-        assert_eq!(reverse_reflex(None, true, &c), Some((-0.1, -0.1)));
+        assert_eq!(
+            reverse_reflex(Some(0.15), None, false, &c),
+            Some((-0.1, -0.1))
+        );
+        assert_eq!(reverse_reflex(Some(0.5), None, false, &c), None);
+        assert_eq!(
+            reverse_reflex(None, Some(2.0), true, &c),
+            Some((-0.1, -0.1))
+        );
+        assert_eq!(reverse_reflex(None, Some(0.2), true, &c), Some((0.0, 0.0)));
         assert_eq!(normalize_deg(190.0), -170.0);
         assert_eq!(normalize_deg(-180.0), 180.0);
     }

@@ -388,6 +388,13 @@ impl PathfinderAgent {
             }
         }
         match self.waypoints.first() {
+            Some(&w) if self.wall_between(w) => {
+                // Never drive on into a wall the front sensor sees across the waypoint: turn
+                // in place (or wait for the replan) instead.
+                let (l, r) = self.pd.follow(self.pose.pose, w, &self.config);
+                let spin = (r - l) / 2.0;
+                (-spin, spin)
+            }
             Some(&w) => self.pd.follow(self.pose.pose, w, &self.config),
             None => (0.0, 0.0),
         }

@@ -48,6 +48,7 @@ impl MeanFilter {
 #[derive(Debug, Clone, PartialEq)]
 pub struct IrFilters {
     filters: [MeanFilter; NUM_IR_SENSORS],
+    latest: [Option<f64>; NUM_IR_SENSORS],
     infinite: f64,
 }
 
@@ -56,6 +57,7 @@ impl IrFilters {
     pub fn new(sizes: [usize; NUM_IR_SENSORS], infinite: f64) -> Self {
         Self {
             filters: sizes.map(MeanFilter::new),
+            latest: [None; NUM_IR_SENSORS],
             infinite,
         }
     }
@@ -75,7 +77,17 @@ impl IrFilters {
             if let Some(r) = r.filter(|r| r.is_finite()) {
                 let d = self.distance_of(r);
                 self.filters[i].push(d);
+                self.latest[i] = Some(d);
             }
+        }
+    }
+
+    /// The smaller of the filtered and the latest raw distance of sensor `i`: the mean lags a
+    /// cycle, which matters for reflexes at speed.
+    pub fn nearest(&self, i: usize) -> Option<f64> {
+        match (self.distance(i), self.latest.get(i).copied().flatten()) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
         }
     }
 
