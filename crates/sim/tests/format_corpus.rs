@@ -204,7 +204,16 @@ fn has_border_gap(text: &str) -> bool {
 fn repo_mazes_and_test_data() {
     let root = repo_root();
     let t = check_corpus(&[root.join("mazes"), root.join("crates/sim/tests/data")]);
-    assert!(t.files >= 3, "mazes/ and tests/data hold files");
+    assert!(
+        t.files >= 25,
+        "mazes/ and tests/data hold files, found {}",
+        t.files
+    );
+    assert_eq!(t.expected_failures, 1, "minimaze.txt has no S");
+    assert!(
+        t.exported_identically >= 2,
+        "japan2000 and taiwan2015hef export back identically"
+    );
     assert_eq!(t.ok + t.expected_failures, t.files);
 }
 
@@ -255,27 +264,28 @@ fn shared_micromouse() {
     );
 }
 
-fn shared(rel: &str) -> Option<String> {
-    let path = repo_root().join("../shared").join(rel);
-    std::fs::read_to_string(&path).ok()
+/// A copy of an official file kept in the repo (`tests/data/`), so this runs on a fresh clone.
+fn data(rel: &str) -> String {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data")
+        .join(rel);
+    std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
 
 #[test]
-fn shared_files_read_as_the_official_simulator_reads_them() {
-    let Some(pathfinder) =
-        shared("ciberrato-data/nunolau-ciberRatoTools/Labs/PathFinder/pathFinderDefault_lab.xml")
-    else {
-        println!("note: ../shared is absent; specific corpus checks skipped");
-        return;
-    };
-    let default = rato_sim::format::default_maze();
-    assert_eq!(
-        parse_lab("pf", &pathfinder).expect("parses").value,
-        default.lab
-    );
+fn official_files_read_as_the_official_simulator_reads_them() {
+    if let Ok(pathfinder) = std::fs::read_to_string(repo_root().join(
+        "../shared/ciberrato-data/nunolau-ciberRatoTools/Labs/PathFinder/pathFinderDefault_lab.xml",
+    )) {
+        let default = rato_sim::format::default_maze();
+        assert_eq!(
+            parse_lab("pf", &pathfinder).expect("parses").value,
+            default.lab
+        );
+    }
 
     // param4.xml: RequestsPerCycle is a typo (ignored), CollisionLatency the writer's spelling (ignored).
-    let p4 = shared("ciberrato-data/nunolau-ciberRatoTools/simulator/param4.xml").expect("present");
+    let p4 = data("ciberrato/param4.xml");
     let p = parse_params("param4.xml", &p4).expect("parses");
     assert_eq!(p.value.n_requests_per_cycle, 0);
     assert!(p.value.obstacle_requestable);
@@ -290,8 +300,7 @@ fn shared_files_read_as_the_official_simulator_reads_them() {
     assert_eq!(p.warnings.len(), 2, "{:?}", p.warnings);
 
     // An iris line maze with diagonals: every segment is a height-0 floor line, some oblique.
-    let c1 =
-        shared("ciberrato-data/iris-ua-ciberRatoTools/Labs/rmi-2324/C1-lab.xml").expect("present");
+    let c1 = data("ciberrato/rmi-2324-C1-lab.xml");
     let lab = parse_lab("C1-lab.xml", &c1).expect("parses").value;
     assert!(lab.walls.iter().all(|w| w.height == 0.0));
     let oblique = lab
@@ -302,8 +311,7 @@ fn shared_files_read_as_the_official_simulator_reads_them() {
     assert!(oblique >= 8, "{oblique} diagonal bands");
 
     // pc-2425: 4-high row walls plus iris floor lines drawn by '-' runs in cell rows.
-    let pc =
-        shared("ciberrato-data/iris-ua-ciberRatoTools/Labs/pc-2425/C1-lab.xml").expect("present");
+    let pc = data("ciberrato/pc-2425-C1-lab.xml");
     let lab = parse_lab("pc.xml", &pc).expect("parses").value;
     let floor = lab.walls.iter().filter(|w| w.height == 0.0).count();
     assert!(
@@ -312,23 +320,20 @@ fn shared_files_read_as_the_official_simulator_reads_them() {
     );
 
     // A 1998 polygon arena and a grid with a 360-degree heading.
-    let mr =
-        shared("ciberrato-data/nunolau-ciberRatoTools/Labs/wallsMicRato98.xml").expect("present");
+    let mr = data("ciberrato/wallsMicRato98.xml");
     let lab = parse_lab("mr98", &mr).expect("parses").value;
     assert_eq!(
         (lab.width, lab.walls.len(), lab.targets[0].radius),
         (17.5, 2, 2.0)
     );
-    let g =
-        shared("ciberrato-data/nunolau-ciberRatoTools/Labs/CiberRato2005/Ciber2005_Manga3Grid.xml")
-            .expect("present");
+    let g = data("ciberrato/Ciber2005_Manga3Grid.xml");
     assert_eq!(
         parse_grid("g", &g).expect("parses").value.positions[0].heading_deg,
         360.0
     );
 
     // A classic 16 x 16 micromouse maze.
-    let jp = shared("micromouse/classic/japan2000.txt").expect("present");
+    let jp = data("micromouse/japan2000.txt");
     let m = parse_micromouse("japan2000.txt", &jp, &MicromouseOptions::default())
         .expect("imports")
         .value;
