@@ -48,6 +48,43 @@ pub struct RunStats {
 }
 
 impl RunStats {
+    /// The statistics of robot `id` of `sim` after its run: what `ratolab run --json` prints,
+    /// and `ratolab serve --json` for each robot of a networked run (which knows no agent
+    /// state: `agent_state` `None` reports the simulator's robot state). `wall_ms` is 0.
+    pub fn from_sim(
+        sim: &rato_sim::world::Simulator,
+        id: rato_sim::world::RobotId,
+        seed: u64,
+        agent: &str,
+        agent_state: Option<&str>,
+    ) -> RunStats {
+        let st = sim.stats(id);
+        let lb = st.return_distance_lower_bound;
+        let final_state = match agent_state {
+            Some(s) if !s.is_empty() => s.to_string(),
+            _ => sim.robot(id).state.name().to_string(),
+        };
+        RunStats {
+            lab: sim.lab().name.clone(),
+            seed,
+            agent: agent.to_string(),
+            visited: st.visited,
+            returned: st.returned,
+            success: st.success,
+            collisions: st.collisions,
+            arrival_cycle: st.arrival_cycle,
+            return_start_cycle: st.return_start_cycle,
+            finish_cycle: st.finish_cycle,
+            return_cycles: st.return_cycles,
+            return_distance_lower_bound: lb,
+            return_cycles_lower_bound: lb.and_then(cycles_lower_bound),
+            score: st.score as f64,
+            final_state,
+            cycles_simulated: sim.time(),
+            wall_ms: 0.0,
+        }
+    }
+
     /// Cycles spent before the return began (the exploration phase): `return_start_cycle`, or
     /// `None` when the return never started.
     pub fn exploration_cycles(&self) -> Option<u32> {

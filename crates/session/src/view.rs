@@ -6,7 +6,7 @@ use rato_types::{Frame, PathKind, PathView, Pose, RobotView};
 use crate::digest::Fnv1a;
 use crate::session::Session;
 use crate::slot::Slot;
-use crate::stats::{cycles_lower_bound, RunStats};
+use crate::stats::RunStats;
 use crate::summary::{RobotSummary, Summary};
 
 impl Session {
@@ -109,32 +109,8 @@ impl Session {
     }
 
     fn robot_stats(&self, slot: &Slot) -> RunStats {
-        let truth = self.sim.robot(slot.id);
-        let st = self.sim.stats(slot.id);
-        let lb = st.return_distance_lower_bound;
-        let final_state = match slot.status.as_ref().map(|s| s.state.as_str()) {
-            Some(s) if !s.is_empty() => s.to_string(),
-            _ => truth.state.name().to_string(),
-        };
-        RunStats {
-            lab: self.maze.lab.name.clone(),
-            seed: self.seed,
-            agent: slot.agent_name.clone(),
-            visited: st.visited,
-            returned: st.returned,
-            success: st.success,
-            collisions: st.collisions,
-            arrival_cycle: st.arrival_cycle,
-            return_start_cycle: st.return_start_cycle,
-            finish_cycle: st.finish_cycle,
-            return_cycles: st.return_cycles,
-            return_distance_lower_bound: lb,
-            return_cycles_lower_bound: lb.and_then(cycles_lower_bound),
-            score: st.score as f64,
-            final_state,
-            cycles_simulated: self.sim.time(),
-            wall_ms: 0.0,
-        }
+        let state = slot.status.as_ref().map(|s| s.state.as_str());
+        RunStats::from_sim(&self.sim, slot.id, self.seed, &slot.agent_name, state)
     }
 
     /// FNV-1a over the cycle, every robot's true pose bits, collision count and LEDs, and the

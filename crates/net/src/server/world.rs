@@ -1,7 +1,6 @@
 //! The server's view of the simulator: run state to Buttons, robot truth to the viewer status,
 //! simulator statistics to `RunStats`. The only file that reads `rato_sim::world` types.
 
-use rato_session::stats::cycles_lower_bound;
 use rato_session::RunStats;
 use rato_sim::world::{RobotId, RobotState, SimState, Simulator};
 use rato_types::Buttons;
@@ -55,34 +54,9 @@ pub fn status(sim: &Simulator, id: RobotId, name: &str, removed: bool) -> RobotS
     }
 }
 
-/// The statistics of robot `id`, field for field as `rato_session` computes them for
-/// `ratolab run --json` (the agent's own state name is not known over the network, so
-/// `final_state` is the simulator's robot state and `agent` the registered name).
+/// The statistics of robot `id` as `ratolab run --json` reports them (the agent's own state
+/// name is not known over the network, so `final_state` is the simulator's robot state and
+/// `agent` the registered name; the driver fills in seed, lab label and wall time).
 pub fn run_stats(sim: &Simulator, id: RobotId, name: &str) -> RunStats {
-    let truth = sim.robot(id);
-    let st = sim.stats(id);
-    let return_cycles = match (st.finish_cycle, st.return_start_cycle) {
-        (Some(f), Some(r)) if f >= r && st.returned => Some(f - r),
-        _ => None,
-    };
-    let lb = st.return_distance_lower_bound;
-    RunStats {
-        lab: sim.lab().name.clone(),
-        seed: 0,
-        agent: name.to_string(),
-        visited: st.visited,
-        returned: st.returned,
-        success: st.success,
-        collisions: st.collisions,
-        arrival_cycle: st.arrival_cycle,
-        return_start_cycle: st.return_start_cycle,
-        finish_cycle: st.finish_cycle,
-        return_cycles,
-        return_distance_lower_bound: lb,
-        return_cycles_lower_bound: lb.and_then(cycles_lower_bound),
-        score: st.score as f64,
-        final_state: format!("{:?}", truth.state),
-        cycles_simulated: sim.time(),
-        wall_ms: 0.0,
-    }
+    RunStats::from_sim(sim, id, 0, name, None)
 }
