@@ -195,13 +195,13 @@ impl Clients {
                             }
                         }
                         Err(e) => {
-                            log.info(format!("robot {name:?} (Id {id}) refused: {e}"));
+                            log.refuse(format!("robot {name:?} (Id {id}) refused: {e}"));
                             let _ = reception.send_to(&frame(REPLY_REFUSED), from);
                         }
                     }
                 }
                 Registration::RobotBeacon { name, .. } => {
-                    log.info(format!(
+                    log.refuse(format!(
                         "RobotBeacon {name:?} refused: moving beacons are not simulated"
                     ));
                     let _ = reception.send_to(&frame(REPLY_REFUSED), from);

@@ -10,6 +10,8 @@ pub struct Log {
     verbose: bool,
     /// Datagrams ignored so far.
     pub ignored: u64,
+    /// Registrations refused so far.
+    pub refused: u64,
 }
 
 impl Log {
@@ -17,12 +19,21 @@ impl Log {
         Self {
             verbose,
             ignored: 0,
+            refused: 0,
         }
     }
 
     pub fn info(&self, msg: String) {
         if self.verbose {
             eprintln!("serve: {msg}");
+        }
+    }
+
+    /// Log a refused registration: the first 20, then every 1000th.
+    pub fn refuse(&mut self, msg: String) {
+        self.refused += 1;
+        if self.refused <= 20 || self.refused.is_multiple_of(1000) {
+            self.info(format!("refusal #{}: {msg}", self.refused));
         }
     }
 

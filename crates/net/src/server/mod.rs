@@ -24,7 +24,6 @@ use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
 use std::time::Duration;
 
-use rato_session::RunStats;
 use rato_sim::format::Maze;
 
 pub use driver::ServeReport;
@@ -51,7 +50,7 @@ pub struct ServeConfig {
     pub verbose: bool,
     /// Stop serving after this many cycles (a safety cap for tests). Default none.
     pub max_cycles: Option<u32>,
-    /// The value used for the `seed` and `lab` fields of the statistics.
+    /// The `lab` field of the statistics (e.g. the lab file path); empty = the lab's Name.
     pub lab_label: String,
 }
 
@@ -96,9 +95,4 @@ impl Server {
     pub fn run(self, stop: Option<Arc<AtomicBool>>) -> ServeReport {
         self.driver.run(stop)
     }
-}
-
-/// Convenience: the statistics of a report, one per robot in id order.
-pub fn stats_of(report: &ServeReport) -> &[RunStats] {
-    &report.stats
 }
