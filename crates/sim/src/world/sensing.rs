@@ -59,8 +59,8 @@ impl Simulator {
             .normal(0.0, deg_to_rad(params.compass_noise_deg));
         r.fifos.compass.push(compass_reading(r.pose.heading, cn));
         for s in 0..NUM_IR_SENSORS {
-            let (p, theta) = sensor_ray(r.pose, r.ir_angles[s]);
-            let d = ir_distance(walls, p, theta, &others);
+            let ray = sensor_ray(r.pose, r.ir_angles[s]);
+            let d = ir_distance(walls, &ray, &others);
             let noise = r.noise.ir[s].normal(0.0, params.obstacle_noise);
             let v = reading(d, noise);
             r.ir_distances[s] = d;

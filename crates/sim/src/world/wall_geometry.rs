@@ -111,7 +111,19 @@ impl WallSet {
     /// edge, or −1 if none (cbLab::wallDistance(p, θ)); walls lower than `min_height` are
     /// ignored (pass 0 for all walls; beacons pass their height).
     pub fn ray_distance(&self, p: DVec2, theta: f64, min_height: f64) -> f64 {
-        let ray = Ray::new(p, theta);
+        self.ray_distance_dir(p, theta, None, min_height)
+    }
+
+    /// [`ray_distance`](Self::ray_distance) with the direction vector (cos θ, sin θ) already
+    /// known to the caller (saves the trigonometry on the IR hot path).
+    pub fn ray_distance_dir(
+        &self,
+        p: DVec2,
+        theta: f64,
+        dir: Option<DVec2>,
+        min_height: f64,
+    ) -> f64 {
+        let ray = Ray::new(p, theta, dir);
         let border = &self.walls[0];
         let inside = p.x >= 0.0 && p.y >= 0.0 && p.x <= self.width && p.y <= self.height;
         let bound = if inside && border.height >= min_height {
@@ -166,7 +178,20 @@ impl WallSet {
     /// needed by the caller and may be skipped.
     pub fn corner_distance(&self, p: DVec2, dir: f64, margin: f64, bound: f64) -> f64 {
         let d = DVec2::new(libm::cos(dir), libm::sin(dir));
-        let cos_margin = libm::cos(margin);
+        self.corner_distance_dir(p, dir, d, margin, libm::cos(margin), bound)
+    }
+
+    /// [`corner_distance`](Self::corner_distance) with (cos dir, sin dir) and cos(margin)
+    /// supplied by the caller; they only steer pre-tests (ties use the exact bearing test).
+    pub fn corner_distance_dir(
+        &self,
+        p: DVec2,
+        dir: f64,
+        d: DVec2,
+        margin: f64,
+        cos_margin: f64,
+        bound: f64,
+    ) -> f64 {
         let mut min = -1.0;
         for wall in &self.walls {
             let limit = if min != -1.0 { min } else { bound };
@@ -235,7 +260,9 @@ struct Ray {
 }
 
 impl Ray {
-    fn new(p: DVec2, mut theta: f64) -> Self {
+    /// `dir`, when given, is (cos θ, sin θ) computed by the caller (it only steers the
+    /// conservative pre-tests, so any rounding-level difference is harmless).
+    fn new(p: DVec2, mut theta: f64, dir: Option<DVec2>) -> Self {
         if theta.abs() > 64.0 * PI {
             // Not reachable from valid data (headings wrap every cycle); keeps the loops finite
             // for absurd user angles. NaN stays NaN and hits nothing.
@@ -247,7 +274,7 @@ impl Ray {
         while theta < -PI {
             theta += 2.0 * PI;
         }
-        let d = DVec2::new(libm::cos(theta), libm::sin(theta));
+        let d = dir.unwrap_or_else(|| DVec2::new(libm::cos(theta), libm::sin(theta)));
         Self {
             p,
             theta,

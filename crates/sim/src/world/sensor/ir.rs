@@ -12,37 +12,72 @@ use std::f64::consts::PI;
 /// Half-aperture of the IR cone (π/6).
 pub const IR_HALF_APERTURE: f64 = PI / 6.0;
 
+/// cos(π/6) and sin(π/6), for rotating the centre ray onto the edge rays (pre-tests only).
+const COS_HALF: f64 = 0.866_025_403_784_438_6;
+const SIN_HALF: f64 = 0.5;
+
+/// One sensor's pose: position, wrapped direction θ and (cos, sin) of heading + angle.
+#[derive(Debug, Clone, Copy)]
+pub struct SensorRay {
+    /// Sensor position (on the perimeter).
+    pub p: DVec2,
+    /// Direction, wrapped once into [−π, π].
+    pub theta: f64,
+    /// (cos, sin) of the unwrapped direction.
+    pub dir: DVec2,
+}
+
 /// The sensor's position and wrapped direction for a robot at `pose`, sensor at `angle_rad`.
-pub fn sensor_ray(pose: Pose, angle_rad: f64) -> (DVec2, f64) {
-    let x = pose.x + ROBOT_RADIUS * libm::cos(angle_rad + pose.heading);
-    let y = pose.y + ROBOT_RADIUS * libm::sin(angle_rad + pose.heading);
+pub fn sensor_ray(pose: Pose, angle_rad: f64) -> SensorRay {
+    let (c, s) = (
+        libm::cos(angle_rad + pose.heading),
+        libm::sin(angle_rad + pose.heading),
+    );
+    let x = pose.x + ROBOT_RADIUS * c;
+    let y = pose.y + ROBOT_RADIUS * s;
     let mut theta = pose.heading + angle_rad;
     if theta > PI {
         theta -= 2.0 * PI;
     } else if theta < -PI {
         theta += 2.0 * PI;
     }
-    (DVec2::new(x, y), theta)
+    SensorRay {
+        p: DVec2::new(x, y),
+        theta,
+        dir: DVec2::new(c, s),
+    }
 }
 
 /// Distance seen by one sensor (−1 when nothing is seen). `others` are the centres of the
 /// other robots that are not removed (empty when robots are ignored).
-pub fn ir_distance(walls: &WallSet, p: DVec2, theta: f64, others: &[DVec2]) -> f64 {
-    let mut min = walls.ray_distance(p, theta, 0.0);
-    for dir in [theta + IR_HALF_APERTURE, theta - IR_HALF_APERTURE] {
-        let d = walls.ray_distance(p, dir, 0.0);
-        if d != -1.0 && (min == -1.0 || d < min) {
-            min = d;
+pub fn ir_distance(walls: &WallSet, ray: &SensorRay, others: &[DVec2]) -> f64 {
+    let (p, theta, d) = (ray.p, ray.theta, ray.dir);
+    let left = DVec2::new(
+        d.x * COS_HALF - d.y * SIN_HALF,
+        d.y * COS_HALF + d.x * SIN_HALF,
+    );
+    let right = DVec2::new(
+        d.x * COS_HALF + d.y * SIN_HALF,
+        d.y * COS_HALF - d.x * SIN_HALF,
+    );
+    let mut min = walls.ray_distance_dir(p, theta, Some(d), 0.0);
+    for (dir, v) in [
+        (theta + IR_HALF_APERTURE, left),
+        (theta - IR_HALF_APERTURE, right),
+    ] {
+        let dd = walls.ray_distance_dir(p, dir, Some(v), 0.0);
+        if dd != -1.0 && (min == -1.0 || dd < min) {
+            min = dd;
         }
     }
-    let d = walls.corner_distance(p, theta, IR_HALF_APERTURE, min);
-    if d != -1.0 && (min == -1.0 || d < min) {
-        min = d;
+    let dd = walls.corner_distance_dir(p, theta, d, IR_HALF_APERTURE, COS_HALF, min);
+    if dd != -1.0 && (min == -1.0 || dd < min) {
+        min = dd;
     }
     for &c in others {
-        let d = robot_distance(p, theta, c);
-        if d != -1.0 && (min == -1.0 || d < min) {
-            min = d;
+        let dd = robot_distance(p, theta, c);
+        if dd != -1.0 && (min == -1.0 || dd < min) {
+            min = dd;
         }
     }
     min
