@@ -144,6 +144,8 @@ pub struct Robot {
     pub noise: RobotNoise,
     /// Score bookkeeping.
     pub score: ScoreState,
+    /// Shortest disc path from the centre of target 0 to the start (computed on first use).
+    pub target_to_start: std::cell::OnceCell<Option<f64>>,
 }
 
 impl Robot {
@@ -192,6 +194,7 @@ impl Robot {
             fifos: SensorFifos::new(params, n_beacons),
             noise: RobotNoise::new(seed, id, n_beacons),
             score: ScoreState::new(params.scoring_mode, n_targets),
+            target_to_start: std::cell::OnceCell::new(),
         }
     }
 

@@ -38,8 +38,11 @@ pub struct ShortestPath {
     pub points: Vec<Point>,
 }
 
-/// Dijkstra result for one start point: (start, distances, predecessors).
-type StartCache = Option<(DVec2, Vec<f64>, Vec<usize>)>;
+/// Dijkstra results per start point: (start, distances, predecessors), most recent last.
+type StartCache = Vec<(DVec2, Vec<f64>, Vec<usize>)>;
+
+/// How many start points keep their Dijkstra result (one per robot of a full grid).
+const CACHED_STARTS: usize = 8;
 
 #[derive(Debug, Clone, Copy)]
 struct Node {
@@ -106,7 +109,7 @@ impl PathGraph {
             obstacles,
             nodes: Vec::new(),
             adj: Vec::new(),
-            cache: RefCell::new(None),
+            cache: RefCell::new(Vec::new()),
         };
         let mut corner_id = 0;
         for (k, ring) in rings.iter().enumerate().skip(1) {
@@ -213,12 +216,10 @@ impl PathGraph {
         self.adj = adj;
     }
 
-    /// Dijkstra from `from` over the nodes (cached for the last start point).
+    /// Dijkstra from `from` over the nodes (cached for the last few start points).
     fn distances_from(&self, from: DVec2) -> (Vec<f64>, Vec<usize>) {
-        if let Some((p, d, prev)) = self.cache.borrow().as_ref() {
-            if *p == from {
-                return (d.clone(), prev.clone());
-            }
+        if let Some((_, d, prev)) = self.cache.borrow().iter().find(|(p, _, _)| *p == from) {
+            return (d.clone(), prev.clone());
         }
         let n = self.nodes.len();
         let mut dist = vec![f64::INFINITY; n];
@@ -250,7 +251,11 @@ impl PathGraph {
                 }
             }
         }
-        *self.cache.borrow_mut() = Some((from, dist.clone(), prev.clone()));
+        let mut cache = self.cache.borrow_mut();
+        if cache.len() >= CACHED_STARTS {
+            cache.remove(0);
+        }
+        cache.push((from, dist.clone(), prev.clone()));
         (dist, prev)
     }
 

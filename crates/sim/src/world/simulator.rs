@@ -275,11 +275,10 @@ impl Simulator {
         let lower = if s.return_start_cycle.is_some() && s.dist_at_arrival.is_finite() {
             Some(s.dist_at_arrival)
         } else {
-            self.maze
-                .lab
-                .targets
-                .first()
-                .and_then(|t| self.path_distance_from(r.start.position(), t.center))
+            *r.target_to_start.get_or_init(|| {
+                let t = self.maze.lab.targets.first()?;
+                self.path_distance_from(t.center, r.start.position())
+            })
         };
         let visited = !s.visited.is_empty() && s.all_visited();
         let sim_time = self.maze.params.sim_time;
