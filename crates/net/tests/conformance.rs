@@ -1,5 +1,6 @@
 //! Conformance over UDP: the official simulator's recorded traces
-//! (`shared/conformance/official-traces/default-*.jsonl`, noise off) replayed through
+//! (`shared/conformance/official-traces/default-*.jsonl`, noise off; the copies committed under
+//! `crates/sim/tests/data/conformance/`) replayed through
 //! `serve --lockstep` with a raw client: every Measures (collision, compass, ground, IR, raw GPS,
 //! the Say echo) and the viewer's true pose match the official rows cycle by cycle, and the
 //! command sent after Measures t is the one consumed by step t + 1.
@@ -17,8 +18,10 @@ use serde_json::Value;
 
 const T: Duration = Duration::from_secs(3);
 
+/// The official traces as committed in the repository (rato-sim's copy of
+/// `shared/conformance/official-traces/`).
 fn trace_dir() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/conformance/official-traces")
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../sim/tests/data/conformance")
 }
 
 fn f(v: &Value) -> f64 {
@@ -31,11 +34,8 @@ fn num(s: Option<&str>) -> f64 {
 
 /// Replay one trace; returns the number of rows checked.
 fn replay(name: &str) -> usize {
-    let Ok(text) = std::fs::read_to_string(trace_dir().join(format!("default-{name}.jsonl")))
-    else {
-        eprintln!("skipped: no official trace {name}");
-        return 0;
-    };
+    let path = trace_dir().join(format!("default-{name}.jsonl"));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     let rows: Vec<Value> = text
         .lines()
         .skip(1)
@@ -163,7 +163,5 @@ fn official_traces_replay_over_udp() {
         eprintln!("{name}: {n} cycles match");
         total += n;
     }
-    if total > 0 {
-        assert!(total > 800, "{total} rows");
-    }
+    assert!(total > 800, "{total} rows");
 }

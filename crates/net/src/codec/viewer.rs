@@ -275,17 +275,15 @@ mod official {
     use super::*;
 
     /// The official simulator's `<LabReq/>` answer for the built-in default lab, recorded in
-    /// `shared/conformance/official-traces/default-labreq.xml`: RatoLab answers byte for byte.
+    /// `shared/conformance/official-traces/default-labreq.xml` (committed as rato-sim test
+    /// data): RatoLab answers byte for byte.
     #[test]
     fn default_lab_answer_is_byte_identical_to_the_official_one() {
         let path = concat!(
             env!("CARGO_MANIFEST_DIR"),
-            "/../../../shared/conformance/official-traces/default-labreq.xml"
+            "/../sim/tests/data/conformance/default-labreq.xml"
         );
-        let Ok(official) = std::fs::read_to_string(path) else {
-            eprintln!("skipped: {path} not found");
-            return;
-        };
+        let official = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{path}: {e}"));
         let ours = write_lab(&rato_sim::format::default_maze().lab);
         if ours != official {
             let line = ours.lines().zip(official.lines()).position(|(a, b)| a != b);
