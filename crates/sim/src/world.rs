@@ -9,6 +9,7 @@
 pub mod control_loop;
 pub mod kinematics;
 pub mod latency;
+mod motion;
 pub mod motor;
 pub mod noise;
 pub mod robot;
