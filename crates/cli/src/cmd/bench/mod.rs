@@ -181,6 +181,7 @@ pub fn run(args: Args) -> CliResult {
     let all: Vec<&RunStats> = runs.iter().map(|(_, s)| s).collect();
     let total = table::row("total", &all);
     print!("{}", table::text(&rows, &total));
+    println!("{}", table::final_states_line(&total));
     let wall: Vec<f64> = all.iter().map(|s| s.wall_ms).collect();
     if let Some(med) = table::median(wall) {
         println!(

@@ -18,6 +18,9 @@ pub struct Row {
     pub collisions: u32,
     /// Runs without a collision, percent.
     pub collision_free_rate: f64,
+    /// Runs whose robot finished (EndLed, or ReturningLed off-target) before SimTime, percent:
+    /// on an unreachable target, the runs that ended in a terminal state.
+    pub finished_rate: f64,
     /// Median cycle of the first target visit (runs that visited).
     pub median_arrival_cycle: Option<f64>,
     /// Median cycles before the return started (runs where it started): exploration until the
@@ -76,6 +79,7 @@ pub fn row(name: &str, runs: &[&RunStats]) -> Row {
         success_rate: pct(successes),
         collisions: runs.iter().map(|r| r.collisions).sum(),
         collision_free_rate: pct(collision_free),
+        finished_rate: pct(runs.iter().filter(|r| r.finish_cycle.is_some()).count()),
         median_arrival_cycle: median(
             runs.iter()
                 .filter_map(|r| r.arrival_cycle.filter(|_| r.visited))
@@ -106,12 +110,13 @@ pub fn row(name: &str, runs: &[&RunStats]) -> Row {
     }
 }
 
-const HEADERS: [&str; 11] = [
+const HEADERS: [&str; 12] = [
     "maze",
     "runs",
     "success",
     "collisions",
     "no-coll",
+    "ended",
     "arrival",
     "explore",
     "return",
@@ -120,7 +125,7 @@ const HEADERS: [&str; 11] = [
     "score",
 ];
 
-fn cells(r: &Row) -> [String; 11] {
+fn cells(r: &Row) -> [String; 12] {
     let f0 = |v: Option<f64>| v.map_or("-".into(), |x| format!("{x:.0}"));
     [
         r.name.clone(),
@@ -128,6 +133,7 @@ fn cells(r: &Row) -> [String; 11] {
         format!("{:.1}%", r.success_rate),
         r.collisions.to_string(),
         format!("{:.0}%", r.collision_free_rate),
+        format!("{:.0}%", r.finished_rate),
         f0(r.median_arrival_cycle),
         f0(r.median_exploration_cycles),
         f0(r.median_return_cycles),
@@ -140,7 +146,7 @@ fn cells(r: &Row) -> [String; 11] {
 
 /// The table as aligned text: one row per maze, then the totals.
 pub fn text(rows: &[Row], total: &Row) -> String {
-    let all: Vec<[String; 11]> = rows
+    let all: Vec<[String; 12]> = rows
         .iter()
         .chain(std::iter::once(total))
         .map(cells)
@@ -175,6 +181,16 @@ pub fn text(rows: &[Row], total: &Row) -> String {
         out.push_str(&fmt_line(c));
     }
     out
+}
+
+/// One line listing how many runs ended in each final agent state.
+pub fn final_states_line(row: &Row) -> String {
+    let parts: Vec<String> = row
+        .final_states
+        .iter()
+        .map(|(s, k)| format!("{s} {k}"))
+        .collect();
+    format!("final states: {}", parts.join(", "))
 }
 
 /// The table as Markdown.
@@ -238,7 +254,10 @@ mod tests {
         let r = row("m", &refs);
         assert_eq!((r.runs, r.successes, r.collisions), (3, 2, 2));
         assert!((r.success_rate - 66.666).abs() < 0.01);
+        assert!((r.finished_rate - 66.666).abs() < 0.01);
+        assert_eq!(r.median_arrival_cycle, Some(100.0), "only runs that visited");
         assert_eq!(r.median_return_cycles, Some(200.0));
+        assert_eq!(final_states_line(&r), "final states: EXPLORING 1, FINISHED 2");
         assert_eq!(r.return_ratio, Some(2.0));
         assert_eq!(
             r.final_states,
