@@ -327,3 +327,48 @@ fn shortest_path_on_the_default_lab() {
         p.points.len()
     );
 }
+
+#[test]
+fn control_mode_credits_loop_cells_and_penalises_collisions() {
+    let params = SimParams {
+        scoring_mode: 1,
+        collision_wall_penalty: 5,
+        score_sensor: true,
+        ..SimParams::noiseless()
+    };
+    let lab = Lab {
+        name: "room".into(),
+        width: 6.0,
+        height: 4.0,
+        ..Lab::default()
+    };
+    let grid = Grid {
+        positions: vec![GridPosition {
+            position: Point::new(1.0, 1.0),
+            heading_deg: 0.0,
+        }],
+    };
+    let mut s = Simulator::from_parts(lab, grid, params, 1);
+    let id = s.register(&RobotSpec::default()).expect("reg");
+    s.start();
+    // Drive east: cell (1, 0) is the loop's next cell (+10), then (2, 0) (+10), then the wall.
+    for _ in 0..60 {
+        s.queue_actions(id, Actions::drive(0.15, 0.15));
+        s.step();
+    }
+    let st = s.stats(id);
+    assert_eq!(st.collisions, 1);
+    assert_eq!(st.score, 10 + 10 - 5, "{st:?}");
+    assert_eq!(s.measures(id).score.map(|r| r.score), Some(15));
+    // EndLed throws the lap credit away and finishes.
+    s.queue_actions(
+        id,
+        Actions {
+            end_led: Some(true),
+            ..Actions::default()
+        },
+    );
+    s.step();
+    assert_eq!(s.stats(id).score, -5);
+    assert_eq!(s.robot(id).state, RobotState::Finished);
+}
