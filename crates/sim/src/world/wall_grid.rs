@@ -19,7 +19,7 @@ pub struct WallGrid {
 }
 
 impl WallGrid {
-    /// File walls (given by index and bounding box) into cells over [0,w]×[0,h].
+    /// File walls (given by index and bounding box) into cells over the lab rectangle (0,0)–(w,h).
     pub fn new(w: f64, h: f64, boxes: &[(usize, DVec2, DVec2)]) -> Self {
         let size = w.max(h).max(1e-9);
         let cell = if size <= 64.0 { 1.0 } else { size / 64.0 };
