@@ -361,10 +361,12 @@ impl Simulator {
                 params: &self.maze.params,
             };
             let (graph, lab) = (&self.graph, &self.maze.lab);
-            // Built only when a score term needs a path distance (the return phase).
+            // Built only when a score term needs a path distance (the return phase). Where the
+            // graph finds no path (a point the sampled graph cannot reach), the straight-line
+            // distance stands in: a lower bound that keeps the score finite.
             let mut dist = || {
                 let g = graph.get_or_init(|| PathGraph::new(lab, rato_types::ROBOT_RADIUS));
-                g.distance(start, pos).unwrap_or(f64::INFINITY)
+                g.distance(start, pos).unwrap_or_else(|| start.distance(pos))
             };
             let mut score = self.robots[i]
                 .as_ref()
