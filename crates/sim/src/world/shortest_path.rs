@@ -26,6 +26,8 @@ use std::f64::consts::PI;
 
 /// Angular sampling step of the corner arcs.
 const STEP: f64 = PI / 8.0;
+/// Largest node count the graph is built for (a 32×32 half-size micromouse maze has ~3700).
+const MAX_NODES: usize = 12_000;
 /// The official clearance factor (ROBOT_RADIUS·0.999).
 const CLEAR: f64 = 0.999;
 
@@ -143,6 +145,11 @@ impl PathGraph {
                 corner_id += 1;
             }
             let _ = k;
+        }
+        if g.nodes.len() > MAX_NODES {
+            // Pathologically large labs: keep the graph bounded (queries then only find
+            // direct, straight paths) rather than spend minutes on O(n²) edges.
+            g.nodes.clear();
         }
         g.build_edges();
         g
@@ -308,6 +315,11 @@ impl PathGraph {
             }
         }
         None
+    }
+
+    /// Number of graph nodes (tangent points sampled around convex corners).
+    pub fn node_count(&self) -> usize {
+        self.nodes.len()
     }
 
     /// The shortest path length from `from` to `to`, if reachable.
