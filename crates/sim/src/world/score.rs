@@ -327,6 +327,34 @@ mod tests {
     }
 
     #[test]
+    fn visiting_and_returning_in_the_same_cycle_skip_the_return_bonus() {
+        let p = SimParams::default();
+        let mut s = ScoreState::new(0, 1);
+        let both = Leds {
+            visiting: true,
+            returning: true,
+            ..Leds::default()
+        };
+        s.update(
+            &input(&p, RobotState::Running, both, Some(0), 10),
+            &mut || 7.0,
+        );
+        // The visit counts (P = 100) but the return branch came first and failed.
+        assert_eq!((s.penalties, s.score), (100, 200));
+        let mut un = RobotState::Running;
+        let next = next_state(
+            0,
+            RobotState::Running,
+            &mut un,
+            false,
+            false,
+            both,
+            s.all_visited(),
+        );
+        assert_eq!(next, RobotState::Returning, "and yet the robot returns");
+    }
+
+    #[test]
     fn returning_led_off_target_finishes() {
         let mut un = RobotState::Running;
         let leds = Leds {
