@@ -240,12 +240,17 @@ impl Simulator {
             .unwrap_or_default()
     }
 
-    /// Ground truth about robot `id`. Panics on an id that was never registered (a caller bug).
+    /// Ground truth about robot `id`. Panics on an id that was never registered (a caller bug);
+    /// see [`try_robot`](Self::try_robot) for ids from outside.
     pub fn robot(&self, id: RobotId) -> RobotTruth {
-        let r = self
-            .slot(id)
-            .unwrap_or_else(|| panic!("robot {id} is not registered"));
-        RobotTruth {
+        self.try_robot(id)
+            .unwrap_or_else(|| panic!("robot {id} is not registered"))
+    }
+
+    /// Ground truth about robot `id`, or `None` for an id that was never registered.
+    pub fn try_robot(&self, id: RobotId) -> Option<RobotTruth> {
+        let r = self.slot(id)?;
+        Some(RobotTruth {
             id: r.id,
             name: r.name.clone(),
             pose: r.pose,
@@ -262,14 +267,19 @@ impl Simulator {
             motor_inputs: [r.motors[0].input(), r.motors[1].input()],
             motor_outputs: [r.motors[0].output(), r.motors[1].output()],
             gps_offset: self.gps_offset,
-        }
+        })
     }
 
-    /// Statistics and score of robot `id`. Panics on an id that was never registered.
+    /// Statistics and score of robot `id`. Panics on an id that was never registered; see
+    /// [`try_stats`](Self::try_stats).
     pub fn stats(&self, id: RobotId) -> RobotStats {
-        let r = self
-            .slot(id)
-            .unwrap_or_else(|| panic!("robot {id} is not registered"));
+        self.try_stats(id)
+            .unwrap_or_else(|| panic!("robot {id} is not registered"))
+    }
+
+    /// Statistics and score of robot `id`, or `None` for an id that was never registered.
+    pub fn try_stats(&self, id: RobotId) -> Option<RobotStats> {
+        let r = self.slot(id)?;
         let s = &r.score;
         let lower = if s.return_start_cycle.is_some() && s.dist_at_arrival.is_finite() {
             Some(s.dist_at_arrival)
@@ -284,7 +294,7 @@ impl Simulator {
         let in_time = s
             .finish_cycle
             .is_some_and(|f| sim_time == 0 || f <= sim_time);
-        RobotStats {
+        Some(RobotStats {
             score: s.score,
             visited,
             visited_targets: s.visited.clone(),
@@ -303,7 +313,7 @@ impl Simulator {
             arrival_time: s.arrival_time,
             returning_time: s.returning_time,
             state: r.state,
-        }
+        })
     }
 
     /// Messages said in the last cycle, robot id order (for the network layer).
@@ -366,7 +376,8 @@ impl Simulator {
             // distance stands in: a lower bound that keeps the score finite.
             let mut dist = || {
                 let g = graph.get_or_init(|| PathGraph::new(lab, rato_types::ROBOT_RADIUS));
-                g.distance(start, pos).unwrap_or_else(|| start.distance(pos))
+                g.distance(start, pos)
+                    .unwrap_or_else(|| start.distance(pos))
             };
             let mut score = self.robots[i]
                 .as_ref()
