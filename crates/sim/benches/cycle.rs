@@ -33,5 +33,32 @@ fn one_cycle(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, one_cycle);
+/// For information: one cycle with all five grid positions taken (robots see each other).
+fn five_robots(c: &mut Criterion) {
+    let mut maze = default_maze();
+    maze.params.sim_time = 0;
+    let mut sim = Simulator::new(&maze, 7);
+    let ids: Vec<u32> = (0..5)
+        .map(|_| sim.register(&RobotSpec::default()).expect("register"))
+        .collect();
+    sim.start();
+    let mut k: u64 = 0;
+    c.bench_function("sim_cycle_5_robots_default_lab", |b| {
+        b.iter(|| {
+            k += 1;
+            for &id in &ids {
+                let (l, r) = if ((k + u64::from(id) * 37) / 150) & 1 == 0 {
+                    (0.03, 0.05)
+                } else {
+                    (0.05, 0.03)
+                };
+                sim.queue_actions(id, Actions::drive(l, r));
+            }
+            sim.step();
+            black_box(sim.measures(ids[0]));
+        })
+    });
+}
+
+criterion_group!(benches, one_cycle, five_robots);
 criterion_main!(benches);
