@@ -5,6 +5,23 @@
 //!
 //! Depends on `rato-types` (the data model) and the geometry/RNG crates only; never on an
 //! agent, renderer or WASM crate.
+//!
+//! Fidelity notes (where this port deliberately differs from the official simulator):
+//! - [`Simulator::start`] takes effect at once: the next step is a running cycle (the official
+//!   simulator handles Start inside a step and runs from the next one; the stopped step in
+//!   between only refreshes sensors). [`Simulator::remove`] also takes effect at once.
+//! - Registration performs one sensor update, so a robot's time-0 Measures exist at once (the
+//!   official first Measures come from the next, stopped, step).
+//! - Noise: portable ChaCha8 streams and Box–Muller instead of glibc `rand()` and the polar
+//!   method (same distributions, not the same numbers); the GPS offset is the official
+//!   first-run value ([`sensor::compass::official_gps_offset`]), changeable with
+//!   [`Simulator::set_gps_offset`].
+//! - Scoring modes 0 and 1 are implemented; modes 2 and 3 score as mode 0 and finish on EndLed
+//!   (their `mapping.out` / `planning.out` files are not written); the cooperative mode (§9.2),
+//!   the iris line sensor (§4.7) and robot beacons are not implemented. Robot–robot collisions
+//!   are always on (no `ignoreOthers` switch).
+//! - d(·) comes from [`PathGraph`] (see [`shortest_path`] for its method and accuracy), with
+//!   the straight-line distance standing in where it finds no path.
 
 pub mod control_loop;
 pub mod kinematics;
