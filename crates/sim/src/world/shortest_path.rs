@@ -158,7 +158,7 @@ impl PathGraph {
     /// Distance from `p` to the nearest obstacle edge.
     /// Is `p` (inside the lab) at least `min_clear` (≤ the filing clearance) from every edge?
     fn clear_at(&self, p: DVec2, min_clear: f64) -> bool {
-        self.grid.items_at(p).iter().all(|&i| {
+        self.grid.items_at(p).all(|i| {
             point_segment(
                 p,
                 self.obstacles[i as usize].0,

@@ -16,7 +16,12 @@ pub struct WallGrid {
     ny: usize,
     starts: Vec<u32>,
     items: Vec<u32>,
+    /// Entries too large to file cell by cell (checked on every query instead).
+    big: Vec<u32>,
 }
+
+/// Entries covering more cells than this go to the always-checked list (bounds memory).
+const MAX_CELLS_PER_ENTRY: usize = 256;
 
 impl WallGrid {
     /// File walls (given by index and bounding box) into cells over the lab rectangle (0,0)–(w,h).
@@ -26,11 +31,16 @@ impl WallGrid {
         let nx = ((w / cell).ceil() as usize).clamp(1, 4096);
         let ny = ((h / cell).ceil() as usize).clamp(1, 4096);
         let mut lists = vec![Vec::new(); nx * ny];
+        let mut big = Vec::new();
         for &(idx, lo, hi) in boxes {
             let clamp_x = |v: f64| ((v / cell).floor().max(0.0) as usize).min(nx - 1);
             let clamp_y = |v: f64| ((v / cell).floor().max(0.0) as usize).min(ny - 1);
             let (x0, x1) = (clamp_x(lo.x - FILE_EPS), clamp_x(hi.x + FILE_EPS));
             let (y0, y1) = (clamp_y(lo.y - FILE_EPS), clamp_y(hi.y + FILE_EPS));
+            if (x1 - x0 + 1) * (y1 - y0 + 1) > MAX_CELLS_PER_ENTRY {
+                big.push(idx as u32);
+                continue;
+            }
             for y in y0..=y1 {
                 for x in x0..=x1 {
                     lists[y * nx + x].push(idx as u32);
@@ -50,14 +60,16 @@ impl WallGrid {
             ny,
             starts,
             items,
+            big,
         }
     }
 
-    /// The indices filed in the cell containing `p` (clamped to the grid).
-    pub fn items_at(&self, p: DVec2) -> &[u32] {
+    /// The indices filed in the cell containing `p` (clamped to the grid), plus the large
+    /// entries filed nowhere.
+    pub fn items_at(&self, p: DVec2) -> impl Iterator<Item = u32> + '_ {
         let x = ((p.x / self.cell).floor().max(0.0) as usize).min(self.nx - 1);
         let y = ((p.y / self.cell).floor().max(0.0) as usize).min(self.ny - 1);
-        self.cell_items(x, y)
+        self.big.iter().chain(self.cell_items(x, y)).copied()
     }
 
     fn cell_items(&self, x: usize, y: usize) -> &[u32] {
@@ -84,6 +96,9 @@ impl WallGrid {
         };
         let (mut tmx, tdx) = axis(p.x, d.x, ix);
         let (mut tmy, tdy) = axis(p.y, d.y, iy);
+        for &w in &self.big {
+            best = visit(w);
+        }
         loop {
             for &w in self.cell_items(ix, iy) {
                 best = visit(w);
@@ -112,5 +127,38 @@ impl WallGrid {
                 tmy += tdy;
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn huge_entries_are_checked_everywhere_and_small_ones_locally() {
+        let boxes = [
+            (0, DVec2::new(0.0, 0.0), DVec2::new(40.0, 40.0)),
+            (1, DVec2::new(2.2, 2.2), DVec2::new(2.4, 2.4)),
+        ];
+        let g = WallGrid::new(40.0, 40.0, &boxes);
+        assert_eq!(
+            g.items_at(DVec2::new(30.5, 30.5)).collect::<Vec<_>>(),
+            vec![0]
+        );
+        assert_eq!(
+            g.items_at(DVec2::new(2.3, 2.3)).collect::<Vec<_>>(),
+            vec![0, 1]
+        );
+        let mut seen = Vec::new();
+        g.traverse(
+            DVec2::new(0.5, 0.5),
+            DVec2::new(1.0, 1.0).normalize(),
+            100.0,
+            |w| {
+                seen.push(w);
+                100.0
+            },
+        );
+        assert!(seen.contains(&0) && seen.contains(&1));
     }
 }
