@@ -351,26 +351,22 @@ impl Simulator {
 
     fn update_scores(&mut self) {
         let now = self.time;
-        for i in 0..self.robots.len() {
-            let Some(r) = self.robots[i].as_ref() else {
-                continue;
-            };
+        let (graph, lab, params) = (&self.graph, &self.maze.lab, &self.maze.params);
+        for r in self.robots.iter_mut().flatten() {
             let start = r.start.position();
             let pos = r.pose.position();
-            let target = target_at(&self.maze.lab.targets, pos);
             let inp = ScoreInput {
                 state: r.state,
                 leds: r.leds,
                 received_returning: r.received_returning,
                 collided_wall: r.collision_wall,
                 collided_robot: r.collision_robot,
-                target,
+                target: target_at(&lab.targets, pos),
                 now,
-                sim_time: self.maze.params.sim_time,
+                sim_time: params.sim_time,
                 cell: ((pos.x / 2.0) as i64, (pos.y / 2.0) as i64),
-                params: &self.maze.params,
+                params,
             };
-            let (graph, lab) = (&self.graph, &self.maze.lab);
             // Built only when a score term needs a path distance (the return phase). Where the
             // graph finds no path (a point the sampled graph cannot reach), the straight-line
             // distance stands in: a lower bound that keeps the score finite.
@@ -379,14 +375,7 @@ impl Simulator {
                 g.distance(start, pos)
                     .unwrap_or_else(|| start.distance(pos))
             };
-            let mut score = self.robots[i]
-                .as_ref()
-                .map(|r| r.score.clone())
-                .unwrap_or_default();
-            score.update(&inp, &mut dist);
-            if let Some(r) = self.robots[i].as_mut() {
-                r.score = score;
-            }
+            r.score.update(&inp, &mut dist);
         }
     }
 
