@@ -241,3 +241,23 @@ fn every_registered_agent_runs_a_few_cycles() {
         );
     }
 }
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(8))]
+
+    /// Any seed reproduces its run bit for bit, and the trace agrees with the statistics.
+    #[test]
+    fn any_seed_reproduces_its_run(seed in proptest::prelude::any::<u64>()) {
+        let run = || {
+            let mut s = reactive_session(short(150), seed);
+            s.run_to_end();
+            s
+        };
+        let (a, b) = (run(), run());
+        proptest::prop_assert_eq!(a.digest(), b.digest());
+        proptest::prop_assert_eq!(a.events(), b.events());
+        proptest::prop_assert_eq!(a.summary(), b.summary());
+        let collisions = a.events().iter().filter(|e| e.kind == EventKind::Collision).count();
+        proptest::prop_assert_eq!(collisions as u32, a.run_stats()[0].collisions);
+    }
+}
