@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 use std::time::Instant;
 
-use rato_session::{agents, Session, SessionOptions};
+use rato_session::{agents, Session, SessionError, SessionOptions};
 
 use crate::error::{CliError, CliResult};
 use crate::load::{load_maze, MazeFiles, Noise};
@@ -63,7 +63,10 @@ pub fn run(args: Args) -> CliResult {
         &[args.agent.as_str()],
         SessionOptions::default(),
     )
-    .map_err(|e| CliError::usage(format!("error: {e}")))?;
+    .map_err(|e| match e {
+        SessionError::UnknownAgent(_) => CliError::usage(format!("error: {e}")),
+        _ => CliError::failed(format!("error: {e}")),
+    })?;
     session.run_to_end();
     let wall_ms = started.elapsed().as_secs_f64() * 1e3;
     let mut stats = session
