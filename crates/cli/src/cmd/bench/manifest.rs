@@ -146,7 +146,16 @@ pub fn from_paths(paths: &[PathBuf]) -> Result<Vec<Entry>, CliError> {
 
 fn entry_for(file: &Path, root: Option<&Path>) -> Entry {
     let rel = root.and_then(|r| file.strip_prefix(r).ok()).unwrap_or(file);
-    let name = rel.with_extension("").display().to_string();
+    // `X-lab.xml` / `X_lab.xml` / `X.xml` → `X`; a micromouse file keeps its `.txt`.
+    let shown = rel.display().to_string();
+    let name = match shown.strip_suffix(".xml") {
+        Some(stem) => ["-lab", "_lab"]
+            .iter()
+            .find_map(|s| stem.strip_suffix(s))
+            .unwrap_or(stem)
+            .to_string(),
+        None => shown,
+    };
     let files = if file.extension().is_some_and(|e| e == "txt") {
         MazeFiles {
             lab: Some(file.to_path_buf()),
