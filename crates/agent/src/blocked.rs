@@ -48,15 +48,10 @@ impl PathfinderAgent {
                 let Some(idx) = self.grid.index_of(p) else {
                     continue;
                 };
-                if self.grid.is_visited(idx) {
-                    continue;
+                if self.grid.state(idx) != CellState::Wall {
+                    self.grid.force_wall(idx);
+                    painted = true;
                 }
-                let mut guard = 0;
-                while self.grid.state(idx) != CellState::Wall && guard < 64 {
-                    self.grid.add_wall(idx);
-                    guard += 1;
-                }
-                painted = true;
             }
         }
         if painted {

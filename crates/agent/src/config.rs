@@ -232,13 +232,14 @@ impl AgentConfig {
     }
 
     /// Improvements beyond the paper: walls only on the maze lattice, lattice localisation,
-    /// footprint marking, derivative reset, clearance-aware A*.
+    /// footprint marking, full forward power (0.15), derivative reset, clearance-aware A*.
     pub fn tuned() -> Self {
         Self {
             name: "tuned".into(),
             mark_footprint: true,
+            base_speed: 0.15,
             wall_lines_only: true,
-            lattice: Some(crate::lattice::LatticeConfig::default()),
+            lattice: None,
             reset_derivative: true,
             astar_clearance_cells: vec![2, 0],
             replan_cooldown_cycles: 0,

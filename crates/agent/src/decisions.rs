@@ -92,8 +92,14 @@ impl PathfinderAgent {
         if let Some(reason) = self.replan_trigger() {
             self.replanned(reason);
             let c = &self.config;
+            let mode = if self.empty_floods >= self.config.unreachable_confirm_probes {
+                Traverse::Hopeful
+            } else {
+                Traverse::Optimistic
+            };
             let found = nearest_unknown_with_fallback(
                 &self.grid,
+                mode,
                 self.robot_cell(),
                 c.explore_min_cost_cells,
                 &c.flood_clearance_cells,
@@ -102,7 +108,7 @@ impl PathfinderAgent {
                 &mut self.scratch,
             );
             match found {
-                None if self.empty_floods < self.config.unreachable_confirm_probes => {
+                None if self.empty_floods <= self.config.unreachable_confirm_probes => {
                     // Possibly a spurious wall ring (over-marked arcs): look around in place,
                     // which adds ground evidence, then try again.
                     self.empty_floods += 1;

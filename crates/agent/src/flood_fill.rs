@@ -19,6 +19,30 @@ pub fn nearest_unknown(
     goal_ok: &dyn Fn(usize) -> bool,
     s: &mut SearchScratch,
 ) -> Option<Vec<usize>> {
+    nearest_unknown_in(
+        grid,
+        Traverse::Optimistic,
+        start,
+        min_cost,
+        clearance,
+        relax,
+        goal_ok,
+        s,
+    )
+}
+
+/// [`nearest_unknown`] crossing the cells `mode` allows (`Optimistic` or `Hopeful`).
+#[allow(clippy::too_many_arguments)]
+pub fn nearest_unknown_in(
+    grid: &OccupancyGrid,
+    mode: Traverse,
+    start: usize,
+    min_cost: u32,
+    clearance: usize,
+    relax: u32,
+    goal_ok: &dyn Fn(usize) -> bool,
+    s: &mut SearchScratch,
+) -> Option<Vec<usize>> {
     let (w, n) = (grid.width(), grid.width() * grid.height());
     if start >= n {
         return None;
@@ -40,7 +64,7 @@ pub fn nearest_unknown(
         for (dx, dy) in NEIGHBOURS {
             let (nx, ny) = (x + dx, y + dy);
             let r = if g < relax { 0 } else { clearance };
-            if !passable(grid, nx, ny, Traverse::Optimistic, r) {
+            if !passable(grid, nx, ny, mode, r) {
                 continue;
             }
             let j = ny as usize * w + nx as usize;
@@ -53,10 +77,12 @@ pub fn nearest_unknown(
     None
 }
 
+#[allow(clippy::too_many_arguments)]
 /// Tries each clearance of `clearances` in order and returns the first path found with the
 /// clearance that produced it.
 pub fn nearest_unknown_with_fallback(
     grid: &OccupancyGrid,
+    mode: Traverse,
     start: usize,
     min_cost: u32,
     clearances: &[usize],
@@ -64,7 +90,7 @@ pub fn nearest_unknown_with_fallback(
     goal_ok: &dyn Fn(usize) -> bool,
     s: &mut SearchScratch,
 ) -> Option<(Vec<usize>, usize)> {
-    clearances
-        .iter()
-        .find_map(|&r| nearest_unknown(grid, start, min_cost, r, relax, goal_ok, s).map(|p| (p, r)))
+    clearances.iter().find_map(|&r| {
+        nearest_unknown_in(grid, mode, start, min_cost, r, relax, goal_ok, s).map(|p| (p, r))
+    })
 }

@@ -8,6 +8,10 @@
 
 use rato_types::{CellState, OccupancyView, Point};
 
+/// Wall observations below which a WALL cell counts as weak (see
+/// [`OccupancyGrid::weak_wall_xy`]).
+pub const WEAK_WALL: u32 = 4;
+
 /// A fine occupancy grid (0.25-unit cells by default).
 #[derive(Debug, Clone, PartialEq)]
 pub struct OccupancyGrid {
@@ -176,6 +180,28 @@ impl OccupancyGrid {
             *c = c.saturating_add(1);
             self.refresh(idx);
         }
+    }
+
+    /// Whether cell (`x`, `y`) is a WALL on thin evidence (fewer than [`WEAK_WALL`] wall
+    /// observations, never forced). Outside the grid is never weak.
+    pub fn weak_wall_xy(&self, x: isize, y: isize) -> bool {
+        if x < 0 || y < 0 || x as usize >= self.width || y as usize >= self.height {
+            return false;
+        }
+        let i = y as usize * self.width + x as usize;
+        self.state[i] == CellState::Wall && self.wall[i] < WEAK_WALL
+    }
+
+    /// Hard evidence of a wall in cell `idx` (the bumper or a blocked path): forgets any visit
+    /// (it came from a pose error) and adds wall observations until the cell reads WALL.
+    pub fn force_wall(&mut self, idx: usize) {
+        if idx >= self.state.len() {
+            return;
+        }
+        self.visited[idx] = 0;
+        let need = ((self.wall_margin * self.ground[idx] as f64).floor() as u32 + 1).max(WEAK_WALL);
+        self.wall[idx] = self.wall[idx].max(need);
+        self.refresh(idx);
     }
 
     /// Whether the robot has stood in cell `idx`.

@@ -22,6 +22,9 @@ pub enum Traverse {
     Known,
     /// GROUND and UNKNOWN (the optimistic path; flood fill).
     Optimistic,
+    /// GROUND, UNKNOWN and weak WALL cells (few wall observations): the last-resort
+    /// exploration search before a target is declared unreachable.
+    Hopeful,
 }
 
 /// Neighbour offsets in push order: east, west, south, north.
@@ -132,15 +135,17 @@ pub fn passable(
     mode: Traverse,
     clearance: usize,
 ) -> bool {
-    match grid.state_xy(x, y) {
-        CellState::Wall => return false,
-        CellState::Unknown if mode == Traverse::Known => return false,
-        _ => {}
+    let blocks = |x: isize, y: isize| {
+        grid.state_xy(x, y) == CellState::Wall
+            && !(mode == Traverse::Hopeful && grid.weak_wall_xy(x, y))
+    };
+    if blocks(x, y) || (mode == Traverse::Known && grid.state_xy(x, y) == CellState::Unknown) {
+        return false;
     }
     let r = clearance as isize;
     for dy in -r..=r {
         for dx in -r..=r {
-            if grid.state_xy(x + dx, y + dy) == CellState::Wall {
+            if blocks(x + dx, y + dy) {
                 return false;
             }
         }
