@@ -1,6 +1,6 @@
 // Smoke tests of the built app in Debian Chromium, once per backend project (WebGL2, WebGPU).
 import { expect, test } from "@playwright/test";
-import { assertNoErrors, boot, cycle, expectedBackend, frames, labPixels, near } from "./helpers";
+import { assertNoErrors, boot, cycle, expectedBackend, labPixels, near, redrawn } from "./helpers";
 
 /** A point inside the first wall of the lab (its corner average) and a free cell centre. */
 async function wallAndFloorPoints(page: import("@playwright/test").Page): Promise<{ wall: [number, number]; floor: [number, number] }> {
@@ -41,8 +41,7 @@ test("loads with no console errors, shows the backend and draws walls and floor"
     background: window.__rato!.palette("background"),
   }));
   // The occupancy map (drawn under the true walls) is switched off so the floor is bare.
-  await page.getByTestId("layer-occupancy").uncheck();
-  await frames(page);
+  await redrawn(page, () => page.getByTestId("layer-occupancy").uncheck());
   const [w, f, outside] = await labPixels(page, [wall, floor, [-0.1, 7]]);
   expect(near(w!, colors.wall), `wall at ${wall}: ${w} vs ${colors.wall}`).toBe(true);
   expect(near(f!, colors.floor), `floor at ${floor}: ${f} vs ${colors.floor}`).toBe(true);
@@ -87,8 +86,7 @@ test("picking another maze redraws", async ({ page }) => {
   expect(options.length, `mazes: ${options}`).toBeGreaterThan(1);
   const other = options.find((o) => o !== "default")!;
   const before = await page.getByTestId("canvas").screenshot();
-  await page.getByTestId("maze-select").selectOption(other);
-  await frames(page);
+  await redrawn(page, () => page.getByTestId("maze-select").selectOption(other));
   await expect(page.getByTestId("error")).toBeHidden();
   await expect(page.getByTestId("cycle")).toHaveText("0");
   const after = await page.getByTestId("canvas").screenshot();

@@ -25,10 +25,11 @@ export async function boot(page: Page, url = "/"): Promise<Booted> {
   return { errors, firstFrameMs };
 }
 
-/** Waits until the app has drawn `n` more frames (a change redraws once when not running). */
-export async function frames(page: Page, n = 1): Promise<void> {
+/** Runs `action` and waits until the app has drawn a frame after it (a change redraws once). */
+export async function redrawn(page: Page, action: () => Promise<unknown>): Promise<void> {
   const d0 = await page.evaluate(() => window.__rato!.stats().draws);
-  await page.waitForFunction((d) => window.__rato!.stats().draws >= d, d0 + n);
+  await action();
+  await page.waitForFunction((d) => window.__rato!.stats().draws > d, d0);
 }
 
 /** RGBA of the canvas at the given lab points, from a screenshot of the canvas element. */

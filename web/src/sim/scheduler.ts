@@ -12,10 +12,12 @@ export class Scheduler {
   /** Never run more than this many frames' worth of backlog (a hidden tab, a slow frame). */
   private static readonly MAX_BACKLOG_S = 0.25;
   /**
-   * Time budget of simulation per animation frame at "max", milliseconds: about half of a
-   * 30 fps frame, leaving the rest for drawing and the panels.
+   * Simulation budget per animation frame at "max": this share of the last frame interval,
+   * clamped to [MAX_BUDGET_MIN_MS, MAX_BUDGET_MAX_MS] so drawing keeps ≥ 30 fps.
    */
-  static readonly MAX_BUDGET_MS = 16;
+  static readonly MAX_SHARE = 0.7;
+  static readonly MAX_BUDGET_MIN_MS = 6;
+  static readonly MAX_BUDGET_MAX_MS = 22;
   /** Cycles run between clock reads at "max". */
   static readonly MAX_CHUNK = 16;
 
@@ -32,9 +34,10 @@ export class Scheduler {
    */
   tick(dtMs: number, run: (n: number) => number, now: () => number = () => performance.now()): number {
     if (this.speed === "max") {
+      const budget = Math.min(Math.max(dtMs * Scheduler.MAX_SHARE, Scheduler.MAX_BUDGET_MIN_MS), Scheduler.MAX_BUDGET_MAX_MS);
       const t0 = now();
       let total = 0;
-      while (now() - t0 < Scheduler.MAX_BUDGET_MS) {
+      while (now() - t0 < budget) {
         const ran = run(Scheduler.MAX_CHUNK);
         total += ran;
         if (ran < Scheduler.MAX_CHUNK) break;
