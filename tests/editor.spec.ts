@@ -19,6 +19,7 @@ async function openEditor(page: Page): Promise<void> {
 
 /** Clicks the editing canvas at a lab point. */
 async function clickLab(page: Page, x: number, y: number): Promise<void> {
+  await page.getByTestId("editor-canvas").scrollIntoViewIfNeeded();
   const css = await page.evaluate(([x, y]) => window.__ratoEditor!.labToCss(x, y), [x, y] as const);
   const box = await page.getByTestId("editor-canvas").boundingBox();
   if (!css || !box) throw new Error("editor canvas not laid out");
@@ -149,8 +150,9 @@ test("full storage: a clear message and the maze stays in the editor", async ({ 
   await boot(page);
   await openEditor(page);
   await generate(page, 5, 5, 0, 9);
-  const before = await code(page);
   await page.getByTestId("editor-name").fill("Too big");
+  await page.getByTestId("editor-name").press("Enter");
+  const before = await code(page);
   await page.getByTestId("library-save").click();
   await expect(page.getByTestId("editor-message")).toContainText("storage is full");
   await expect(page.getByTestId("editor-message")).toContainText("still open in the editor");
@@ -168,7 +170,7 @@ test("the agent plays a drawn maze to FINISHED", async ({ page }) => {
   await page.getByTestId("editor-resize").click();
   // Keep one start: the default grid's five are pulled into the 10 × 4 lab.
   await page.getByTestId("tool-remove-start").click();
-  while ((await page.evaluate(() => window.__ratoEditor!.view()!.starts.length)) > 1) {
+  for (let k = 0; k < 8 && (await page.evaluate(() => window.__ratoEditor!.view()!.starts.length)) > 1; k++) {
     const s = await page.evaluate(() => window.__ratoEditor!.view()!.starts.at(-1)!.position);
     await clickLab(page, s.x, s.y);
   }
@@ -176,6 +178,7 @@ test("the agent plays a drawn maze to FINISHED", async ({ page }) => {
   const s0 = await page.evaluate(() => window.__ratoEditor!.view()!.starts[0]!.position);
   const from = await page.evaluate(([x, y]) => window.__ratoEditor!.labToCss(x, y), [s0.x, s0.y] as const);
   const to = await page.evaluate(() => window.__ratoEditor!.labToCss(1, 1));
+  await page.getByTestId("editor-canvas").scrollIntoViewIfNeeded();
   const box = (await page.getByTestId("editor-canvas").boundingBox())!;
   await page.mouse.move(box.x + from![0], box.y + from![1]);
   await page.mouse.down();

@@ -3,12 +3,19 @@
 import "./style.css";
 import { App } from "./app";
 import { load } from "./sim/client";
+import { mountEditor } from "./editor";
+import { startSource } from "./library/share";
 
 async function boot(): Promise<void> {
   try {
     await load();
     const app = await App.start();
     window.__rato = app.testHandle();
+    mountEditor(app);
+    // A shared link (#maze=…) or a library maze (?maze=my:NAME) replaces the built-in start maze.
+    const start = startSource(new URLSearchParams(location.search).get("maze"));
+    if (start.source) app.loadSource(start.source);
+    else if (start.error) app.banner.show(start.error);
   } catch (e) {
     const box = document.getElementById("error");
     const text = document.getElementById("error-text");

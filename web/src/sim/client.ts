@@ -2,6 +2,9 @@
 // the simulator and renderer through the small types below.
 import init, * as wasm from "../../pkg/rato_wasm.js";
 
+/** The maze editor handle (rato_wasm::MazeEditor), wrapped by web/src/editor/model.ts. */
+export { MazeEditor } from "../../pkg/rato_wasm.js";
+
 /** One robot in the summary (mirrors rato_session::RobotSummary). */
 export interface RobotSummary {
   id: number;

@@ -39,5 +39,7 @@ export function writeParams(p: { maze: string; seed: number; speed: Speed; agent
   q.set("agent", p.agent);
   q.set("noise", String(p.noise));
   q.delete("autoplay");
-  history.replaceState(null, "", `${location.pathname}?${q.toString()}`);
+  // A shared maze (issue 5) lives in the fragment: keep it while that maze is loaded.
+  const hash = p.maze === "shared" ? location.hash : "";
+  history.replaceState(null, "", `${location.pathname}?${q.toString()}${hash}`);
 }
