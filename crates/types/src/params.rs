@@ -122,7 +122,11 @@ impl SimParams {
     /// `factor`: 0 is noiseless, 1 unchanged, 2 the web app's "double" preset. A negative or
     /// non-finite factor counts as 0.
     pub fn with_noise_scale(self, factor: f64) -> Self {
-        let k = if factor.is_finite() && factor > 0.0 { factor } else { 0.0 };
+        let k = if factor.is_finite() && factor > 0.0 {
+            factor
+        } else {
+            0.0
+        };
         Self {
             compass_noise_deg: self.compass_noise_deg * k,
             beacon_noise_deg: self.beacon_noise_deg * k,
@@ -154,8 +158,14 @@ mod tests {
 
     #[test]
     fn noise_scale_zero_is_noiseless_and_two_doubles() {
-        assert_eq!(SimParams::default().with_noise_scale(0.0), SimParams::noiseless());
-        assert_eq!(SimParams::default().with_noise_scale(f64::NAN), SimParams::noiseless());
+        assert_eq!(
+            SimParams::default().with_noise_scale(0.0),
+            SimParams::noiseless()
+        );
+        assert_eq!(
+            SimParams::default().with_noise_scale(f64::NAN),
+            SimParams::noiseless()
+        );
         let d = SimParams::default().with_noise_scale(2.0);
         assert_eq!(d.motors_noise_percent, 3.0);
         assert_eq!(d.obstacle_noise, 0.2);
