@@ -14,6 +14,7 @@
 pub mod clearance;
 pub mod disc_path;
 mod issue;
+mod refine;
 #[cfg(test)]
 mod tests;
 

@@ -114,3 +114,48 @@ fn the_official_pathfinder_labs_validate() {
         );
     }
 }
+
+#[test]
+fn validation_paths_agree_with_the_physics_shortest_path() {
+    // `world::shortest_disc_path` (the physics helper's tangent graph) is an independent
+    // method: the editor's grid-and-string-pulling length is feasible, so it may be longer, by
+    // at most 1 % (plus 0.1).
+    let dir = root().join("mazes");
+    let mut compared = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        let name = path.file_name().unwrap().to_str().unwrap().to_string();
+        let Some(base) = name.strip_suffix("-lab.xml") else {
+            continue;
+        };
+        let (lab, grid) = load(&path, &dir.join(format!("{base}-grid.xml")));
+        let r = validate(&lab, &grid);
+        for p in &r.paths {
+            let from = grid.positions[p.start].position;
+            let to = lab.targets[p.target].center;
+            let exact = rato_sim::world::shortest_disc_path(&lab, from, to, 0.5)
+                .unwrap_or_else(|| panic!("{name}: physics finds no path"));
+            let turns = p.path.points.len().saturating_sub(2) as f64;
+            eprintln!(
+                "{name} start {}: editor {:.3}, physics {:.3}, {turns} turns",
+                p.start + 1,
+                p.path.length,
+                exact.length
+            );
+            assert!(
+                p.path.length >= exact.length - 0.05,
+                "{name}: {} < {}",
+                p.path.length,
+                exact.length
+            );
+            assert!(
+                p.path.length <= exact.length * 1.01 + 0.1,
+                "{name}: {} vs {}",
+                p.path.length,
+                exact.length
+            );
+            compared += 1;
+        }
+    }
+    assert!(compared >= 10, "{compared}");
+}

@@ -4,13 +4,15 @@
 //! labs above [`MAX_CELLS`] cells). A cell is free when its centre has exact clearance ≥ the
 //! radius (see [`clearance`](super::clearance)). Dijkstra runs from the goal over the free cells,
 //! 8-connected without cutting corners; a start then walks down the distance field, and the
-//! cell path is string-pulled: each kept segment is checked exactly (clearance ≥ radius along
-//! the whole segment against every wall and the border).
+//! cell path is string-pulled and its turns rounded towards the clearance arcs ([`super::refine`]):
+//! each kept segment is checked exactly (clearance ≥ radius along the whole segment against
+//! every wall and the border).
 //!
 //! Accuracy: reachability is exact except for passages whose width is within about `h` of the
 //! disc's diameter (a gap of exactly 1.0 between two walls may be reported closed). The length
-//! is that of a feasible polyline, so it is an upper bound of the true shortest length and,
-//! after string pulling, exceeds it by at most about `h` per turn. Only steps between
+//! is that of a feasible polyline, so it is an upper bound of the true shortest length; on the
+//! repository's mazes it exceeds the tangent-graph length of `world::shortest_disc_path` by
+//! a few hundredths of a unit per turn (checked by `tests/editor_corpus.rs`). Only steps between
 //! neighbouring sample cells (≤ `h`·√2 long) are kept without the exact check; along them the
 //! clearance may dip by at most `h`/√2 below the radius.
 
@@ -20,9 +22,8 @@ use std::collections::BinaryHeap;
 use rato_types::{Lab, Point};
 use serde::{Deserialize, Serialize};
 
-use super::clearance::{
-    edges, inside_polygon, is_solid, point_segment_distance, segment_clearance,
-};
+use super::clearance::{edges, inside_polygon, is_solid, point_segment_distance};
+use super::refine::Obstacles;
 
 /// The most sample cells a lab is searched with; larger labs get a coarser sample step.
 pub const MAX_CELLS: f64 = 500_000.0;
@@ -234,7 +235,9 @@ impl<'a> FreeGrid<'a> {
             points.push(self.center(k));
         }
         points.push(field.goal);
-        let points = self.string_pull(&corners_only(&points));
+        let obstacles = Obstacles::new(self.lab, self.radius);
+        let pulled = obstacles.string_pull(&corners_only(&points));
+        let points = obstacles.shorten(pulled, 2);
         let length = points.windows(2).map(|w| w[0].distance(w[1])).sum();
         Ok(DiscPath { length, points })
     }
@@ -263,25 +266,6 @@ impl<'a> FreeGrid<'a> {
             closest,
             distance_left: closest.distance(goal),
         }
-    }
-
-    /// Greedy string pulling with exact segment clearance checks.
-    fn string_pull(&self, points: &[Point]) -> Vec<Point> {
-        let mut out = vec![points[0]];
-        let mut anchor = 0;
-        while anchor + 1 < points.len() {
-            let mut reach = anchor + 1;
-            for j in anchor + 2..points.len() {
-                if segment_clearance(self.lab, points[anchor], points[j]) >= self.radius - 1e-9 {
-                    reach = j;
-                } else {
-                    break;
-                }
-            }
-            out.push(points[reach]);
-            anchor = reach;
-        }
-        out
     }
 }
 

@@ -227,7 +227,7 @@ fn the_path_around_a_block_is_near_the_exact_length_and_clear() {
     let arc = (touch - 90.0).to_radians() * 0.5;
     let exact = 2.0 * (tangent + arc) + 1.0;
     assert!(
-        p.length >= exact - 1e-6 && p.length <= exact + 0.25,
+        p.length >= exact - 1e-6 && p.length <= exact + 0.15,
         "length {} vs exact {exact}",
         p.length
     );
