@@ -1,6 +1,9 @@
-//! The agent's per-cycle cost: a closed-loop run in the tests' rectangular world is recorded
-//! once (its Measures), then replayed through fresh agents; every `step` is timed and the
-//! **median** per-cycle time is what criterion reports.
+//! The agent's per-cycle cost. Two Measures sequences are replayed through fresh agents, every
+//! `step` is timed and the **median** per-cycle time is what criterion reports:
+//! - `default_lab`: recorded from a real run of the `paper` agent on CiberRato's default lab
+//!   (seed 1, default noise; `benches/data/default-lab-seed1.json`), so the replay reproduces
+//!   that run's decisions exactly;
+//! - `corridor`: a closed-loop run in the tests' rectangular world, recorded here.
 
 #[path = "../tests/support/mod.rs"]
 mod support;
@@ -11,8 +14,10 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use rato_agent::{AgentConfig, PathfinderAgent};
 use rato_types::{Agent, Measures, Point, SimParams};
 
+const DEFAULT_LAB: &str = include_str!("data/default-lab-seed1.json");
+
 /// Records the Measures of one run (a 5-cell corridor with the target at its far end).
-fn record(profile: &str) -> Vec<Measures> {
+fn record_corridor(profile: &str) -> Vec<Measures> {
     let mut w = support::World::room(-0.9, 8.9, -0.9, 0.9);
     w.target = Some((Point::new(8.0, 0.0), 1.0));
     let mut a = PathfinderAgent::new(AgentConfig::profile(profile).unwrap());
@@ -31,7 +36,8 @@ fn record(profile: &str) -> Vec<Measures> {
     out
 }
 
-fn median_step(measures: &[Measures], profile: &str, iters: u64) -> Duration {
+/// Median time of one `step` over a replay of `measures`.
+fn median_step(measures: &[Measures], profile: &str) -> Duration {
     let mut times = Vec::with_capacity(measures.len());
     let mut a = PathfinderAgent::new(AgentConfig::profile(profile).unwrap());
     a.start(&SimParams::default());
@@ -41,15 +47,27 @@ fn median_step(measures: &[Measures], profile: &str, iters: u64) -> Duration {
         times.push(t.elapsed());
     }
     times.sort();
-    times[times.len() / 2] * iters as u32
+    times[times.len() / 2]
 }
 
 fn benches(c: &mut Criterion) {
-    for profile in ["paper", "tuned"] {
-        let measures = record(profile);
-        eprintln!("{profile}: {} recorded cycles", measures.len());
-        c.bench_function(&format!("agent_cycle_median_{profile}"), |b| {
-            b.iter_custom(|iters| median_step(&measures, profile, iters))
+    let default_lab: Vec<Measures> = serde_json::from_str(DEFAULT_LAB).expect("fixture parses");
+    let runs = [
+        ("default_lab_paper", default_lab.clone(), "paper"),
+        ("corridor_paper", record_corridor("paper"), "paper"),
+        ("corridor_tuned", record_corridor("tuned"), "tuned"),
+    ];
+    for (name, measures, profile) in runs {
+        eprintln!(
+            "{name}: {} cycles, median {:?}",
+            measures.len(),
+            median_step(&measures, profile)
+        );
+        c.bench_function(&format!("agent_cycle_median_{name}"), |b| {
+            b.iter_custom(|iters| {
+                let m = median_step(&measures, profile);
+                Duration::from_secs_f64(m.as_secs_f64() * iters as f64)
+            })
         });
     }
 }

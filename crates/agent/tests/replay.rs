@@ -1,0 +1,34 @@
+//! The replay test, agent side: the Measures recorded from a real run of the `paper` agent on
+//! CiberRato's default lab (seed 1, default noise, by the session), fed to fresh agents with no
+//! simulator, give identical Actions every cycle — and the same outcome (FINISHED at home), so
+//! the agent depends on its sensors only.
+
+use rato_agent::{AgentConfig, AgentState, PathfinderAgent};
+use rato_types::{Actions, Agent, Measures, SimParams};
+
+const DEFAULT_LAB: &str = include_str!("../benches/data/default-lab-seed1.json");
+
+fn replay(measures: &[Measures]) -> (Vec<Actions>, AgentState) {
+    let mut a = PathfinderAgent::new(AgentConfig::paper());
+    a.start(&SimParams::default());
+    let actions = measures.iter().map(|m| a.step(m)).collect();
+    (actions, a.state())
+}
+
+#[test]
+fn recorded_measures_replay_to_identical_actions_and_outcome() {
+    let measures: Vec<Measures> = serde_json::from_str(DEFAULT_LAB).expect("fixture parses");
+    assert!(measures.len() > 300);
+    let (a1, s1) = replay(&measures);
+    let (a2, s2) = replay(&measures);
+    assert_eq!(a1, a2);
+    assert_eq!(
+        s1,
+        AgentState::Finished,
+        "the recorded run finished at home"
+    );
+    assert_eq!(s2, s1);
+    assert!(a1.iter().any(|a| a.visiting_led == Some(true)));
+    assert!(a1.iter().any(|a| a.returning_led == Some(true)));
+    assert_eq!(a1.last().and_then(|a| a.end_led), Some(true));
+}
