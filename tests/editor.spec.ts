@@ -139,6 +139,21 @@ test("a shared URL opens the same maze", async ({ page, context }) => {
   await expect(other.getByTestId("error")).toBeHidden();
 });
 
+test("unsaved edits survive a reload", async ({ page }) => {
+  await boot(page, "/?maze=long-corridor");
+  await openEditor(page);
+  await clickLab(page, 14, 9);
+  await expect(page.getByTestId("editor-status")).toHaveText("1 error");
+  const edited = await code(page);
+  await page.reload();
+  await page.waitForFunction(() => window.__ratoEditor != null && window.__rato?.firstFrameMs() != null);
+  await openEditor(page);
+  await expect(page.getByTestId("editor-message")).toContainText("unsaved maze from last time");
+  expect(await code(page)).toBe(edited);
+  await page.getByTestId("editor-from-run").click();
+  await expect(page.getByTestId("editor-status")).toHaveText("valid");
+});
+
 test("full storage: a clear message and the maze stays in the editor", async ({ page }) => {
   await page.addInitScript(() => {
     const real = Storage.prototype.setItem;
