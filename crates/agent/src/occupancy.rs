@@ -10,7 +10,7 @@ use rato_types::{CellState, OccupancyView, Point};
 
 /// Wall observations below which a WALL cell counts as weak (see
 /// [`OccupancyGrid::weak_wall_xy`]).
-pub const WEAK_WALL: u32 = 4;
+pub const WEAK_WALL: u32 = 12;
 
 /// A fine occupancy grid (0.25-unit cells by default).
 #[derive(Debug, Clone, PartialEq)]
