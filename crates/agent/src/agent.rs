@@ -61,6 +61,8 @@ pub struct PathfinderAgent {
     pub(crate) return_waypoints: Vec<Point>,
     pub(crate) settle: u32,
     pub(crate) probe: Option<Probe>,
+    /// Collision recovery in progress.
+    pub(crate) recovery: Option<crate::recovery::Recovery>,
     /// Consecutive flood fills that found nothing (unreachable-target confirmation).
     pub(crate) empty_floods: u32,
     /// Stuck guard: where and when the robot last made progress.
@@ -114,6 +116,7 @@ impl PathfinderAgent {
             settle: 0,
             probe: None,
             empty_floods: 0,
+            recovery: None,
             anchor: (Point::default(), 0),
             replans: 0,
             last_replan_reason: String::new(),
@@ -205,7 +208,7 @@ impl Agent for PathfinderAgent {
         }
         self.leds = Leds::default();
         let (mut l, mut r) = self.decide();
-        if self.state.is_moving() && self.probe.is_none() {
+        if self.state.is_moving() && self.probe.is_none() && self.recovery.is_none() {
             let back = self.filters.nearest(3);
             let front = self.filters.nearest(FRONT);
             if let Some(rev) = reverse_reflex(front, back, self.bumped, &self.config) {

@@ -382,6 +382,10 @@ impl PathfinderAgent {
 
     /// Follows the waypoint list with the PD controller, popping reached waypoints.
     pub(crate) fn follow(&mut self) -> (f64, f64) {
+        self.note_collision();
+        if let Some(out) = self.recovering() {
+            return out;
+        }
         let pos = self.pose.pose.position();
         while let Some(&w) = self.waypoints.first() {
             if pos.distance(w) < self.config.waypoint_reached {

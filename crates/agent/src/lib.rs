@@ -28,6 +28,7 @@ pub mod mapping;
 pub mod occupancy;
 pub mod path;
 pub mod pose;
+mod recovery;
 pub mod search;
 pub mod sensing;
 pub mod state;
