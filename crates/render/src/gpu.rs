@@ -144,12 +144,12 @@ impl Painter {
 
     /// Clears `view` to `clear` and draws `mesh` on it.
     pub fn draw(&mut self, gpu: &Gpu, view: &wgpu::TextureView, mesh: &Mesh, clear: Rgba) {
-        let bytes = mesh.to_bytes();
+        let bytes = mesh.bytes();
         if bytes.len() as u64 > self.buffer.size() {
             self.buffer = vertex_buffer(&gpu.device, (bytes.len() as u64).next_power_of_two());
         }
         if !bytes.is_empty() {
-            gpu.queue.write_buffer(&self.buffer, 0, &bytes);
+            gpu.queue.write_buffer(&self.buffer, 0, bytes);
         }
         let [r, g, b, a] = if self.srgb_target {
             clear.to_linear_f64()
@@ -174,7 +174,7 @@ impl Painter {
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
-            let n = mesh.vertices().len() as u32;
+            let n = mesh.vertex_count() as u32;
             if n > 0 {
                 pass.set_pipeline(&self.pipeline);
                 pass.set_vertex_buffer(0, self.buffer.slice(..bytes.len() as u64));

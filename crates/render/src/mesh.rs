@@ -32,9 +32,12 @@ impl Vertex {
 #[derive(Debug, Clone)]
 pub struct Mesh {
     view: LabView,
-    vertices: Vec<Vertex>,
-    /// Lab-space corners of each triangle plus its colour (kept for inspection and tests).
-    lab_tris: Vec<([Point; 3], Rgba)>,
+    /// Vertex data as the GPU reads it: 6 little-endian f32 per vertex, 3 vertices a triangle.
+    bytes: Vec<u8>,
+    /// Clip-space corners of each triangle.
+    clip: Vec<[[f32; 2]; 3]>,
+    /// Colour of each triangle (kept for inspection and tests).
+    colors: Vec<Rgba>,
 }
 
 /// Segments used for a full circle.
@@ -45,8 +48,9 @@ impl Mesh {
     pub fn new(view: LabView) -> Self {
         Self {
             view,
-            vertices: Vec::new(),
-            lab_tris: Vec::new(),
+            bytes: Vec::new(),
+            clip: Vec::new(),
+            colors: Vec::new(),
         }
     }
 
@@ -56,29 +60,43 @@ impl Mesh {
     }
 
     /// The vertices, three per triangle.
-    pub fn vertices(&self) -> &[Vertex] {
-        &self.vertices
+    pub fn vertices(&self) -> Vec<Vertex> {
+        self.clip
+            .iter()
+            .zip(&self.colors)
+            .flat_map(|(t, c)| {
+                t.map(|pos| Vertex {
+                    pos,
+                    color: c.to_f32(),
+                })
+            })
+            .collect()
+    }
+
+    /// Number of vertices (three per triangle).
+    pub fn vertex_count(&self) -> usize {
+        3 * self.clip.len()
     }
 
     /// Number of triangles.
     pub fn triangle_count(&self) -> usize {
-        self.lab_tris.len()
+        self.clip.len()
     }
 
     /// The vertices as little-endian bytes, ready for a vertex buffer.
-    pub fn to_bytes(&self) -> Vec<u8> {
-        let mut out = Vec::with_capacity(self.vertices.len() * Vertex::SIZE);
-        self.vertices.iter().for_each(|v| v.write(&mut out));
-        out
+    pub fn bytes(&self) -> &[u8] {
+        &self.bytes
     }
 
     /// The colour of the topmost triangle covering lab point `p` (no blending), if any: what a
     /// test expects to see there when that triangle is opaque.
     pub fn topmost_at(&self, p: Point) -> Option<Rgba> {
-        self.lab_tris
+        let q = self.view.to_clip(p);
+        self.clip
             .iter()
+            .zip(&self.colors)
             .rev()
-            .find(|(t, _)| covers(t, p))
+            .find(|(t, _)| covers(t, q))
             .map(|(_, c)| *c)
     }
 
@@ -88,13 +106,16 @@ impl Mesh {
             return;
         }
         let col = color.to_f32();
-        for p in [a, b, c] {
-            self.vertices.push(Vertex {
-                pos: self.view.to_clip(p),
-                color: col,
-            });
+        let tri = [
+            self.view.to_clip(a),
+            self.view.to_clip(b),
+            self.view.to_clip(c),
+        ];
+        for pos in tri {
+            Vertex { pos, color: col }.write(&mut self.bytes);
         }
-        self.lab_tris.push(([a, b, c], color));
+        self.clip.push(tri);
+        self.colors.push(color);
     }
 
     /// An axis-aligned rectangle from `min` to `max`.
@@ -176,8 +197,9 @@ impl Mesh {
     }
 }
 
-fn covers(t: &[Point; 3], p: Point) -> bool {
-    let cr = |o: Point, a: Point| (a.x - o.x) * (p.y - o.y) - (a.y - o.y) * (p.x - o.x);
+fn covers(t: &[[f32; 2]; 3], p: [f32; 2]) -> bool {
+    let cr =
+        |o: [f32; 2], a: [f32; 2]| (a[0] - o[0]) * (p[1] - o[1]) - (a[1] - o[1]) * (p[0] - o[0]);
     let (d0, d1, d2) = (cr(t[0], t[1]), cr(t[1], t[2]), cr(t[2], t[0]));
     let neg = d0 < 0.0 || d1 < 0.0 || d2 < 0.0;
     let pos = d0 > 0.0 || d1 > 0.0 || d2 > 0.0;
@@ -203,7 +225,7 @@ mod tests {
         assert_eq!(m.topmost_at(Point::new(1.0, 1.0)), Some(red));
         assert_eq!(m.topmost_at(Point::new(-1.0, 1.0)), None);
         assert_eq!(m.vertices().len(), 3 * m.triangle_count());
-        assert_eq!(m.to_bytes().len(), m.vertices().len() * Vertex::SIZE);
+        assert_eq!(m.bytes().len(), m.vertex_count() * Vertex::SIZE);
     }
 
     #[test]
