@@ -1,5 +1,6 @@
 //! Full-run benchmarks: the reactive fixture over 5 000 cycles (issue 2), a default-lab run
-//! with the paper agent (issue 3: ≤ 100 ms median) and a 16×16 micromouse run (≤ 1 s).
+//! with the paper agent (issue 3: ≤ 100 ms median) and a 16×16 micromouse run (≤ 1 s); and the
+//! per-animation-frame views (frame, summary, digest).
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use rato_session::{Session, SessionOptions};
@@ -43,6 +44,23 @@ fn benches(c: &mut Criterion) {
         });
     }
     g.finish();
+
+    // The views the browser asks for once per animation frame, on a finished default-lab run.
+    let mut done =
+        match Session::from_names(default.clone(), 1, &["paper"], SessionOptions::default()) {
+            Ok(s) => s,
+            Err(e) => panic!("{e}"),
+        };
+    done.run_to_end();
+    let mut v = c.benchmark_group("views");
+    v.bench_function("frame_paper_default_finished", |b| b.iter(|| done.frame()));
+    v.bench_function("summary_paper_default_finished", |b| {
+        b.iter(|| done.summary())
+    });
+    v.bench_function("digest_paper_default_finished", |b| {
+        b.iter(|| done.digest())
+    });
+    v.finish();
 }
 
 criterion_group!(session, benches);
