@@ -1,7 +1,7 @@
 //! The blocked-path guard (a fix beyond the paper): when the front sensor sees a wall closer
 //! than the obstacle limit while the next waypoint lies straight ahead beyond it, or the bumper
 //! fires while driving toward it, the map is wrong there (an evidence hole in a wall line). The
-//! cells in front get wall observations until they read WALL, and return paths — which the
+//! cells in front (a band one maze cell wide) get wall observations until they read WALL, and return paths — which the
 //! original never replanned — are recomputed over known cells.
 
 use rato_types::{CellState, Point};
@@ -41,7 +41,7 @@ impl PathfinderAgent {
         }
         let (c, s) = (libm::cos(pose.heading), libm::sin(pose.heading));
         let mut painted = false;
-        for lateral in [-0.25, 0.0, 0.25] {
+        for lateral in [-0.75, -0.5, -0.25, 0.0, 0.25, 0.5, 0.75] {
             for extra in [0.0, 0.1] {
                 let r = reach + extra;
                 let p = Point::new(pose.x + r * c - lateral * s, pose.y + r * s + lateral * c);
@@ -54,10 +54,11 @@ impl PathfinderAgent {
                 }
             }
         }
-        if painted {
-            self.replanned("path blocked: wall painted");
-        }
-        painted
+        // Replan even when every cell ahead already read WALL: the path then slips through a
+        // hole beside the waypoint line, which the band above has just closed.
+        let _ = painted;
+        self.replanned("path blocked: wall painted");
+        true
     }
 
     /// Whether the front sensor sees a wall closer than the obstacle limit between the robot and
