@@ -65,6 +65,7 @@ export class Editor {
   ) {
     this.overlay = new Overlay(box, () => this.model!, (err) => this.refresh(err));
     host.slot.append(this.panel.root);
+    host.slot.parentElement?.prepend(host.slot); // the tools sit at the top of the side panels
     const edit = h("button", { "data-testid": "edit", id: "edit", type: "button", title: "Edit this maze (walls, target, starts)" }, "✎ Edit");
     edit.addEventListener("click", () => this.open());
     controls?.append(edit);
