@@ -224,6 +224,16 @@ impl Agent for PathfinderAgent {
             square,
             &self.config.correction,
         );
+        if let (Some(lc), true) = (self.config.lattice, self.state.is_moving()) {
+            let d = [0, 1, 2, 3].map(|i| self.filters.distance(i));
+            crate::lattice::update(
+                &mut self.pose.pose,
+                &d,
+                &self.config.ir_angles_deg,
+                square,
+                &lc,
+            );
+        }
 
         let max = self.config.max_speed;
         let (l, r) = (clip(l, max), clip(r, max));

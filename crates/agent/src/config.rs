@@ -243,7 +243,7 @@ impl AgentConfig {
             mark_footprint: true,
             base_speed: 0.15,
             wall_lines_only: true,
-            lattice: None,
+            lattice: Some(crate::lattice::LatticeConfig::default()),
             reset_derivative: true,
             astar_clearance_cells: vec![2, 0],
             replan_cooldown_cycles: 0,
