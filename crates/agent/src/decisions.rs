@@ -97,6 +97,11 @@ impl PathfinderAgent {
             } else {
                 Traverse::Optimistic
             };
+            // With walls only on the lattice, only UNKNOWN cells inside a maze cell's core are
+            // worth a trip: wall-slot cells are settled by seeing the faces.
+            let (grid, square, cores) = (&self.grid, c.square_size, c.wall_lines_only);
+            let goal_ok =
+                |i: usize| !cores || !crate::mapping::near_lattice_line(grid.center(i), square);
             let found = nearest_unknown_with_fallback(
                 &self.grid,
                 mode,
@@ -104,7 +109,7 @@ impl PathfinderAgent {
                 c.explore_min_cost_cells,
                 &c.flood_clearance_cells,
                 c.clearance_relax_cells,
-                &|_| true,
+                &goal_ok,
                 &mut self.scratch,
             );
             match found {
