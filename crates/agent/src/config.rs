@@ -145,7 +145,7 @@ pub struct AgentConfig {
     /// Cycles an unreachable-looking exploration goal is probed by rotating in place before it is
     /// given up (the fix for the post-visit trap; 0 disables the guard). Default 24.
     pub probe_cycles: u32,
-    /// Collision recovery ([`crate::recovery`]): back off, turn toward the waypoint, then drive
+    /// Collision recovery (module `recovery`): back off, turn toward the waypoint, then drive
     /// (experimental; measured no better on the bench). Default false.
     pub collision_recovery: bool,
     /// Look-arounds in place before an empty flood fill is believed and the agent ends in

@@ -10,6 +10,24 @@
 //! [`correction`] (side-wall centring), [`state`] and the private state machine, [`agent`]
 //! (the [`rato_types::Agent`] implementation) and the debug view.
 //!
+//! ## Profiles ([`AgentConfig::profile`])
+//! - `paper` (default): the author's final constants (spec §1.1), flood-fill clearance 2 → 0 as
+//!   the paper describes, plus these documented fixes of the original's failures: binary-heap
+//!   planners on flat arrays with a fixed tie-break ([`search`]); known/optimistic paths
+//!   recomputed only when a map cell changed state; the **post-visit trap** (an exploration goal
+//!   inside the robot's own maze cell gave an empty waypoint list, so the original stood or
+//!   oscillated forever) is turned into an in-place look-around after which unseen cells of that
+//!   cell get a wall observation; a stuck guard (no progress for 60 cycles → look around); the
+//!   blocked-path guard ([`blocked`]: a wall seen or bumped across the next waypoint is painted
+//!   and return paths are replanned — the original never replanned them); the reflex never
+//!   reverses into a wall behind; an empty known path never counts as best; and the terminal
+//!   state TARGET_UNREACHABLE once nothing is left to explore (after look-arounds and a
+//!   last-resort search through weakly evidenced walls).
+//! - `paper-text`: `paper` with the position-correction thresholds printed in the paper.
+//! - `tuned`: walls only on the maze lattice, lattice localisation ([`lattice`]), exploration
+//!   of maze-cell cores only, footprint marking, full forward power, derivative reset,
+//!   clearance-aware A*.
+//!
 //! Depends only on `rato-types` (plus `serde` and `libm`): never on `rato-sim`, so it can see
 //! nothing but [`rato_types::Measures`]. Deterministic: no clocks, no RNG, no hash maps.
 #![warn(missing_docs)]

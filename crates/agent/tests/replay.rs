@@ -1,7 +1,8 @@
 //! The replay test, agent side: the Measures recorded from a real run of the `paper` agent on
 //! CiberRato's default lab (seed 1, default noise, by the session), fed to fresh agents with no
 //! simulator, give identical Actions every cycle — and the same outcome (FINISHED at home), so
-//! the agent depends on its sensors only.
+//! the agent depends on its sensors only. If the `paper` profile's behaviour changes, re-record
+//! the fixture from a session run of the default lab (seed 1) with `record_io`.
 
 use rato_agent::{AgentConfig, AgentState, PathfinderAgent};
 use rato_types::{Actions, Agent, Measures, SimParams};
