@@ -27,7 +27,11 @@ pub struct Actions {
 impl Actions {
     /// Drive both motors.
     pub fn drive(left: f64, right: f64) -> Self {
-        Self { left_motor: Some(left), right_motor: Some(right), ..Self::default() }
+        Self {
+            left_motor: Some(left),
+            right_motor: Some(right),
+            ..Self::default()
+        }
     }
 
     /// Stop both motors.

@@ -19,7 +19,10 @@ pub struct RobotSpec {
 
 impl Default for RobotSpec {
     fn default() -> Self {
-        Self { name: "rato".into(), ir_angles_deg: [0.0, 60.0, -60.0, 180.0] }
+        Self {
+            name: "rato".into(),
+            ir_angles_deg: [0.0, 60.0, -60.0, 180.0],
+        }
     }
 }
 

@@ -255,9 +255,16 @@ mod tests {
         assert_eq!((r.runs, r.successes, r.collisions), (3, 2, 2));
         assert!((r.success_rate - 66.666).abs() < 0.01);
         assert!((r.finished_rate - 66.666).abs() < 0.01);
-        assert_eq!(r.median_arrival_cycle, Some(100.0), "only runs that visited");
+        assert_eq!(
+            r.median_arrival_cycle,
+            Some(100.0),
+            "only runs that visited"
+        );
         assert_eq!(r.median_return_cycles, Some(200.0));
-        assert_eq!(final_states_line(&r), "final states: EXPLORING 1, FINISHED 2");
+        assert_eq!(
+            final_states_line(&r),
+            "final states: EXPLORING 1, FINISHED 2"
+        );
         assert_eq!(r.return_ratio, Some(2.0));
         assert_eq!(
             r.final_states,
