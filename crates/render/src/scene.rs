@@ -56,7 +56,11 @@ pub fn build(frame: &Frame, layers: Layers, viewport: Viewport) -> Mesh {
     }
     if layers.has(Layers::TRAIL) {
         for r in &frame.robots {
-            m.polyline(&r.trail, px(2.0), palette::TRAIL);
+            m.polyline(
+                &decimate(&r.trail, px(TRAIL_STEP_CSS_PX)),
+                px(2.0),
+                palette::TRAIL,
+            );
         }
     }
     for kind in [
@@ -82,6 +86,25 @@ pub fn build(frame: &Frame, layers: Layers, viewport: Viewport) -> Mesh {
         robot(&mut m, r, i == 0, layers, px(1.0));
     }
     m
+}
+
+/// Trail points closer than this (CSS pixels) to the last kept one are not drawn.
+pub const TRAIL_STEP_CSS_PX: f64 = 2.0;
+
+/// The points of `pts` at least `min_step` apart (the first and last always kept): a trail of
+/// thousands of cycles costs a few hundred segments at screen resolution.
+pub fn decimate(pts: &[Point], min_step: f64) -> Vec<Point> {
+    let mut out: Vec<Point> = Vec::with_capacity(pts.len().min(1024));
+    for (i, p) in pts.iter().enumerate() {
+        let keep = match out.last() {
+            None => true,
+            Some(q) => q.distance(*p) >= min_step || i + 1 == pts.len(),
+        };
+        if keep {
+            out.push(*p);
+        }
+    }
+    out
 }
 
 /// The bit and colour of a path kind.

@@ -176,3 +176,20 @@ fn building_does_not_change_the_frame() {
     let _ = build(&f, Layers::default(), vp());
     assert_eq!(f, copy);
 }
+
+#[test]
+fn trail_decimation_keeps_ends_and_spacing() {
+    let pts: Vec<Point> = (0..=100)
+        .map(|i| Point::new(i as f64 * 0.01, 0.0))
+        .collect();
+    let d = decimate(&pts, 0.1);
+    assert_eq!(d.first(), pts.first());
+    assert_eq!(d.last(), pts.last());
+    assert!(d.len() <= 12, "{}", d.len());
+    assert!(d
+        .windows(2)
+        .take(d.len() - 2)
+        .all(|w| w[0].distance(w[1]) >= 0.1 - 1e-12));
+    assert!(decimate(&[], 1.0).is_empty());
+    assert_eq!(decimate(&pts[..1], 1.0).len(), 1);
+}

@@ -19,7 +19,7 @@ export class Scheduler {
   static readonly MAX_BUDGET_MIN_MS = 6;
   static readonly MAX_BUDGET_MAX_MS = 22;
   /** Cycles run between clock reads at "max". */
-  static readonly MAX_CHUNK = 16;
+  static readonly MAX_CHUNK = 4;
 
   constructor(public speed: Speed = 1) {}
 
