@@ -345,5 +345,5 @@ fn official_files_read_as_the_official_simulator_reads_them() {
         (start.position.x, start.position.y, start.heading_deg),
         (1.0, 1.0, 90.0)
     );
-    assert_eq!(m.params.sim_time, 4800);
+    assert_eq!(m.params.sim_time, 12_000);
 }

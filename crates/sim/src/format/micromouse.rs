@@ -12,9 +12,12 @@
 //!   east, south, west);
 //! - one target of radius 1 (and a beacon of height 4 above it) at the centre of the goal area
 //!   (the mean of the `G` cell centres; the central post of a classic 2 × 2 goal);
-//! - parameters are the defaults with SimTime scaled to the maze size: the default lab's 1800
-//!   cycles for its 98 cells, i.e. `SimTime = max(1800, ⌈1800·cells/98⌉ rounded up to 100)`
-//!   (16 × 16: 4800, 32 × 32: 18900), and KeyTime = ¾ SimTime.
+//! - parameters are the defaults with SimTime scaled to the maze size: a micromouse contest's
+//!   10-minute allowance for a 16 × 16 maze (12 000 cycles of 50 ms) scaled by the cell count,
+//!   i.e. `SimTime = max(1800, ⌈12000·cells/256⌉ rounded up to 100)` (8 × 8: 3000, 16 × 16:
+//!   12 000, 32 × 32: 48 000), and KeyTime = ¾ SimTime. (CiberRato's own 1800 cycles for 98
+//!   cells leaves an explorer ~18 cycles per cell, too little to search a 16 × 16 maze and
+//!   return; the contest rule is what micromouse users expect.)
 //!
 //! Without `S` or `G` the import fails, unless [`MicromouseOptions::default_start_goal`] asks
 //! for the classic convention: start in the bottom-left cell, goal at the maze centre.
@@ -315,7 +318,7 @@ fn start_heading(w: &Walls, r: usize, c: usize) -> Option<f64> {
 /// The default parameters with SimTime (and KeyTime) scaled to `cells` (see module docs).
 pub fn scaled_params(cells: usize) -> SimParams {
     let base = SimParams::default();
-    let scaled = (1800 * cells as u64).div_ceil(98).div_ceil(100) * 100;
+    let scaled = (12_000 * cells as u64).div_ceil(256).div_ceil(100) * 100;
     let sim_time = u32::try_from(scaled.max(1800)).unwrap_or(u32::MAX);
     SimParams {
         sim_time,
