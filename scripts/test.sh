@@ -4,10 +4,16 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-command -v "${CHROMIUM_PATH:-/usr/bin/chromium}" >/dev/null || {
-  echo "npm test: Chromium missing; install it with: apt-get install chromium (or set CHROMIUM_PATH)" >&2
-  exit 1
-}
+if ! command -v "${CHROMIUM_PATH:-/usr/bin/chromium}" >/dev/null; then
+  # Debian's Chromium (never `npx playwright install`); as root we can install it ourselves.
+  if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
+    apt-get update
+    DEBIAN_FRONTEND=noninteractive apt-get install -y chromium mesa-vulkan-drivers
+  else
+    echo "npm test: Chromium missing; install it with: sudo apt-get install chromium (or set CHROMIUM_PATH)" >&2
+    exit 1
+  fi
+fi
 cargo test --workspace
 bash scripts/build-web.sh
 npx playwright test
