@@ -4,7 +4,7 @@
 
 mod common;
 
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 use common::{check_measures, time_of, Raw, Running};
 use rato_net::server::ServeConfig;
@@ -88,9 +88,15 @@ fn garbage_is_ignored_and_service_continues() {
     }
     // Nothing the attacker sent registered anything (the 900-byte name is a valid
     // registration for position 1, which is taken: refused).
+    // Bounded: a server that kept talking to the attacker fails the assertion below instead
+    // of keeping this loop alive.
     let mut replies = Vec::new();
-    while let Some((t, _)) = attacker.recv(Duration::from_millis(300)) {
-        replies.push(t);
+    let deadline = Instant::now() + Duration::from_secs(10);
+    while Instant::now() < deadline {
+        match attacker.recv(Duration::from_millis(300)) {
+            Some((t, _)) => replies.push(t),
+            None => break,
+        }
     }
     assert!(
         replies
