@@ -65,9 +65,13 @@ pub struct PathfinderAgent {
     pub(crate) recovery: Option<crate::recovery::Recovery>,
     /// Consecutive flood fills that found nothing (unreachable-target confirmation).
     pub(crate) empty_floods: u32,
+    /// Trips through weak walls since the last ordinary exploration goal.
+    pub(crate) hopeful_trips: u32,
     /// Stuck guard: where and when the robot last made progress.
     pub(crate) anchor: (Point, u32),
     pub(crate) replans: u64,
+    /// Ground coverage: cells the ground sensor has swept (see [`crate::coverage`]).
+    pub(crate) covered: Vec<bool>,
     pub(crate) last_replan_reason: String,
     pub(crate) leds: Leds,
     display_origin: Point,
@@ -116,9 +120,11 @@ impl PathfinderAgent {
             settle: 0,
             probe: None,
             empty_floods: 0,
+            hopeful_trips: 0,
             recovery: None,
             anchor: (Point::default(), 0),
             replans: 0,
+            covered: Vec::new(),
             last_replan_reason: String::new(),
             leds: Leds::default(),
             display_origin: Point::default(),
@@ -202,6 +208,7 @@ impl Agent for PathfinderAgent {
         );
         let distances = [0, 1, 2, 3].map(|i| self.filters.distance(i));
         mapping::integrate(&mut self.grid, self.pose.pose, &distances, &self.config);
+        self.cover();
 
         if self.state == AgentState::Stopped && (m.buttons.start || m.time > 0) {
             self.set_state(AgentState::ExploringObjective);

@@ -158,6 +158,28 @@ pub struct AgentConfig {
     /// Cycles without moving 0.5 units in an exploring state before the robot stops to look
     /// around in place (stuck guard; 0 disables). Default 60.
     pub stuck_cycles: u32,
+    /// Ground coverage (fix): the ground sensor only fires within 0.5 of the target centre, and a
+    /// target need not sit on a maze-cell centre (micromouse: the central post point). Cells
+    /// within [`Self::coverage_radius`] of every robot-centre position are *covered*; once no
+    /// UNKNOWN cell is left to explore, the nearest uncovered GROUND cell the robot centre can
+    /// reach (clearance [`Self::coverage_goal_clearance_cells`] from WALL) is visited with an
+    /// unsnapped final waypoint. Default true (paper too: a documented fix of a failure).
+    pub coverage: bool,
+    /// Coverage radius around the robot centre, units (the ground sensor's reach). Default 0.5.
+    pub coverage_radius: f64,
+    /// Clearance (cells) a coverage goal needs from WALL cells, so the robot can stand there
+    /// without the front reflex backing it off. Default 3.
+    pub coverage_goal_clearance_cells: usize,
+    /// Clearance (cells) of the path to a coverage goal (the robot radius). Default 2.
+    pub coverage_path_clearance_cells: usize,
+    /// Coverage goals only within 0.25 of a maze-lattice vertex (the corner point of four maze
+    /// cells: a micromouse goal area's post-free centre) — cheap: a vertex with a post fails the
+    /// goal clearance, so open rooms of posts add no sweep. False = any uncovered cell (a full
+    /// sweep of open areas). Default true.
+    pub coverage_vertices_only: bool,
+    /// Uncovered cells within this many moves are visited *before* unknown cells (open areas
+    /// are covered while the robot is there); 0 = coverage only as the last resort. Default 12.
+    pub coverage_local_cells: u32,
     /// Maximum replans per cycle-window before the "front < limit" trigger is ignored for the
     /// rest of the window (anti flip-flop). 0 = the paper's replan-every-cycle. Default 0.
     pub replan_cooldown_cycles: u32,
@@ -223,6 +245,12 @@ impl AgentConfig {
             blocked_path_guard: true,
             unreachable_confirm_probes: 3,
             collision_recovery: false,
+            coverage: true,
+            coverage_radius: 0.5,
+            coverage_goal_clearance_cells: 3,
+            coverage_path_clearance_cells: 2,
+            coverage_local_cells: 0,
+            coverage_vertices_only: true,
         }
     }
 

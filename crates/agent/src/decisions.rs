@@ -19,6 +19,9 @@ use crate::state::AgentState;
 /// Cycles between refreshes of the robot → objective distance used by the time-left check.
 const TIME_CHECK_REFRESH: u32 = 10;
 
+/// Trips through weak walls (Traverse::Hopeful) allowed between two ordinary exploration goals.
+const MAX_HOPEFUL_TRIPS: u32 = 2;
+
 impl PathfinderAgent {
     /// Runs the current state's logic for one cycle.
     pub(crate) fn decide(&mut self) -> (f64, f64) {
@@ -91,12 +94,21 @@ impl PathfinderAgent {
         self.blocked_ahead();
         if let Some(reason) = self.replan_trigger() {
             self.replanned(reason);
+            let local = self.config.coverage_local_cells;
+            if local > 0 {
+                if let Some(cells) = self.coverage_path(local) {
+                    self.take_coverage_path(cells);
+                    return self.follow();
+                }
+            }
             let c = &self.config;
-            let mode = if self.empty_floods >= self.config.unreachable_confirm_probes {
-                Traverse::Hopeful
-            } else {
-                Traverse::Optimistic
-            };
+            let hopeful_left = self.hopeful_trips < MAX_HOPEFUL_TRIPS;
+            let mode =
+                if self.empty_floods >= self.config.unreachable_confirm_probes && hopeful_left {
+                    Traverse::Hopeful
+                } else {
+                    Traverse::Optimistic
+                };
             // With walls only on the lattice, only UNKNOWN cells inside a maze cell's core are
             // worth a trip: wall-slot cells are settled by seeing the faces.
             let (grid, square, cores) = (&self.grid, c.square_size, c.wall_lines_only);
@@ -112,7 +124,16 @@ impl PathfinderAgent {
                 &goal_ok,
                 &mut self.scratch,
             );
+            let found = match found {
+                None => self
+                    .coverage_path(u32::MAX)
+                    .map(|cells| (cells, usize::MAX)),
+                f => f,
+            };
             match found {
+                Some((cells, usize::MAX)) => {
+                    self.take_coverage_path(cells);
+                }
                 None if self.empty_floods <= self.config.unreachable_confirm_probes => {
                     // Possibly a spurious wall ring (over-marked arcs): look around in place,
                     // which adds ground evidence, then try again.
@@ -134,7 +155,15 @@ impl PathfinderAgent {
                     return (0.0, 0.0);
                 }
                 Some((cells, _)) => {
-                    self.empty_floods = 0;
+                    if mode == Traverse::Hopeful {
+                        // A trip through weakly evidenced walls: counted, and the look-around
+                        // count is kept, so an outer wall seen only from afar cannot send the
+                        // robot round the perimeter forever.
+                        self.hopeful_trips += 1;
+                    } else {
+                        self.empty_floods = 0;
+                        self.hopeful_trips = 0;
+                    }
                     self.take_exploration_path(cells)
                 }
             }

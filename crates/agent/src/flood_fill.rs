@@ -94,3 +94,59 @@ pub fn nearest_unknown_with_fallback(
         nearest_unknown_in(grid, mode, start, min_cost, r, relax, goal_ok, s).map(|p| (p, r))
     })
 }
+
+/// Ground coverage planner: breadth-first from `start` through visited cells and through GROUND
+/// and UNKNOWN cells with `clearance`
+/// (relaxed to 0 within `relax` moves of the start) to the nearest cell for which `goal` holds
+/// (the caller checks "uncovered, with goal clearance"), at most `max_cost` moves away
+/// (`u32::MAX` = anywhere). Returns the cell path, start first.
+#[allow(clippy::too_many_arguments)]
+pub fn nearest_uncovered(
+    grid: &OccupancyGrid,
+    start: usize,
+    clearance: usize,
+    relax: u32,
+    max_cost: u32,
+    goal: &dyn Fn(usize) -> bool,
+    s: &mut SearchScratch,
+) -> Option<Vec<usize>> {
+    let (w, n) = (grid.width(), grid.width() * grid.height());
+    if start >= n {
+        return None;
+    }
+    s.begin(n);
+    s.push(start, 0, 0, start);
+    while let Some(o) = s.heap.pop() {
+        let i = o.idx as usize;
+        if s.is_closed(i) {
+            continue;
+        }
+        s.close(i);
+        s.expanded += 1;
+        let g = s.g[i];
+        if i != start && goal(i) {
+            return Some(s.path(start, i));
+        }
+        if g >= max_cost {
+            continue;
+        }
+        let (x, y) = ((i % w) as isize, (i / w) as isize);
+        for (dx, dy) in NEIGHBOURS {
+            let (nx, ny) = (x + dx, y + dy);
+            let r = if g < relax { 0 } else { clearance };
+            let inside = nx >= 0 && ny >= 0 && (nx as usize) < w && (ny as usize) < grid.height();
+            // A cell the robot centre stood in is passable whatever the (over-marked) walls
+            // around it say.
+            let visited = inside && grid.is_visited(ny as usize * w + nx as usize);
+            if !visited && !passable(grid, nx, ny, Traverse::Optimistic, r) {
+                continue;
+            }
+            let j = ny as usize * w + nx as usize;
+            if s.is_closed(j) || (s.seen(j) && s.g[j] <= g + 1) {
+                continue;
+            }
+            s.push(j, g + 1, 0, i);
+        }
+    }
+    None
+}

@@ -38,6 +38,7 @@ pub mod blocked;
 pub mod config;
 pub mod controller;
 pub mod correction;
+mod coverage;
 mod debug_view;
 mod decisions;
 pub mod flood_fill;
