@@ -62,8 +62,9 @@ fn check(name: &str, maze: Maze, agent: &str, seed: u64) {
             path.display()
         )
     });
-    let expected: Value = serde_json::from_str(&expected).unwrap_or(Value::Null);
-    if expected != got {
+    // Text, not parsed JSON: serde_json's default float parser may be one ULP off, and the
+    // file is our own rendering anyway.
+    if expected.replace("\r\n", "\n") != text {
         let new = path.with_extension("json.new");
         std::fs::write(&new, &text).ok();
         panic!(
