@@ -178,7 +178,8 @@ pub struct AgentConfig {
     /// sweep of open areas). Default true.
     pub coverage_vertices_only: bool,
     /// Uncovered cells within this many moves are visited *before* unknown cells (open areas
-    /// are covered while the robot is there); 0 = coverage only as the last resort. Default 12.
+    /// are covered while the robot is there); 0 = coverage only as the last resort. Default 0
+    /// (12 was measured worse: detours to open-room vertices cost row labs time and collisions).
     pub coverage_local_cells: u32,
     /// Maximum replans per cycle-window before the "front < limit" trigger is ignored for the
     /// rest of the window (anti flip-flop). 0 = the paper's replan-every-cycle. Default 0.
