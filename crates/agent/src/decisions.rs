@@ -155,15 +155,15 @@ impl PathfinderAgent {
                     return (0.0, 0.0);
                 }
                 Some((cells, _)) => {
+                    // A trip through weakly evidenced walls is counted (reset only by an
+                    // ordinary goal), so an outer wall seen only from afar cannot send the robot
+                    // round the perimeter forever.
                     if mode == Traverse::Hopeful {
-                        // A trip through weakly evidenced walls: counted, and the look-around
-                        // count is kept, so an outer wall seen only from afar cannot send the
-                        // robot round the perimeter forever.
                         self.hopeful_trips += 1;
                     } else {
-                        self.empty_floods = 0;
                         self.hopeful_trips = 0;
                     }
+                    self.empty_floods = 0;
                     self.take_exploration_path(cells)
                 }
             }
