@@ -276,6 +276,7 @@ impl AgentConfig {
             reset_derivative: true,
             astar_clearance_cells: vec![2, 0],
             replan_cooldown_cycles: 0,
+            coverage_local_cells: 10,
             ..Self::paper()
         }
     }

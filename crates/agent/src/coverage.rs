@@ -52,9 +52,37 @@ impl PathfinderAgent {
             let off = |v: f64| (v - half - libm::round((v - half) / square) * square).abs();
             off(p.x) <= 0.25 && off(p.y) <= 0.25
         };
+        let local = max_cost != u32::MAX;
+        // A vertex "enclosed" by walls at most of its eight neighbour vertices (two squares
+        // away): the centre of a small room such as a micromouse goal area. Open rooms (free
+        // neighbour vertices) are left to the last-resort sweep.
+        let enclosed = |p: Point| {
+            let mut blocked = 0;
+            for (dx, dy) in [
+                (-1, -1),
+                (0, -1),
+                (1, -1),
+                (-1, 0),
+                (1, 0),
+                (-1, 1),
+                (0, 1),
+                (1, 1),
+            ] {
+                let q = Point::new(p.x + dx as f64 * square, p.y + dy as f64 * square);
+                let Some((x, y)) = grid.cell_of(q) else {
+                    blocked += 1;
+                    continue;
+                };
+                if !passable(grid, x as isize, y as isize, Traverse::Optimistic, 1) {
+                    blocked += 1;
+                }
+            }
+            blocked >= 7
+        };
         let goal = |i: usize| {
             !covered[i]
                 && (!vertices || near_vertex(grid.center(i)))
+                && (!local || enclosed(grid.center(i)))
                 && passable(
                     grid,
                     (i % w) as isize,
