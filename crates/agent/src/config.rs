@@ -173,9 +173,9 @@ pub struct AgentConfig {
     /// Clearance (cells) of the path to a coverage goal (the robot radius). Default 2.
     pub coverage_path_clearance_cells: usize,
     /// Coverage goals only within 0.25 of a maze-lattice vertex (the corner point of four maze
-    /// cells: a micromouse goal area's post-free centre) — cheap: a vertex with a post fails the
-    /// goal clearance, so open rooms of posts add no sweep. False = any uncovered cell (a full
-    /// sweep of open areas). Default true.
+    /// cells: a micromouse goal area's post-free centre); cell centres are driven over anyway.
+    /// False = any uncovered cell: a full sweep of open areas, measured far too slow (the
+    /// unreachable-target lab's open 14 × 7 field took > 5000 cycles). Default true.
     pub coverage_vertices_only: bool,
     /// Uncovered cells within this many moves are visited *before* unknown cells (open areas
     /// are covered while the robot is there); 0 = coverage only as the last resort. Default 0

@@ -22,11 +22,21 @@
 //!   and return paths are replanned — the original never replanned them); the reflex never
 //!   reverses into a wall behind; an empty known path never counts as best; and the terminal
 //!   state TARGET_UNREACHABLE once nothing is left to explore (after look-arounds and a
-//!   last-resort search through weakly evidenced walls).
+//!   last-resort search through weakly evidenced walls, at most 2 such trips between two
+//!   ordinary goals, so an outer wall seen only from afar cannot send the robot round the
+//!   perimeter forever); and **ground coverage** ([`coverage`](crate::config::AgentConfig::coverage)):
+//!   the ground sensor fires only within 0.5 of the target centre, and a target need not lie on
+//!   a maze-cell centre (micromouse: the central post point of the goal area), so the cells
+//!   within 0.5 of every robot-centre position are *covered* and, once nothing UNKNOWN is left,
+//!   the nearest uncovered lattice vertex the robot centre can reach (clearance 0.75 from WALL;
+//!   path through visited cells or with clearance 0.5) is driven to with an unsnapped final
+//!   waypoint. Without it the original never finds an off-centre target.
 //! - `paper-text`: `paper` with the position-correction thresholds printed in the paper.
 //! - `tuned`: walls only on the maze lattice, lattice localisation ([`lattice`]), exploration
 //!   of maze-cell cores only, footprint marking, full forward power, derivative reset,
-//!   clearance-aware A*.
+//!   clearance-aware A*, and local coverage: an *enclosed* uncovered vertex (walls at ≥ 7 of its
+//!   8 neighbour vertices: a small room such as a micromouse goal area) within 10 moves is
+//!   visited before unknown cells.
 //!
 //! Depends only on `rato-types` (plus `serde` and `libm`): never on `rato-sim`, so it can see
 //! nothing but [`rato_types::Measures`]. Deterministic: no clocks, no RNG, no hash maps.
