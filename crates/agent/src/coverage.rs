@@ -53,7 +53,7 @@ impl PathfinderAgent {
             off(p.x) <= 0.25 && off(p.y) <= 0.25
         };
         let local = max_cost != u32::MAX;
-        // A vertex "enclosed" by walls at most of its eight neighbour vertices (two squares
+        // A vertex "enclosed" by walls at all of its eight neighbour vertices (one square
         // away): the centre of a small room such as a micromouse goal area. Open rooms (free
         // neighbour vertices) are left to the last-resort sweep.
         let enclosed = |p: Point| {
@@ -77,7 +77,7 @@ impl PathfinderAgent {
                     blocked += 1;
                 }
             }
-            blocked >= 7
+            blocked >= 8
         };
         let goal = |i: usize| {
             !covered[i]

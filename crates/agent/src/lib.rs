@@ -34,7 +34,7 @@
 //! - `paper-text`: `paper` with the position-correction thresholds printed in the paper.
 //! - `tuned`: walls only on the maze lattice, lattice localisation ([`lattice`]), exploration
 //!   of maze-cell cores only, footprint marking, full forward power, derivative reset,
-//!   clearance-aware A*, and local coverage: an *enclosed* uncovered vertex (walls at ≥ 7 of its
+//!   clearance-aware A*, and local coverage: an *enclosed* uncovered vertex (walls at all 8 of its
 //!   8 neighbour vertices: a small room such as a micromouse goal area) within 10 moves is
 //!   visited before unknown cells.
 //!
