@@ -15,5 +15,8 @@ if ! command -v "${CHROMIUM_PATH:-/usr/bin/chromium}" >/dev/null; then
   fi
 fi
 cargo test --workspace
+# The parity test runs the native `digest` example: build it first, so the test times the run,
+# not the compile.
+cargo build -q -p rato-wasm --example digest
 bash scripts/build-web.sh
 npx playwright test

@@ -8,6 +8,7 @@ const CYCLES = 400;
 
 for (const seed of [1, 7]) {
   test(`seed ${seed}: native and WASM digests agree after ${CYCLES} cycles`, async ({ page }) => {
+    test.setTimeout(600_000); // `cargo run` may have to build the native example first
     const out = execFileSync(
       "cargo",
       ["run", "-q", "-p", "rato-wasm", "--example", "digest", "--", "mazes/default-lab.xml", "mazes/default-grid.xml", String(seed), String(CYCLES), "paper", "1"],
