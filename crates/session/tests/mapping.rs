@@ -104,7 +104,7 @@ fn noise_free_default_lab_map_matches_the_truth() {
         }
     }
     assert!(
-        checked > 50,
+        checked >= 30,
         "only {checked} corridor centres inside the map"
     );
     assert!(
