@@ -227,6 +227,9 @@ fn serve_speaks_the_ciberrato_protocol() {
                 p1,
                 "<Actions VisitingLed=\"Off\"><Say><![CDATA[second]]></Say></Actions>\0",
             );
+            // Each socket has its own reader thread: give robot 1's reader time to queue both
+            // datagrams before robots 2 and 3 complete the cycle (arrival order at the server).
+            std::thread::sleep(Duration::from_millis(50));
         } else {
             r1.send(p1, "<Actions LeftMotor=\"0.02\" RightMotor=\"0.03\"/>");
         }
