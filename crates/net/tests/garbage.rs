@@ -48,7 +48,7 @@ fn hostile_datagrams() -> Vec<Vec<u8>> {
         "<!DOCTYPE x [<!ENTITY a \"aaaaaaaaaa\"><!ENTITY b \"&a;&a;&a;&a;&a;&a;&a;&a;\">]><Robot Name=\"&b;\"/>",
         "<?xml version=\"1.0\"?>",
         "<Start",
-        "<Robot Id=\"3\" Removed=\"No\"/>",
+        "<Robot Id=\"99\" Removed=\"No\"/>", // beyond the 5-position grid: refused
         "\u{feff}<<<>>>",
         "<Actions><Say><![CDATA[unterminated</Say></Actions>",
     ];
