@@ -15,6 +15,7 @@ pub mod mesh;
 pub mod palette;
 pub mod sample;
 pub mod scene;
+pub mod simplify;
 pub mod surface;
 pub mod triangulate;
 pub mod view;

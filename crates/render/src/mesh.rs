@@ -40,8 +40,13 @@ pub struct Mesh {
     colors: Vec<Rgba>,
 }
 
-/// Segments used for a full circle.
-const CIRCLE_SEGMENTS: usize = 32;
+/// Most segments used for a full circle (large discs such as the robot body).
+pub const CIRCLE_SEGMENTS: usize = 32;
+/// Fewest segments used for a full circle (line joints a few pixels wide).
+pub const MIN_CIRCLE_SEGMENTS: usize = 8;
+/// Longest chord of a tessellated circle, in device pixels: smaller circles get fewer segments
+/// (a 3-px joint disc of a path needs 8, not 32), which keeps long polylines cheap to draw.
+pub const MAX_CHORD_PX: f64 = 3.0;
 
 impl Mesh {
     /// An empty mesh for `view`.
@@ -137,10 +142,21 @@ impl Mesh {
         self.wedge(c, r, 0.0, std::f64::consts::TAU, color);
     }
 
+    /// Segments of a full circle of radius `r` (lab units) at this mesh's scale:
+    /// [`MIN_CIRCLE_SEGMENTS`]..=[`CIRCLE_SEGMENTS`], chords at most [`MAX_CHORD_PX`] long.
+    pub fn circle_segments(&self, r: f64) -> usize {
+        let chords = std::f64::consts::TAU * r.abs() * self.view.scale / MAX_CHORD_PX;
+        if chords.is_finite() {
+            (chords.ceil() as usize).clamp(MIN_CIRCLE_SEGMENTS, CIRCLE_SEGMENTS)
+        } else {
+            CIRCLE_SEGMENTS
+        }
+    }
+
     /// A filled circular sector from angle `from` spanning `span` radians (CCW, lab frame).
     pub fn wedge(&mut self, c: Point, r: f64, from: f64, span: f64, color: Rgba) {
-        let n =
-            ((CIRCLE_SEGMENTS as f64 * span.abs() / std::f64::consts::TAU).ceil() as usize).max(2);
+        let full = self.circle_segments(r) as f64;
+        let n = ((full * span.abs() / std::f64::consts::TAU).ceil() as usize).max(2);
         let at = |i: usize| {
             let a = from + span * i as f64 / n as f64;
             Point::new(c.x + r * a.cos(), c.y + r * a.sin())
@@ -153,11 +169,12 @@ impl Mesh {
     /// A circle outline of radius `r` (centre of the stroke) and stroke `width`, in lab units.
     pub fn ring(&mut self, c: Point, r: f64, width: f64, color: Rgba) {
         let (ri, ro) = ((r - width / 2.0).max(0.0), r + width / 2.0);
+        let n = self.circle_segments(ro);
         let at = |i: usize, rr: f64| {
-            let a = std::f64::consts::TAU * i as f64 / CIRCLE_SEGMENTS as f64;
+            let a = std::f64::consts::TAU * i as f64 / n as f64;
             Point::new(c.x + rr * a.cos(), c.y + rr * a.sin())
         };
-        for i in 0..CIRCLE_SEGMENTS {
+        for i in 0..n {
             let (a, b, cc, d) = (at(i, ri), at(i, ro), at(i + 1, ro), at(i + 1, ri));
             self.triangle(a, b, cc, color);
             self.triangle(a, cc, d, color);
@@ -239,6 +256,22 @@ mod tests {
         m.segment(Point::new(1.0, 1.0), Point::new(9.0, 1.0), 0.5, c);
         assert_eq!(m.topmost_at(Point::new(5.0, 1.2)), Some(c));
         assert_eq!(m.topmost_at(Point::new(5.0, 1.3)), None);
+    }
+
+    #[test]
+    fn small_circles_get_fewer_segments() {
+        // 100 px for 10 units: 10 device px per unit.
+        let m = mesh();
+        assert_eq!(m.circle_segments(0.1), MIN_CIRCLE_SEGMENTS, "a 1-px joint");
+        assert_eq!(m.circle_segments(100.0), CIRCLE_SEGMENTS, "a huge disc");
+        let mid = m.circle_segments(1.0);
+        assert!(
+            (MIN_CIRCLE_SEGMENTS..CIRCLE_SEGMENTS).contains(&mid),
+            "{mid}"
+        );
+        let mut d = mesh();
+        d.disc(Point::new(5.0, 5.0), 0.1, Rgba::rgb(1, 1, 1));
+        assert_eq!(d.triangle_count(), MIN_CIRCLE_SEGMENTS);
     }
 
     #[test]

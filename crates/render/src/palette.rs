@@ -28,6 +28,18 @@ impl Rgba {
         [srgb_to_linear(r), srgb_to_linear(g), srgb_to_linear(b), a]
     }
 
+    /// This colour painted over the opaque colour `below` (source-over in sRGB-encoded space,
+    /// as the pipeline blends on the browser's non-sRGB surfaces): an opaque colour.
+    pub fn over(self, below: Rgba) -> Rgba {
+        let a = u32::from(self.0[3]);
+        let mix = |s: u8, d: u8| ((u32::from(s) * a + u32::from(d) * (255 - a) + 127) / 255) as u8;
+        Rgba::rgb(
+            mix(self.0[0], below.0[0]),
+            mix(self.0[1], below.0[1]),
+            mix(self.0[2], below.0[2]),
+        )
+    }
+
     /// `#rrggbb` (CSS) form, for the legend.
     pub fn css(self) -> String {
         let [r, g, b, a] = self.0;
@@ -106,6 +118,20 @@ mod tests {
         let [r, g, b, a] = Rgba::rgb(255, 0, 128).to_linear_f64();
         assert!((r - 1.0).abs() < 1e-12 && g == 0.0 && a == 1.0);
         assert!((b - 0.2158605).abs() < 1e-6, "{b}");
+    }
+
+    #[test]
+    fn over_composites_straight_alpha() {
+        let below = Rgba::rgb(200, 100, 0);
+        assert_eq!(
+            Rgba::rgb(0, 0, 255).with_alpha(255).over(below),
+            Rgba::rgb(0, 0, 255)
+        );
+        assert_eq!(Rgba::rgb(0, 0, 255).with_alpha(0).over(below), below);
+        assert_eq!(
+            Rgba::rgb(0, 0, 255).with_alpha(51).over(below),
+            Rgba::rgb(160, 80, 51)
+        );
     }
 
     #[test]

@@ -9,6 +9,7 @@ use rato_types::{
 use crate::layers::Layers;
 use crate::mesh::Mesh;
 use crate::palette::{self, Rgba};
+use crate::simplify::simplify;
 use crate::view::{LabView, Viewport};
 
 /// Longest IR cone drawn, in lab units (a reading of 0 means "nothing in range").
@@ -56,8 +57,9 @@ pub fn build(frame: &Frame, layers: Layers, viewport: Viewport) -> Mesh {
     }
     if layers.has(Layers::TRAIL) {
         for r in &frame.robots {
+            let trail = decimate(&r.trail, px(TRAIL_STEP_CSS_PX));
             m.polyline(
-                &decimate(&r.trail, px(TRAIL_STEP_CSS_PX)),
+                &simplify(&trail, px(SIMPLIFY_CSS_PX)),
                 px(2.0),
                 palette::TRAIL,
             );
@@ -75,7 +77,7 @@ pub fn build(frame: &Frame, layers: Layers, viewport: Viewport) -> Mesh {
             continue;
         }
         for p in frame.paths.iter().filter(|p| p.kind == kind) {
-            m.polyline(&p.points, px(3.0), color);
+            m.polyline(&simplify(&p.points, px(SIMPLIFY_CSS_PX)), px(3.0), color);
         }
     }
     for b in &frame.lab.beacons {
@@ -90,6 +92,9 @@ pub fn build(frame: &Frame, layers: Layers, viewport: Viewport) -> Mesh {
 
 /// Trail points closer than this (CSS pixels) to the last kept one are not drawn.
 pub const TRAIL_STEP_CSS_PX: f64 = 2.0;
+/// Trails and paths are simplified to within this many CSS pixels of their points before
+/// drawing ([`simplify`]): a grid path of 1000 cells is drawn as its few dozen turns.
+pub const SIMPLIFY_CSS_PX: f64 = 0.5;
 
 /// The points of `pts` at least `min_step` apart (the first and last always kept): a trail of
 /// thousands of cycles costs a few hundred segments at screen resolution.
@@ -118,13 +123,16 @@ pub fn path_style(kind: PathKind) -> (u32, Rgba) {
     }
 }
 
-/// The colour of an occupancy cell.
+/// The colour an occupancy cell is drawn with: its translucent palette colour already
+/// composited over the floor (the map lies on the floor only), so the map is drawn opaque and
+/// the GPU does not blend the lab's largest layer.
 pub fn cell_color(s: CellState) -> Rgba {
-    match s {
+    let c = match s {
         CellState::Unknown => palette::MAP_UNKNOWN,
         CellState::Ground => palette::MAP_GROUND,
         CellState::Wall => palette::MAP_WALL,
-    }
+    };
+    c.over(palette::FLOOR)
 }
 
 /// Occupancy cells clipped to the lab, one rectangle per run of equal cells in a row.

@@ -22,21 +22,21 @@ fn walls_floor_and_map_where_expected() {
     );
     assert_eq!(
         m.topmost_at(Point::new(11.0, 3.0)),
-        Some(palette::MAP_UNKNOWN),
+        Some(cell_color(CellState::Unknown)),
         "the L's notch"
     );
     assert_eq!(
         m.topmost_at(Point::new(8.5, 3.0)),
-        Some(palette::MAP_WALL),
+        Some(cell_color(CellState::Wall)),
         "map wall, no true wall"
     );
     assert_eq!(
         m.topmost_at(Point::new(1.0, 6.0)),
-        Some(palette::MAP_GROUND)
+        Some(cell_color(CellState::Ground))
     );
     assert_eq!(
         m.topmost_at(Point::new(13.0, 3.0)),
-        Some(palette::MAP_UNKNOWN)
+        Some(cell_color(CellState::Unknown))
     );
     assert_eq!(
         m.topmost_at(Point::new(-0.5, 3.0)),
