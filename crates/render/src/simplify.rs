@@ -7,7 +7,7 @@ use rato_types::Point;
 /// The points of `pts` that keep every dropped point within `tolerance` (lab units) of the
 /// simplified line; the first and last points are always kept, order is preserved.
 pub fn simplify(pts: &[Point], tolerance: f64) -> Vec<Point> {
-    if pts.len() <= 2 || !(tolerance > 0.0) {
+    if pts.len() <= 2 || tolerance.is_nan() || tolerance <= 0.0 {
         return pts.to_vec();
     }
     let mut keep = vec![false; pts.len()];
