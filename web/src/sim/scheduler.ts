@@ -1,6 +1,8 @@
 // The fixed-cycle accumulator: how many simulation cycles to run in one animation frame.
-// 1× is real CiberRato time (20 cycles/s, 50 ms a cycle); "max" runs cycles for a time budget
-// per frame so the page keeps rendering. Step runs exactly one cycle while paused (elsewhere).
+// 1× is real CiberRato time (20 cycles/s, 50 ms a cycle); "max" runs cycles for an adaptive
+// time budget per frame (sim/budget.ts) so the page keeps rendering at ≥ 30 fps. Step runs
+// exactly one cycle while paused (elsewhere).
+import { FrameBudget } from "./budget";
 
 /** Cycles per second at 1×. */
 export const REAL_TIME_CPS = 20;
@@ -11,21 +13,17 @@ export class Scheduler {
   private acc = 0;
   /** Never run more than this many frames' worth of backlog (a hidden tab, a slow frame). */
   private static readonly MAX_BACKLOG_S = 0.25;
-  /**
-   * Simulation budget per animation frame at "max": this share of the last frame interval,
-   * clamped to [MAX_BUDGET_MIN_MS, MAX_BUDGET_MAX_MS] so drawing keeps ≥ 30 fps.
-   */
-  static readonly MAX_SHARE = 0.7;
-  static readonly MAX_BUDGET_MIN_MS = 6;
-  static readonly MAX_BUDGET_MAX_MS = 22;
-  /** Cycles run between clock reads at "max". */
-  static readonly MAX_CHUNK = 4;
+  /** Cycles run between clock reads at "max" (1: a slow cycle overshoots by itself only). */
+  static readonly MAX_CHUNK = 1;
+  /** The per-frame simulation budget at "max". */
+  readonly budget = new FrameBudget();
 
   constructor(public speed: Speed = 1) {}
 
   /** Forget any accumulated fraction (after pause, reset, a speed change). */
   clear(): void {
     this.acc = 0;
+    this.budget.reset();
   }
 
   /**
@@ -34,14 +32,18 @@ export class Scheduler {
    */
   tick(dtMs: number, run: (n: number) => number, now: () => number = () => performance.now()): number {
     if (this.speed === "max") {
-      const budget = Math.min(Math.max(dtMs * Scheduler.MAX_SHARE, Scheduler.MAX_BUDGET_MIN_MS), Scheduler.MAX_BUDGET_MAX_MS);
+      this.budget.update(dtMs);
+      const budget = this.budget.ms;
       const t0 = now();
       let total = 0;
-      while (now() - t0 < budget) {
+      let spent = 0;
+      while (spent < budget) {
         const ran = run(Scheduler.MAX_CHUNK);
         total += ran;
+        spent = now() - t0;
         if (ran < Scheduler.MAX_CHUNK) break;
       }
+      this.budget.spent(spent, budget);
       return total;
     }
     const rate = REAL_TIME_CPS * this.speed;
