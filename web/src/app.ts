@@ -257,7 +257,8 @@ export class App implements EditorHost {
     this.dirty = false;
     const s = this.sim.summary();
     this.readout.update(s);
-    this.plot.push(s.cycle, this.sim.irValues(), s.robots[0]?.pose_error);
+    const r = s.robots[0];
+    this.plot.push(s.cycle, r?.ir ?? [], r?.pose_error);
     // The heavier panels follow at most every PANEL_PERIOD_MS while running.
     if (this.controller.mode !== "Running" || now - this.lastPanels >= App.PANEL_PERIOD_MS) {
       this.lastPanels = now;

@@ -1,5 +1,6 @@
 // A live plot of the last few hundred cycles: the four IR readings and the pose error, drawn on
-// a canvas of its own (no charting dependency). One sample per drawn frame, x = cycle.
+// a canvas of its own (no charting dependency). One sample per drawn frame, x = cycle. The
+// canvas size comes from a ResizeObserver, so drawing never forces a layout mid-frame.
 const WINDOW_CYCLES = 400;
 const COLORS = ["#e03131", "#1c7ed6", "#2f9e44", "#9c36b5", "#111111"];
 const LABELS = ["IR front", "IR left", "IR right", "IR back", "pose error ×10"];
@@ -12,20 +13,30 @@ interface Sample {
 export class Plot {
   private samples: Sample[] = [];
   private readonly ctx: CanvasRenderingContext2D | null;
+  /** CSS size of the canvas, kept up to date by a ResizeObserver. */
+  private css = { w: 0, h: 0 };
 
   constructor(private readonly canvas: HTMLCanvasElement) {
     this.ctx = canvas.getContext("2d");
+    this.css = { w: canvas.clientWidth, h: canvas.clientHeight };
+    new ResizeObserver((entries) => {
+      const box = entries[entries.length - 1]?.contentRect;
+      if (box) this.css = { w: box.width, h: box.height };
+    }).observe(canvas);
   }
 
   clear(): void {
     this.samples = [];
   }
 
-  push(cycle: number, ir: Float64Array, poseError: number | null | undefined): void {
+  push(cycle: number, ir: ArrayLike<number | null | undefined>, poseError: number | null | undefined): void {
     const last = this.samples[this.samples.length - 1];
     if (last && last.cycle === cycle) return;
     if (last && cycle < last.cycle) this.samples = [];
-    this.samples.push({ cycle, v: [...Array.from(ir).slice(0, 4), poseError == null ? NaN : poseError * 10] });
+    const v: number[] = [];
+    for (let i = 0; i < 4; i++) v.push(ir[i] ?? NaN);
+    v.push(poseError == null ? NaN : poseError * 10);
+    this.samples.push({ cycle, v });
     while (this.samples.length > 0 && this.samples[0]!.cycle < cycle - WINDOW_CYCLES) this.samples.shift();
   }
 
@@ -33,8 +44,8 @@ export class Plot {
     const ctx = this.ctx;
     if (!ctx) return;
     const dpr = window.devicePixelRatio || 1;
-    const w = Math.max(1, Math.round(this.canvas.clientWidth * dpr));
-    const hgt = Math.max(1, Math.round(this.canvas.clientHeight * dpr));
+    const w = Math.max(1, Math.round(this.css.w * dpr));
+    const hgt = Math.max(1, Math.round(this.css.h * dpr));
     if (this.canvas.width !== w || this.canvas.height !== hgt) {
       this.canvas.width = w;
       this.canvas.height = hgt;
