@@ -47,6 +47,8 @@ pub struct PathfinderAgent {
     pub(crate) sim_time: u32,
     pub(crate) time: u32,
     pub(crate) bumped: bool,
+    /// Consecutive cycles with the bumper on.
+    pub(crate) bump_streak: u32,
     pub(crate) ground: i32,
     pub(crate) objective: Option<usize>,
     pub(crate) objective_point: Option<Point>,
@@ -73,6 +75,8 @@ pub struct PathfinderAgent {
     /// Ground coverage: cells the ground sensor has swept (see [`crate::coverage`]).
     pub(crate) covered: Vec<bool>,
     pub(crate) last_replan_reason: String,
+    /// Estimated headings of the last cycles (newest last), as long as the longest IR filter.
+    pub(crate) recent_headings: std::collections::VecDeque<f64>,
     pub(crate) leds: Leds,
     display_origin: Point,
 }
@@ -106,6 +110,7 @@ impl PathfinderAgent {
             sim_time: 0,
             time: 0,
             bumped: false,
+            bump_streak: 0,
             ground: -1,
             objective: None,
             objective_point: None,
@@ -126,6 +131,7 @@ impl PathfinderAgent {
             replans: 0,
             covered: Vec::new(),
             last_replan_reason: String::new(),
+            recent_headings: Default::default(),
             leds: Leds::default(),
             display_origin: Point::default(),
             config,
@@ -167,6 +173,42 @@ impl PathfinderAgent {
             .unwrap_or(self.start_cell)
     }
 
+    /// Whether the heading turned more than [`AgentConfig::raw_mapping_turn_deg`] over the IR
+    /// filter window (records this cycle's heading).
+    fn turning_fast(&mut self) -> bool {
+        let window = self
+            .config
+            .ir_filter_sizes
+            .iter()
+            .copied()
+            .max()
+            .unwrap_or(1);
+        self.recent_headings.push_back(self.pose.pose.heading);
+        while self.recent_headings.len() > window.max(1) {
+            self.recent_headings.pop_front();
+        }
+        let Some(limit) = self.config.raw_mapping_turn_deg else {
+            return false;
+        };
+        let now = self.pose.pose.heading;
+        self.recent_headings.iter().any(|&h| {
+            let d = libm::remainder(now - h, std::f64::consts::TAU);
+            d.abs().to_degrees() > limit
+        })
+    }
+
+    /// The waypoints of a cell path seen from `robot` ([`crate::path::waypoints`] with this
+    /// profile's square size and corner rule).
+    pub(crate) fn path_waypoints(&self, cells: &[usize], robot: Point) -> Vec<Point> {
+        crate::path::waypoints(
+            &self.grid,
+            cells,
+            robot,
+            self.config.square_size,
+            self.config.corner_clearance,
+        )
+    }
+
     pub(crate) fn set_state(&mut self, s: AgentState) {
         if s != self.state {
             self.state = s;
@@ -200,13 +242,18 @@ impl Agent for PathfinderAgent {
     fn step(&mut self, m: &Measures) -> Actions {
         self.time = m.time;
         self.bumped = m.collision == Some(true);
+        self.bump_streak = if self.bumped { self.bump_streak + 1 } else { 0 };
         self.ground = m.ground.unwrap_or(-1);
         self.filters.update(&m.ir);
         self.pose.update(
             self.bumped,
             m.compass.filter(|c| c.is_finite()).map(f64::to_radians),
         );
-        let distances = [0, 1, 2, 3].map(|i| self.filters.distance(i));
+        let distances = if self.turning_fast() {
+            [0, 1, 2, 3].map(|i| self.filters.latest(i))
+        } else {
+            [0, 1, 2, 3].map(|i| self.filters.distance(i))
+        };
         mapping::integrate(&mut self.grid, self.pose.pose, &distances, &self.config);
         self.cover();
 

@@ -9,7 +9,6 @@ use rato_types::{CellState, Point};
 use crate::agent::{PathfinderAgent, FRONT};
 use crate::astar::astar_with_fallback;
 use crate::controller::heading_error_deg;
-use crate::path::waypoints;
 use crate::search::Traverse;
 
 /// Waypoint bearing tolerance for "straight ahead", degrees.
@@ -31,7 +30,11 @@ impl PathfinderAgent {
         }
         let front = self.filters.distance(FRONT).unwrap_or(f64::INFINITY);
         let sensed = front < self.config.obstacle_limit;
-        if !(sensed || self.bumped) {
+        // The bumper alone, with the front sensor clear, is a side contact (a wall end or a
+        // corridor wall grazed in a turn), not a wall across the path: painting ahead then
+        // sealed open corridors and left the robot pushing against the wall for good.
+        let bumped_ahead = self.bumped && front < 2.0 * self.config.obstacle_limit;
+        if !(sensed || bumped_ahead) {
             return false;
         }
         let d = if sensed { front } else { 0.05 };
@@ -76,25 +79,75 @@ impl PathfinderAgent {
             && pose.position().distance(w) > self.config.sensor_offset + front + 0.25
     }
 
-    /// Recomputes the known path from the robot to `goal` as the new waypoint list.
+    /// Recomputes the known path (else the optimistic one) from the robot to `goal` as the new
+    /// waypoint list.
     pub(crate) fn replan_known_to(&mut self, goal: usize) {
         let (cl, relax) = (
             &self.config.astar_clearance_cells,
             self.config.clearance_relax_cells,
         );
         let from = self.robot_cell();
-        let cells = astar_with_fallback(
-            &self.grid,
-            from,
-            goal,
-            Traverse::Known,
-            cl,
-            relax,
-            &mut self.scratch,
-        )
-        .unwrap_or_default();
+        // Known cells first; when the map no longer holds a known way (walls painted across
+        // it), the optimistic path: standing still or driving straight at the goal would not
+        // get there either.
+        let cells = [Traverse::Known, Traverse::Optimistic]
+            .into_iter()
+            .find_map(|t| {
+                astar_with_fallback(&self.grid, from, goal, t, cl, relax, &mut self.scratch)
+            })
+            .unwrap_or_default();
         let robot = self.pose.pose.position();
-        self.waypoints = waypoints(&self.grid, &cells, robot, self.config.square_size);
+        self.waypoints = self.path_waypoints(&cells, robot);
         self.exploration_cells = cells;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use rato_types::{Agent, CellState, Measures, Point};
+
+    use crate::{AgentConfig, PathfinderAgent};
+
+    /// An agent at the start facing +x with a waypoint 4 units ahead and the given front
+    /// reading (1/d) and bumper.
+    fn agent(front_reading: f64, bumped: bool) -> PathfinderAgent {
+        let mut a = PathfinderAgent::new(AgentConfig::tuned());
+        let m = Measures {
+            time: 1,
+            compass: Some(0.0),
+            ir: [Some(0.5), Some(front_reading), Some(0.5), Some(0.5)],
+            ..Measures::default()
+        };
+        for _ in 0..3 {
+            a.step(&m);
+        }
+        a.waypoints = vec![Point::new(4.0, 0.0)];
+        a.bumped = bumped;
+        a
+    }
+
+    fn walls_ahead(a: &PathfinderAgent) -> usize {
+        (0..8)
+            .filter_map(|k| a.grid.index_of(Point::new(0.55 + 0.1 * k as f64, 0.0)))
+            .filter(|&i| a.grid.state(i) == CellState::Wall)
+            .count()
+    }
+
+    #[test]
+    fn a_side_contact_with_the_front_clear_paints_nothing() {
+        let mut a = agent(0.4, true);
+        assert!(!a.blocked_ahead());
+        assert_eq!(walls_ahead(&a), 0);
+    }
+
+    #[test]
+    fn a_wall_seen_ahead_across_the_waypoint_is_painted() {
+        let mut a = agent(1.0 / 0.3, false);
+        assert!(a.blocked_ahead());
+        assert!(walls_ahead(&a) > 0);
+        assert_eq!(
+            a.status().unwrap().last_replan_reason,
+            "path blocked: wall painted"
+        );
     }
 }

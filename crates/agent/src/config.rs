@@ -184,6 +184,22 @@ pub struct AgentConfig {
     /// Maximum replans per cycle-window before the "front < limit" trigger is ignored for the
     /// rest of the window (anti flip-flop). 0 = the paper's replan-every-cycle. Default 0.
     pub replan_cooldown_cycles: u32,
+    /// Keep the robot's own cell centre as the first waypoint when the straight line to the
+    /// next one passes closer than this (units) to a WALL cell ([`crate::path::waypoints`]; a
+    /// fix of corner-cutting collisions at wall ends). `None` = the paper's rule (always drop
+    /// it). Default `None`; `tuned` 0.45.
+    pub corner_clearance: Option<f64>,
+    /// Turn charge of an exploration goal, in moves per 90° between the robot's heading and
+    /// the bearing to the goal ([`crate::flood_fill::Preference`]; goals up to twice this
+    /// farther than the nearest are candidates). 0 = the paper's nearest goal. Default 0 in
+    /// every profile: 8 was measured worse on the bench (96.6 % against 99.4 % success for
+    /// `tuned`; straight-ahead goals leave side branches for long trips back).
+    pub explore_turn_penalty_cells: u32,
+    /// Map with the latest raw IR distances instead of the filtered ones while the heading has
+    /// turned more than this many degrees over the filter window (a fix beyond the paper: the
+    /// mean of readings taken at different headings paints walls across open corridors when the
+    /// robot turns in place). `None` = always filtered (paper). Default `None`; `tuned` 10°.
+    pub raw_mapping_turn_deg: Option<f64>,
 }
 
 impl Default for AgentConfig {
@@ -252,6 +268,9 @@ impl AgentConfig {
             coverage_path_clearance_cells: 2,
             coverage_local_cells: 0,
             coverage_vertices_only: true,
+            corner_clearance: None,
+            explore_turn_penalty_cells: 0,
+            raw_mapping_turn_deg: None,
         }
     }
 
@@ -277,6 +296,8 @@ impl AgentConfig {
             astar_clearance_cells: vec![2, 0],
             replan_cooldown_cycles: 0,
             coverage_local_cells: 10,
+            corner_clearance: Some(0.45),
+            raw_mapping_turn_deg: Some(10.0),
             ..Self::paper()
         }
     }

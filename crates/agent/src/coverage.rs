@@ -9,7 +9,6 @@ use rato_types::Point;
 
 use crate::agent::PathfinderAgent;
 use crate::flood_fill::nearest_uncovered;
-use crate::path::waypoints;
 use crate::search::{passable, Traverse};
 
 impl PathfinderAgent {
@@ -106,7 +105,7 @@ impl PathfinderAgent {
     /// centre (not snapped).
     pub(crate) fn take_coverage_path(&mut self, cells: Vec<usize>) {
         let robot = self.pose.pose.position();
-        let mut w = waypoints(&self.grid, &cells, robot, self.config.square_size);
+        let mut w = self.path_waypoints(&cells, robot);
         if let Some(&last) = cells.last() {
             w.push(self.grid.center(last));
         }

@@ -11,13 +11,16 @@ use rato_types::{CellState, Point};
 use crate::agent::{PathfinderAgent, Probe};
 use crate::astar::astar_with_fallback;
 use crate::controller::{rotate_toward, Pd};
-use crate::flood_fill::nearest_unknown_with_fallback;
-use crate::path::{snap, waypoints};
+use crate::flood_fill::{nearest_unknown_with_fallback, Preference};
+use crate::path::snap;
 use crate::search::{moves, Traverse};
 use crate::state::AgentState;
 
 /// Cycles between refreshes of the robot → objective distance used by the time-left check.
 const TIME_CHECK_REFRESH: u32 = 10;
+
+/// Consecutive bumped cycles after which a return leg replans from where the robot is.
+const BUMP_STREAK_REPLAN: u32 = 8;
 
 /// Trips through weak walls (Traverse::Hopeful) allowed between two ordinary exploration goals.
 const MAX_HOPEFUL_TRIPS: u32 = 2;
@@ -46,14 +49,7 @@ impl PathfinderAgent {
     /// The stuck guard: no 0.5 units of progress for `stuck_cycles` in an exploring state starts
     /// a look-around in place (more wall evidence), after which planning resumes.
     fn stuck(&mut self) -> bool {
-        let pos = self.pose.pose.position();
-        if pos.distance(self.anchor.0) > 0.5 || self.probe.is_some() {
-            self.anchor = (pos, self.time);
-            return false;
-        }
-        let limit = self.config.stuck_cycles;
-        if limit > 0 && self.time >= self.anchor.1 + limit && self.config.probe_cycles > 0 {
-            self.anchor = (pos, self.time);
+        if self.config.probe_cycles > 0 && self.no_progress() {
             self.replanned("stuck: probing");
             self.probe = Some(Probe {
                 cycles_left: self.config.probe_cycles,
@@ -62,6 +58,37 @@ impl PathfinderAgent {
             return true;
         }
         false
+    }
+
+    /// No 0.5 units of progress for `stuck_cycles` (0 disables); restarts the count when true.
+    fn no_progress(&mut self) -> bool {
+        let pos = self.pose.pose.position();
+        if pos.distance(self.anchor.0) > 0.5 || self.probe.is_some() {
+            self.anchor = (pos, self.time);
+            return false;
+        }
+        let limit = self.config.stuck_cycles;
+        if limit > 0 && self.time >= self.anchor.1 + limit {
+            self.anchor = (pos, self.time);
+            return true;
+        }
+        false
+    }
+
+    /// The stuck guard of the return legs: true (replan the path from where the robot is) after
+    /// no progress for `stuck_cycles` — a robot wedged against a wall end by a stale waypoint
+    /// list then gets a fresh one, with the corner rule of [`crate::path::waypoints`].
+    fn stuck_returning(&mut self) -> bool {
+        if !self.config.blocked_path_guard {
+            return false;
+        }
+        let wedged = self.bump_streak >= BUMP_STREAK_REPLAN;
+        if !(wedged || self.no_progress()) {
+            return false;
+        }
+        self.bump_streak = 0;
+        self.replanned("stuck: replanning");
+        true
     }
 
     fn replan_trigger(&self) -> Option<&'static str> {
@@ -114,6 +141,16 @@ impl PathfinderAgent {
             let (grid, square, cores) = (&self.grid, c.square_size, c.wall_lines_only);
             let goal_ok =
                 |i: usize| !cores || !crate::mapping::near_lattice_line(grid.center(i), square);
+            let pose = self.pose.pose;
+            let turn = c.explore_turn_penalty_cells;
+            let penalty = |i: usize| {
+                let err = crate::controller::heading_error_deg(pose, grid.center(i)).abs();
+                libm::round(err / 90.0 * turn as f64) as u32
+            };
+            let prefer = (turn > 0).then_some(Preference {
+                penalty: &penalty,
+                window: 2 * turn,
+            });
             let found = nearest_unknown_with_fallback(
                 &self.grid,
                 mode,
@@ -122,6 +159,7 @@ impl PathfinderAgent {
                 &c.flood_clearance_cells,
                 c.clearance_relax_cells,
                 &goal_ok,
+                prefer,
                 &mut self.scratch,
             );
             let found = match found {
@@ -175,7 +213,7 @@ impl PathfinderAgent {
     /// robot's own maze cell) starts a probe instead of standing still.
     fn take_exploration_path(&mut self, cells: Vec<usize>) {
         let robot = self.pose.pose.position();
-        self.waypoints = waypoints(&self.grid, &cells, robot, self.config.square_size);
+        self.waypoints = self.path_waypoints(&cells, robot);
         self.exploration_cells = cells;
         if self.waypoints.is_empty() && self.config.probe_cycles > 0 {
             self.replanned("goal in own cell: probing");
@@ -284,7 +322,7 @@ impl PathfinderAgent {
         self.replanned(reason);
         let cells = self.path_to_objective();
         let robot = self.pose.pose.position();
-        self.waypoints = waypoints(&self.grid, &cells, robot, self.config.square_size);
+        self.waypoints = self.path_waypoints(&cells, robot);
         self.exploration_cells = cells;
         self.probe = None;
         self.set_state(AgentState::ReturnToObjective);
@@ -362,14 +400,14 @@ impl PathfinderAgent {
             )
             .unwrap_or_default();
             let robot = self.pose.pose.position();
-            self.return_waypoints = waypoints(&self.grid, &cells, robot, self.config.square_size);
+            self.return_waypoints = self.path_waypoints(&cells, robot);
             self.known_cells = cells;
             self.waypoints = self.return_waypoints.clone();
             self.set_state(AgentState::PrepareToReturn);
             return self.prepare_to_return();
         }
-        if self.blocked_ahead() {
-            if let Some(obj) = self.objective {
+        if let Some(obj) = self.objective {
+            if self.blocked_ahead() || self.stuck_returning() {
                 self.replan_known_to(obj);
             }
         }
@@ -404,7 +442,7 @@ impl PathfinderAgent {
             self.leds.end = Some(true);
             return (0.0, 0.0);
         }
-        if self.blocked_ahead() {
+        if self.blocked_ahead() || self.stuck_returning() {
             self.replan_known_to(self.start_cell);
             self.return_waypoints = self.waypoints.clone();
         }

@@ -27,8 +27,22 @@ pub fn nearest_unknown(
         clearance,
         relax,
         goal_ok,
+        None,
         s,
     )
+}
+
+/// A preference among nearly equally near goals (an improvement beyond the paper): once the
+/// first goal is found at cost `g0`, every goal up to `g0 + window` is a candidate and the one
+/// with the smallest `g + penalty(cell)` wins (ties: the first found). The agent uses it to
+/// charge a turn for goals off its heading, so it keeps going straight instead of leaving a
+/// corridor half explored.
+#[derive(Clone, Copy)]
+pub struct Preference<'a> {
+    /// Extra cost of a goal cell, in moves.
+    pub penalty: &'a dyn Fn(usize) -> u32,
+    /// How much farther than the nearest goal a candidate may be, in moves.
+    pub window: u32,
 }
 
 /// [`nearest_unknown`] crossing the cells `mode` allows (`Optimistic` or `Hopeful`).
@@ -41,6 +55,7 @@ pub fn nearest_unknown_in(
     clearance: usize,
     relax: u32,
     goal_ok: &dyn Fn(usize) -> bool,
+    prefer: Option<Preference>,
     s: &mut SearchScratch,
 ) -> Option<Vec<usize>> {
     let (w, n) = (grid.width(), grid.width() * grid.height());
@@ -49,16 +64,32 @@ pub fn nearest_unknown_in(
     }
     s.begin(n);
     s.push(start, 0, 0, start);
+    // (score, cell, cost of the first goal found)
+    let mut best: Option<(u32, usize, u32)> = None;
     while let Some(o) = s.heap.pop() {
         let i = o.idx as usize;
         if s.is_closed(i) {
             continue;
         }
+        let g = s.g[i];
+        if let (Some((_, _, g0)), Some(p)) = (best, prefer) {
+            if g > g0 + p.window {
+                break;
+            }
+        }
         s.close(i);
         s.expanded += 1;
-        let g = s.g[i];
         if g >= min_cost && grid.state(i) == rato_types::CellState::Unknown && goal_ok(i) {
-            return Some(s.path(start, i));
+            let Some(p) = prefer else {
+                return Some(s.path(start, i));
+            };
+            let score = g + (p.penalty)(i);
+            match best {
+                Some((b, _, _)) if b <= score => {}
+                Some((_, _, g0)) => best = Some((score, i, g0)),
+                None => best = Some((score, i, g)),
+            }
+            continue;
         }
         let (x, y) = ((i % w) as isize, (i / w) as isize);
         for (dx, dy) in NEIGHBOURS {
@@ -74,7 +105,7 @@ pub fn nearest_unknown_in(
             s.push(j, g + 1, 0, i);
         }
     }
-    None
+    best.map(|(_, i, _)| s.path(start, i))
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -88,10 +119,12 @@ pub fn nearest_unknown_with_fallback(
     clearances: &[usize],
     relax: u32,
     goal_ok: &dyn Fn(usize) -> bool,
+    prefer: Option<Preference>,
     s: &mut SearchScratch,
 ) -> Option<(Vec<usize>, usize)> {
     clearances.iter().find_map(|&r| {
-        nearest_unknown_in(grid, mode, start, min_cost, r, relax, goal_ok, s).map(|p| (p, r))
+        nearest_unknown_in(grid, mode, start, min_cost, r, relax, goal_ok, prefer, s)
+            .map(|p| (p, r))
     })
 }
 

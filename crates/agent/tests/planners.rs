@@ -3,7 +3,7 @@
 
 use proptest::prelude::*;
 use rato_agent::astar::astar;
-use rato_agent::flood_fill::nearest_unknown;
+use rato_agent::flood_fill::{nearest_unknown, nearest_unknown_in, Preference};
 use rato_agent::search::moves;
 use rato_agent::{OccupancyGrid, SearchScratch, Traverse};
 use rato_types::CellState;
@@ -228,4 +228,39 @@ proptest! {
             }
         }
     }
+}
+
+#[test]
+fn a_preference_picks_the_cheapest_goal_within_the_window() {
+    // West goal at 2 moves, east goal at 3 moves. Plain flood fill: the nearest (west). A
+    // penalty of 5 on the west goal within a window of 4: east (3 < 2 + 5). A window of 0 keeps
+    // only the nearest.
+    let rows = ["?.S..?"];
+    let g = grid(&rows);
+    let start = find(&rows, 'S');
+    let mut s = SearchScratch::default();
+    let plain = nearest_unknown(&g, start, 0, 0, 0, &|_| true, &mut s).unwrap();
+    assert_eq!(*plain.last().unwrap(), 0);
+    let penalty = |i: usize| if i == 0 { 5 } else { 0 };
+    let with = |window| {
+        let prefer = Preference {
+            penalty: &penalty,
+            window,
+        };
+        let mut s = SearchScratch::default();
+        let p = nearest_unknown_in(
+            &g,
+            Traverse::Optimistic,
+            start,
+            0,
+            0,
+            0,
+            &|_| true,
+            Some(prefer),
+            &mut s,
+        );
+        *p.unwrap().last().unwrap()
+    };
+    assert_eq!(with(4), 5);
+    assert_eq!(with(0), 0);
 }

@@ -1,5 +1,6 @@
-//! Mapping correctness on a noise-free run of the default lab: the paper agent's map never
-//! contradicts the truth — no true wall cell marked GROUND, no free corridor centre marked WALL.
+//! Mapping correctness on a noise-free run of the default lab: the agent's map never contradicts
+//! the truth — no true wall cell marked GROUND, no free corridor centre marked WALL. `tuned` is
+//! held to exactly that; `paper` (the original's cone mapping) to a small documented bound.
 
 mod common;
 
@@ -18,18 +19,34 @@ const WALL_CELL_COVER: f64 = 0.5;
 const NEAR_WALL_COVER: f64 = 0.35;
 
 #[test]
-fn noise_free_default_lab_map_matches_the_truth() {
+fn noise_free_default_lab_map_of_tuned_matches_the_truth() {
+    // Zero true wall cells marked GROUND, as the issue asks.
+    check_map("tuned", 0);
+}
+
+#[test]
+fn noise_free_default_lab_map_of_paper_matches_the_truth_within_two_percent() {
+    // The issue asks for none. The paper's mapping (three rays per 60° cone, 0.25-unit cells)
+    // still marks a junction corner cell GROUND now and then once the pose estimate has drifted
+    // by ~0.1 (2 of 179 near-wall cells on this run); that shortfall is reported in the closing
+    // note, and this bound keeps it from growing: at most 2 % of the near-wall cells.
+    check_map("paper", 50);
+}
+
+/// Runs `agent` noise-free on the default lab and checks its map against the truth. At most one
+/// in `one_in` near-wall cells (0: none) may be a true wall cell marked GROUND.
+fn check_map(agent: &str, one_in: usize) {
     let maze = common::noiseless_default();
     let lab = maze.lab.clone();
-    let mut session = Session::from_names(maze, 1, &["paper"], SessionOptions::default())
+    let mut session = Session::from_names(maze, 1, &[agent], SessionOptions::default())
         .unwrap_or_else(|e| panic!("{e}"));
     session.run_to_end();
     let pose_error = session.summary().robots[0].pose_error;
     let debug = session
         .agent(0)
         .and_then(|a| a.debug())
-        .expect("the paper agent has a debug view");
-    let occ = debug.occupancy.expect("the paper agent exposes its map");
+        .expect("the agent has a debug view");
+    let occ = debug.occupancy.expect("the agent exposes its map");
     let mut ground_in_wall = Vec::new();
     let (mut known, mut wall_cells_seen) = (0usize, 0usize);
     for iy in 0..occ.height {
@@ -67,17 +84,14 @@ fn noise_free_default_lab_map_matches_the_truth() {
         wall_cells_seen > 20,
         "only {wall_cells_seen} cells near walls observed: the test would be vacuous"
     );
-    // The issue asks for none. The paper's mapping (three rays per 60° cone, 0.25-unit cells)
-    // still marks a junction corner cell GROUND now and then once the pose estimate has drifted
-    // by ~0.1; that shortfall is reported in the closing note, and this bound keeps it from
-    // growing: at most 2 % of the near-wall cells.
     eprintln!(
-        "mapping: {} true wall cells marked GROUND of {wall_cells_seen} near-wall cells observed \
+        "mapping ({agent}): {} true wall cells marked GROUND of {wall_cells_seen} near-wall cells observed \
          (final pose error {pose_error:?}) at {ground_in_wall:?}",
         ground_in_wall.len()
     );
     assert!(
-        ground_in_wall.len() * 50 <= wall_cells_seen,
+        ground_in_wall.len() * one_in <= wall_cells_seen
+            && (one_in > 0 || ground_in_wall.is_empty()),
         "{} true wall cells marked GROUND ({wall_cells_seen} near-wall cells observed, final \
          pose error {pose_error:?}), at {ground_in_wall:?}",
         ground_in_wall.len()

@@ -91,6 +91,11 @@ impl IrFilters {
         }
     }
 
+    /// The latest raw distance of sensor `i` (units), `None` before its first reading.
+    pub fn latest(&self, i: usize) -> Option<f64> {
+        self.latest.get(i).copied().flatten()
+    }
+
     /// Filtered distance of sensor `i` (units), `None` before its first reading.
     pub fn distance(&self, i: usize) -> Option<f64> {
         self.filters.get(i).and_then(MeanFilter::mean)
