@@ -90,7 +90,7 @@ fn main() {
                 }
             }
         }
-        if s.time() % every == 0 {
+        if s.time().is_multiple_of(every) {
             let st = s.agent(0).and_then(|a| a.status());
             let (state, reason) = st
                 .map(|x| (x.state, x.last_replan_reason))
