@@ -79,6 +79,41 @@ pub struct MazeFiles {
     pub params: Option<PathBuf>,
 }
 
+/// The maze-selection options shared by `run`, `drive` and `serve` (`#[command(flatten)]`).
+#[derive(Debug, Clone, clap::Args)]
+pub struct MazeArgs {
+    /// Lab XML or micromouse text maze (default: the built-in default lab and grid).
+    #[arg(long, value_name = "FILE")]
+    pub lab: Option<PathBuf>,
+    /// Grid XML with the start positions (one robot per position; not needed for a micromouse
+    /// maze).
+    #[arg(long, value_name = "FILE")]
+    pub grid: Option<PathBuf>,
+    /// Parameters XML (default: CiberRato's defaults; SimTime scaled for micromouse mazes).
+    #[arg(long, value_name = "FILE")]
+    pub params: Option<PathBuf>,
+    /// Simulator seed (motor, IR, compass, beacon and GPS noise).
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Noise preset applied over the parameters.
+    #[arg(long, value_enum, default_value_t = Noise::Maze)]
+    pub noise: Noise,
+}
+
+impl MazeArgs {
+    /// Loads the maze and applies the noise preset; warnings go to stderr unless `quiet`.
+    pub fn load(&self, quiet: bool) -> Result<Maze, CliError> {
+        let files = MazeFiles {
+            lab: self.lab.clone(),
+            grid: self.grid.clone(),
+            params: self.params.clone(),
+        };
+        let mut maze = load_maze(&files, quiet)?;
+        self.noise.apply(&mut maze.params);
+        Ok(maze)
+    }
+}
+
 /// Load a maze; warnings are printed on stderr unless `quiet`.
 pub fn load_maze(files: &MazeFiles, quiet: bool) -> Result<Maze, CliError> {
     let grid = files

@@ -11,7 +11,7 @@ use rato_types::{Actions, RobotSpec};
 use serde::Serialize;
 
 use crate::error::{CliError, CliResult};
-use crate::load::{load_maze, read_text, MazeFiles, Noise};
+use crate::load::{read_text, MazeArgs};
 
 /// Replay motor commands. Input: JSON lines with `t`, `L`, `R` — the command consumed by cycle
 /// `t` (lines of the official traces qualify as they are; other fields, header lines and
@@ -19,21 +19,9 @@ use crate::load::{load_maze, read_text, MazeFiles, Noise};
 /// `compass`, `ground`, `ir`, `gps` (lab coordinates, no offset) and `true` ([x, y, degrees]).
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Lab XML or micromouse maze (default: the built-in default lab and grid, robot 1).
-    #[arg(long, value_name = "FILE")]
-    pub lab: Option<PathBuf>,
-    /// Grid XML.
-    #[arg(long, value_name = "FILE")]
-    pub grid: Option<PathBuf>,
-    /// Parameters XML (the traces' headers carry theirs, with every noise off and GPS on).
-    #[arg(long, value_name = "FILE")]
-    pub params: Option<PathBuf>,
-    /// Simulator seed.
-    #[arg(long, default_value_t = 1)]
-    pub seed: u64,
-    /// Noise preset applied over the parameters.
-    #[arg(long, value_enum, default_value_t = Noise::Maze)]
-    pub noise: Noise,
+    /// The maze, seed and noise.
+    #[command(flatten)]
+    pub maze: MazeArgs,
     /// JSON-lines file of commands (`-` for stdin).
     #[arg(long, value_name = "FILE")]
     pub actions: PathBuf,
@@ -141,17 +129,11 @@ pub fn run(args: Args) -> CliResult {
         read_text(&args.actions)?
     };
     let commands = parse_commands(&args.actions.display().to_string(), &text)?;
-    let files = MazeFiles {
-        lab: args.lab.clone(),
-        grid: args.grid.clone(),
-        params: args.params.clone(),
-    };
-    let mut maze = load_maze(&files, false)?;
-    args.noise.apply(&mut maze.params);
+    let maze = args.maze.load(false)?;
     let cycles = args
         .cycles
         .unwrap_or_else(|| commands.keys().next_back().copied().unwrap_or(0));
-    let mut sim = Simulator::from_parts(maze.lab, maze.grid, maze.params, args.seed);
+    let mut sim = Simulator::from_parts(maze.lab, maze.grid, maze.params, args.maze.seed);
     let id = sim
         .register(&RobotSpec::default())
         .map_err(|e| CliError::failed(format!("error: cannot register robot 1: {e}")))?;

@@ -6,29 +6,17 @@ use std::time::Instant;
 use rato_session::{agents, Session, SessionError, SessionOptions};
 
 use crate::error::{CliError, CliResult};
-use crate::load::{load_maze, MazeFiles, Noise};
+use crate::load::MazeArgs;
 
 /// One headless run: load the lab, run the agent to the end, print its statistics.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Lab XML or micromouse text maze (default: the built-in default lab and grid).
-    #[arg(long, value_name = "FILE")]
-    pub lab: Option<PathBuf>,
-    /// Grid XML with the start positions (not needed for a micromouse maze).
-    #[arg(long, value_name = "FILE")]
-    pub grid: Option<PathBuf>,
-    /// Parameters XML (default: CiberRato's defaults; SimTime scaled for micromouse mazes).
-    #[arg(long, value_name = "FILE")]
-    pub params: Option<PathBuf>,
-    /// Simulator seed (motor, IR and compass noise).
-    #[arg(long, default_value_t = 1)]
-    pub seed: u64,
+    /// The maze, seed and noise.
+    #[command(flatten)]
+    pub maze: MazeArgs,
     /// Agent name (see `--list-agents`).
     #[arg(long, default_value = agents::DEFAULT_AGENT)]
     pub agent: String,
-    /// Noise preset applied over the parameters.
-    #[arg(long, value_enum, default_value_t = Noise::Maze)]
-    pub noise: Noise,
     /// Print one JSON object with the run statistics.
     #[arg(long)]
     pub json: bool,
@@ -49,17 +37,11 @@ pub fn run(args: Args) -> CliResult {
         }
         return Ok(());
     }
-    let files = MazeFiles {
-        lab: args.lab.clone(),
-        grid: args.grid.clone(),
-        params: args.params.clone(),
-    };
-    let mut maze = load_maze(&files, false)?;
-    args.noise.apply(&mut maze.params);
+    let maze = args.maze.load(false)?;
     let started = Instant::now();
     let mut session = Session::from_names(
         maze,
-        args.seed,
+        args.maze.seed,
         &[args.agent.as_str()],
         SessionOptions::default(),
     )
@@ -75,7 +57,7 @@ pub fn run(args: Args) -> CliResult {
         .next()
         .ok_or_else(|| CliError::failed("error: the session has no robot"))?;
     stats.wall_ms = wall_ms;
-    if let Some(lab) = &args.lab {
+    if let Some(lab) = &args.maze.lab {
         stats.lab = lab.display().to_string();
     }
     if let Some(path) = &args.events {

@@ -8,32 +8,20 @@ use std::time::Duration;
 use rato_net::server::{ServeConfig, Server};
 
 use crate::error::{CliError, CliResult};
-use crate::load::{load_maze, MazeFiles, Noise};
+use crate::load::MazeArgs;
 
 /// Serve a lab to CiberRato clients (robots on the port, viewers too).
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Lab XML or micromouse text maze (default: the built-in default lab and grid).
-    #[arg(long, value_name = "FILE")]
-    pub lab: Option<PathBuf>,
-    /// Grid XML with the start positions (one robot per position).
-    #[arg(long, value_name = "FILE")]
-    pub grid: Option<PathBuf>,
-    /// Parameters XML (SimTime, CycleTime, noise, sensors...).
-    #[arg(long, value_name = "FILE")]
-    pub params: Option<PathBuf>,
+    /// The maze, seed and noise.
+    #[command(flatten)]
+    pub maze: MazeArgs,
     /// Receptionist UDP port (0 picks a free one and prints it).
     #[arg(long, default_value_t = 6000)]
     pub port: u16,
     /// Address to bind (default loopback only; 0.0.0.0 exposes the simulator to the network).
     #[arg(long, default_value = "127.0.0.1")]
     pub bind: IpAddr,
-    /// Simulator seed (motor, IR, compass, beacon and GPS noise).
-    #[arg(long, default_value_t = 1)]
-    pub seed: u64,
-    /// Noise preset applied over the parameters.
-    #[arg(long, value_enum, default_value_t = Noise::Maze)]
-    pub noise: Noise,
     /// Start once N robots are registered (no viewer needed).
     #[arg(long, value_name = "N")]
     pub autostart: Option<usize>,
@@ -57,13 +45,7 @@ pub struct Args {
 
 /// Run the subcommand.
 pub fn run(args: Args) -> CliResult {
-    let files = MazeFiles {
-        lab: args.lab.clone(),
-        grid: args.grid.clone(),
-        params: args.params.clone(),
-    };
-    let mut maze = load_maze(&files, args.quiet)?;
-    args.noise.apply(&mut maze.params);
+    let maze = args.maze.load(args.quiet)?;
     let config = ServeConfig {
         bind: args.bind,
         port: args.port,
@@ -73,13 +55,14 @@ pub fn run(args: Args) -> CliResult {
         verbose: !args.quiet,
         max_cycles: args.max_cycles,
         lab_label: args
+            .maze
             .lab
             .as_ref()
             .map(|p| p.display().to_string())
             .unwrap_or_default(),
         ..ServeConfig::default()
     };
-    let server = Server::bind(&maze, args.seed, config).map_err(|e| {
+    let server = Server::bind(&maze, args.maze.seed, config).map_err(|e| {
         CliError::failed(format!(
             "error: cannot bind {}:{}: {e}",
             args.bind, args.port
