@@ -119,3 +119,18 @@ fn golden_default_paper_noiseless() {
 fn golden_micromouse_paper_seed_1() {
     check("japan2000-paper-s1", common::micromouse_16(), "paper", 1);
 }
+
+#[test]
+fn golden_default_tuned_seed_1() {
+    check(
+        "default-tuned-s1",
+        common::default_maze(SimParams::default()),
+        "tuned",
+        1,
+    );
+}
+
+#[test]
+fn golden_micromouse_tuned_seed_1() {
+    check("japan2000-tuned-s1", common::micromouse_16(), "tuned", 1);
+}
