@@ -3,8 +3,6 @@
 use rato_render::{palette, scene, wgpu, Gpu, LabView, Layers, SurfaceTarget, Viewport};
 use wasm_bindgen::prelude::*;
 
-use crate::sim::Sim;
-
 /// An opaque renderer bound to one canvas.
 #[wasm_bindgen]
 pub struct Renderer {
@@ -81,11 +79,12 @@ impl Renderer {
         self.target.resize(&self.gpu, width, height);
     }
 
-    /// Draws `sim`'s current frame with the layers in `layers` (bits of `layerBits()`).
-    /// Returns false when the browser skipped the frame.
-    pub fn draw(&mut self, sim: &Sim, layers: u32) -> Result<bool, JsError> {
+    /// Draws a frame snapshot (the bytes of `Sim.frameBytes()`) with the layers in `layers`
+    /// (bits of `layerBits()`). Returns false when the browser skipped the frame.
+    pub fn draw(&mut self, frame: &[u8], layers: u32) -> Result<bool, JsError> {
         let (w, h) = self.target.size();
-        let frame = sim.frame();
+        let frame: rato_types::Frame = postcard::from_bytes(frame)
+            .map_err(|e| JsError::new(&format!("bad frame snapshot: {e}")))?;
         let mesh = scene::build(
             &frame,
             Layers(layers),

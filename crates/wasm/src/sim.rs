@@ -157,8 +157,10 @@ impl Sim {
         format!("{:016x}", self.session.digest())
     }
 
-    /// The current render frame (crate-internal: the renderer draws it).
-    pub(crate) fn frame(&self) -> rato_types::Frame {
-        self.session.frame()
+    /// The current render frame, serialised (postcard) for [`crate::renderer::Renderer::draw`],
+    /// which may live in another module instance (the simulation runs in a Web Worker).
+    #[wasm_bindgen(js_name = frameBytes)]
+    pub fn frame_bytes(&self) -> Result<Vec<u8>, JsError> {
+        postcard::to_allocvec(&self.session.frame()).map_err(|e| JsError::new(&e.to_string()))
     }
 }

@@ -177,8 +177,9 @@ export class RendererHandle {
   resize(width: number, height: number, pixelRatio: number): void {
     this.inner.resize(width, height, pixelRatio);
   }
+  /** Draws `sim`'s current frame (through its serialised snapshot); false when the browser skipped it. */
   draw(sim: SimHandle, layers: number): boolean {
-    return this.inner.draw(sim.inner, layers);
+    return this.inner.draw(sim.inner.frameBytes(), layers);
   }
   /** CSS px (from the canvas' top-left) of a lab point, in the last drawn frame. */
   labToCss(x: number, y: number): [number, number] | null {
