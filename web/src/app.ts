@@ -1,6 +1,7 @@
-// The app: one simulation handle, one renderer, the controller, the scheduler and the panels,
-// driven by requestAnimationFrame. Simulation cycles run only here (and on Step); drawing reads
-// a snapshot and never changes the run.
+// The app: the simulation worker's handle, one renderer, the controller and the panels, driven
+// by requestAnimationFrame. Cycles run in the worker (sim/remote.ts) on its own clock; each
+// animation frame draws the latest snapshot and asks for the next, and drawing never changes
+// the run.
 import type { EditorHost } from "./editor/host";
 import { Plot } from "./panels/plot";
 import { LayerToggles, fillLegend } from "./panels/layers";
@@ -8,9 +9,11 @@ import { Readout } from "./panels/readout";
 import { Sensors } from "./panels/sensors";
 import { Stats } from "./panels/stats";
 import * as client from "./sim/client";
-import { RendererHandle, SimHandle, type MazeSource, type RunConfig } from "./sim/client";
+import { RendererHandle, type MazeSource, type RunConfig } from "./sim/client";
 import { catalogue, findMaze } from "./sim/mazes";
-import { Scheduler, type Speed } from "./sim/scheduler";
+import type { Snapshot } from "./sim/protocol";
+import { RemoteSim } from "./sim/remote";
+import type { Speed } from "./sim/scheduler";
 import { Banner } from "./ui/banner";
 import { Controller, type Mode } from "./ui/controller";
 import { byId, setText } from "./ui/dom";
@@ -45,7 +48,7 @@ declare global {
 
 export class App implements EditorHost {
   readonly controller = new Controller();
-  readonly scheduler = new Scheduler(1);
+  private speed: Speed = 1;
   readonly banner = new Banner();
   readonly slot = byId("editor-slot");
   private readonly readout = new Readout();
@@ -60,13 +63,19 @@ export class App implements EditorHost {
   private stopped = false;
   private sizeKey = "";
   private lastPanels = 0;
+  /** The snapshot drawn last (a new one arrives as a new object). */
+  private drawn: Snapshot | null = null;
   /** Period of the sensor panel and plot refresh while running, ms. */
   static readonly PANEL_PERIOD_MS = 100;
 
   private constructor(
-    private sim: SimHandle,
+    private readonly sim: RemoteSim,
     private readonly renderer: RendererHandle,
   ) {
+    sim.onFatal = (m) => {
+      this.stopped = true;
+      this.banner.show(`internal error: ${m}; reload the page`);
+    };
     this.layers = new LayerToggles(client.layers(), () => (this.dirty = true));
     fillLegend(client.legend());
     this.toolbar = new Toolbar(this, client.agentNames(), catalogue);
@@ -77,7 +86,7 @@ export class App implements EditorHost {
   }
 
   /** Builds the app from the URL parameters and starts the animation loop. */
-  static async start(): Promise<App> {
+  static async start(module: WebAssembly.Module): Promise<App> {
     const p = readParams();
     const agents = client.agentNames();
     const source = (p.maze && findMaze(p.maze)) || findMaze("default") || catalogue[0];
@@ -87,12 +96,15 @@ export class App implements EditorHost {
       agent: p.agent && agents.includes(p.agent) ? p.agent : (agents[0] ?? "paper"),
       noise: p.noise ?? 1,
     };
-    const sim = SimHandle.create(source, config);
-    const renderer = await RendererHandle.create(byId<HTMLCanvasElement>("canvas"), p.backend);
+    // The worker builds the run while the main thread binds the canvas.
+    const [sim, renderer] = await Promise.all([
+      RemoteSim.start(module, source, config),
+      RendererHandle.create(byId<HTMLCanvasElement>("canvas"), p.backend),
+    ]);
     const app = new App(sim, renderer);
     if (p.maze && !findMaze(p.maze)) app.banner.show(`unknown maze '${p.maze}': showing '${source.name}'`);
     if (p.speed !== null) app.setSpeed(p.speed);
-    app.toolbar.show(source.name, config, app.scheduler.speed);
+    app.toolbar.show(source.name, config, app.speed);
     app.toolbar.reflect(app.controller.mode);
     requestAnimationFrame((t) => app.frame(t, p.autoplay));
     return app;
@@ -101,52 +113,54 @@ export class App implements EditorHost {
   // ---- commands (from the toolbar, the keyboard and the editor) ----
 
   togglePlay(): void {
-    this.controller.send(this.controller.mode === "Running" ? "pause" : "play");
-    this.scheduler.clear();
+    if (this.controller.mode === "Running") this.pause();
+    else this.play();
   }
 
   play(): void {
-    if (this.controller.send("play")) this.scheduler.clear();
+    if (this.controller.send("play")) this.sim.play(this.speed);
   }
 
   pause(): void {
-    this.controller.send("pause");
+    if (!this.controller.send("pause")) return;
+    // The worker stops at an exact cycle; its snapshot (cycle, digest) is drawn next.
+    this.sim.pause().then(() => (this.dirty = true), (e: unknown) => this.fail(e));
   }
 
   /** Runs exactly `n` cycles (fewer at the end of the run) while not running. */
   step(n: number): void {
-    if (!this.controller.can("step")) {
-      this.controller.send("step"); // logs the refusal
-      return;
-    }
-    this.sim.step(Math.max(1, Math.floor(n)));
-    this.controller.send("step");
-    if (this.sim.isOver) this.controller.send("finish");
-    this.dirty = true;
+    if (!this.controller.send("step")) return; // logs the refusal
+    this.sim.step(Math.max(1, Math.floor(n))).then(
+      (s) => {
+        if (s.over) this.controller.send("finish");
+        this.dirty = true;
+      },
+      (e: unknown) => this.fail(e),
+    );
   }
 
   reset(): void {
-    if (!this.controller.can("reset")) return void this.controller.send("reset");
-    try {
-      this.sim.reset();
-    } catch (e) {
-      return this.fail(e);
-    }
-    this.controller.send("reset");
+    if (!this.controller.send("reset")) return;
     this.stats.clearRun();
     this.plot.clear();
-    this.scheduler.clear();
-    this.dirty = true;
+    this.sim.reset().then(
+      () => {
+        this.sim.take();
+        this.plot.clear();
+        this.dirty = true;
+      },
+      (e: unknown) => this.fail(e),
+    );
   }
 
   setSpeed(s: Speed): void {
-    this.scheduler.speed = s;
-    this.scheduler.clear();
+    this.speed = s;
+    this.sim.setSpeed(s);
     this.share();
   }
 
   /** Rebuilds the run with a new seed / agent / noise on the same maze. */
-  configure(config: RunConfig): boolean {
+  configure(config: RunConfig): Promise<boolean> {
     return this.replace(this.sim.source, config);
   }
 
@@ -156,7 +170,7 @@ export class App implements EditorHost {
     return this.sim.source;
   }
 
-  loadSource(source: MazeSource): boolean {
+  loadSource(source: MazeSource): Promise<boolean> {
     return this.replace(source, this.sim.config);
   }
 
@@ -181,25 +195,22 @@ export class App implements EditorHost {
   // ---- internals ----
 
   /** Swaps in a new run; on error the banner shows the located message and the old run stays. */
-  private replace(source: MazeSource, config: RunConfig): boolean {
-    let next: SimHandle;
+  private async replace(source: MazeSource, config: RunConfig): Promise<boolean> {
     try {
-      next = SimHandle.create(source, config);
+      await this.sim.create(source, config);
     } catch (e) {
       this.fail(e);
-      this.toolbar.show(this.sim.source.name, this.sim.config, this.scheduler.speed);
+      this.toolbar.show(this.sim.source.name, this.sim.config, this.speed);
       return false;
     }
-    this.sim.free();
-    this.sim = next;
     this.banner.clear();
-    const w = next.warnings;
+    const w = this.sim.info.warnings;
     if (w.length > 0) console.info(`maze warnings:\n${w.join("\n")}`);
     if (this.controller.mode !== "Editing") this.controller.send("load");
     this.stats.clearRun();
+    this.sim.take();
     this.plot.clear();
-    this.scheduler.clear();
-    this.toolbar.show(source.name, config, this.scheduler.speed);
+    this.toolbar.show(source.name, config, this.speed);
     this.share();
     this.dirty = true;
     return true;
@@ -207,7 +218,7 @@ export class App implements EditorHost {
 
   private share(): void {
     const c = this.sim.config;
-    writeParams({ maze: this.sim.source.name, seed: c.seed, speed: this.scheduler.speed, agent: c.agent, noise: c.noise });
+    writeParams({ maze: this.sim.source.name, seed: c.seed, speed: this.speed, agent: c.agent, noise: c.noise });
   }
 
   private fail(e: unknown): void {
@@ -219,20 +230,21 @@ export class App implements EditorHost {
     if (this.stopped) return;
     const dt = this.last === 0 ? 0 : now - this.last;
     this.last = now;
-    let ran = 0;
     const running = this.controller.mode === "Running";
-    if (running) {
-      const t0 = performance.now();
-      ran = this.scheduler.tick(dt, (n) => this.sim.step(n));
-      this.stats.run.simMs += performance.now() - t0;
-      if (this.sim.isOver) this.controller.send("finish");
-    }
+    if (running) this.sim.askSnapshot(); // answered before the next frame, usually
+    const snap = this.sim.latest;
     this.resize();
-    const drew = (ran > 0 || this.dirty || running) && this.render(now, ran);
-    if (running) this.stats.running(dt, ran, drew);
+    const fresh = snap !== this.drawn;
+    const { ran, simMs } = running ? this.sim.take() : { ran: 0, simMs: 0 };
+    const drew = (fresh || this.dirty) && this.render(now, ran, snap);
+    if (running) {
+      this.stats.run.simMs += simMs;
+      this.stats.running(dt, ran, drew);
+      if (snap.over) this.controller.send("finish");
+    }
     if (client.hasPanicked()) {
       this.stopped = true;
-      this.banner.show("internal error: the simulator panicked (see the console); reload the page");
+      this.banner.show("internal error: the renderer panicked (see the console); reload the page");
       return;
     }
     if (autoplay && this.draws > 0 && this.controller.mode === "Idle") {
@@ -243,10 +255,10 @@ export class App implements EditorHost {
   }
 
   /** Draws the current frame and updates the panels; false when nothing was drawn. */
-  private render(now: number, ran: number): boolean {
+  private render(now: number, ran: number, snap: Snapshot): boolean {
     const t0 = performance.now();
     try {
-      if (!this.renderer.draw(this.sim, this.layers.bits)) return false;
+      if (!this.renderer.draw(snap.frame, this.layers.bits)) return false;
     } catch (e) {
       this.fail(e);
       return false;
@@ -255,7 +267,8 @@ export class App implements EditorHost {
     this.stats.run.drawMs += t1 - t0;
     this.draws += 1;
     this.dirty = false;
-    const s = this.sim.summary();
+    this.drawn = snap;
+    const s = snap.summary;
     this.readout.update(s);
     const r = s.robots[0];
     this.plot.push(s.cycle, r?.ir ?? [], r?.pose_error);
@@ -288,8 +301,8 @@ export class App implements EditorHost {
     return {
       firstFrameMs: () => this.stats.firstFrameMs,
       mode: () => this.controller.mode,
-      cycle: () => this.sim.cycle,
-      digest: () => this.sim.digest(),
+      cycle: () => this.sim.latest.cycle,
+      digest: () => this.sim.latest.digest,
       labToCss: (x, y) => this.renderer.labToCss(x, y),
       stats: () => {
         const r = this.stats.run;
@@ -302,8 +315,8 @@ export class App implements EditorHost {
           run: { ...r, cps: sec > 0 ? r.cycles / sec : 0, fps: sec > 0 ? r.frames / sec : 0 },
         };
       },
-      walls: () => this.sim.walls(),
-      summary: () => this.sim.summary(),
+      walls: () => this.sim.info.walls.slice(),
+      summary: () => this.sim.latest.summary,
       palette: (name) => client.paletteColor(name),
     };
   }

@@ -1,5 +1,5 @@
-// Entry point: loads the WASM module, then starts the app on the maze the URL asks for (the
-// built-in default otherwise).
+// Entry point: loads the WASM module (the simulation worker gets the same compiled module), then
+// starts the app on the maze the URL asks for (the built-in default otherwise).
 import "./style.css";
 import { App } from "./app";
 import { load } from "./sim/client";
@@ -8,13 +8,13 @@ import { startSource } from "./library/share";
 
 async function boot(): Promise<void> {
   try {
-    await load();
-    const app = await App.start();
+    const module = await load();
+    const app = await App.start(module);
     window.__rato = app.testHandle();
     mountEditor(app);
     // A shared link (#maze=…) or a library maze (?maze=my:NAME) replaces the built-in start maze.
     const start = startSource(new URLSearchParams(location.search).get("maze"));
-    if (start.source) app.loadSource(start.source);
+    if (start.source) await app.loadSource(start.source);
     else if (start.error) app.banner.show(start.error);
   } catch (e) {
     const box = document.getElementById("error");

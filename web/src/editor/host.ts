@@ -6,8 +6,8 @@ import type { MazeSource } from "../sim/client";
 export interface EditorHost {
   /** The maze being simulated, as its source texts. */
   currentSource(): MazeSource;
-  /** Loads a maze from text; on a parse error shows it in the banner, keeps the old maze, returns false. */
-  loadSource(source: MazeSource): boolean;
+  /** Loads a maze from text; on a parse error shows it in the banner, keeps the old maze, resolves false. */
+  loadSource(source: MazeSource): Promise<boolean>;
   /** Enters the Editing state (pauses the run); false if the controller refuses. */
   beginEditing(): boolean;
   /** Leaves the Editing state (back to Idle). */

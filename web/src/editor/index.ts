@@ -121,7 +121,7 @@ export class Editor {
   }
 
   /** Loads the edited maze into the simulator, unless validation finds an error. */
-  private runMaze(): void {
+  private async runMaze(): Promise<void> {
     const m = this.model;
     if (!m) return;
     const report = m.validate();
@@ -136,7 +136,7 @@ export class Editor {
     // The maze lives in the URL fragment, so a reload reopens it.
     history.replaceState(null, "", `${location.pathname}${location.search}#maze=${code}`);
     const source: MazeSource = { name, lab: f.lab, grid: f.grid };
-    if (!this.host.loadSource(source)) {
+    if (!(await this.host.loadSource(source))) {
       this.say("The simulator refused the maze (see the message above); it is still open here.");
       return;
     }
@@ -260,14 +260,14 @@ export class Editor {
     if (!v.startsWith("my:")) return;
     const e = library.find(v.slice(3));
     if (!e) {
-      this.host.loadSource(this.host.currentSource()); // puts the list back on the running maze
+      void this.host.loadSource(this.host.currentSource()); // puts the list back on the running maze
       return;
     }
     let m: EditorModel | null = null;
     try {
       m = EditorModel.fromShare(e.code);
       const f = m.files();
-      this.host.loadSource({ name: v, lab: f.lab, grid: f.grid });
+      void this.host.loadSource({ name: v, lab: f.lab, grid: f.grid });
     } catch (err) {
       this.say(errorText(err));
     } finally {
@@ -349,7 +349,7 @@ export class Editor {
     p.generate.addEventListener("click", () =>
       this.act((m) => m.generate(size()[0], size()[1], Number(p.loops.value), Number(p.seed.value))),
     );
-    p.run.addEventListener("click", () => this.runMaze());
+    p.run.addEventListener("click", () => void this.runMaze());
     p.close.addEventListener("click", () => this.close());
     p.fromRun.addEventListener("click", () => this.act((m) => m.loadFiles(this.host.currentSource())));
     p.save.addEventListener("click", () => this.saveToLibrary());

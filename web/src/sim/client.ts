@@ -1,5 +1,7 @@
 // The only module that imports the generated WASM package (web/pkg). Everything else talks to
-// the simulator and renderer through the small types below.
+// the simulator and renderer through the small types below. The main thread instantiates the
+// module for the renderer (and the editor); the simulation worker instantiates the same
+// compiled module for its SimHandle.
 import init, * as wasm from "../../pkg/rato_wasm.js";
 
 /** The maze editor handle (rato_wasm::MazeEditor), wrapped by web/src/editor/model.ts. */
@@ -62,12 +64,25 @@ export interface RunConfig {
 
 export type BackendPref = "auto" | "webgpu" | "webgl";
 
-let ready: Promise<void> | null = null;
+let ready: Promise<WebAssembly.Module> | null = null;
 
-/** Loads and instantiates the WASM module once. */
-export function load(): Promise<void> {
-  ready ??= init().then(() => undefined);
+/** Compiles and instantiates the WASM module once; the compiled module goes to the worker. */
+export function load(): Promise<WebAssembly.Module> {
+  ready ??= (async () => {
+    const url = new URL("../../pkg/rato_wasm_bg.wasm", import.meta.url);
+    const module = await WebAssembly.compileStreaming(fetch(url)).catch(async () =>
+      WebAssembly.compile(await (await fetch(url)).arrayBuffer()),
+    );
+    await init({ module_or_path: module });
+    return module;
+  })();
   return ready;
+}
+
+/** Instantiates an already compiled module in this thread (the simulation worker). */
+export async function loadCompiled(module: WebAssembly.Module): Promise<void> {
+  ready ??= init({ module_or_path: module }).then(() => module);
+  await ready;
 }
 
 /** A simulation handle (wraps rato_wasm::Sim). */
@@ -130,6 +145,10 @@ export class SimHandle {
   walls(): Float64Array {
     return this.inner.walls();
   }
+  /** The render frame, serialised for `RendererHandle.draw` (a copy, transferable). */
+  frameBytes(): Uint8Array {
+    return this.inner.frameBytes();
+  }
   free(): void {
     this.inner.free();
   }
@@ -177,9 +196,9 @@ export class RendererHandle {
   resize(width: number, height: number, pixelRatio: number): void {
     this.inner.resize(width, height, pixelRatio);
   }
-  /** Draws `sim`'s current frame (through its serialised snapshot); false when the browser skipped it. */
-  draw(sim: SimHandle, layers: number): boolean {
-    return this.inner.draw(sim.inner.frameBytes(), layers);
+  /** Draws a frame snapshot (`SimHandle.frameBytes`); false when the browser skipped it. */
+  draw(frame: Uint8Array, layers: number): boolean {
+    return this.inner.draw(frame, layers);
   }
   /** CSS px (from the canvas' top-left) of a lab point, in the last drawn frame. */
   labToCss(x: number, y: number): [number, number] | null {

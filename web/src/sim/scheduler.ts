@@ -1,8 +1,7 @@
-// The fixed-cycle accumulator: how many simulation cycles to run in one animation frame.
-// 1× is real CiberRato time (20 cycles/s, 50 ms a cycle); "max" runs cycles for an adaptive
-// time budget per frame (sim/budget.ts) so the page keeps rendering at ≥ 30 fps. Step runs
-// exactly one cycle while paused (elsewhere).
-import { FrameBudget } from "./budget";
+// The simulation worker's pacing clock: how many cycles to run now. 1× is real CiberRato time
+// (20 cycles/s, 50 ms a cycle) from an accumulator of elapsed wall time; "max" runs cycles back
+// to back for a short slice, then the worker yields so it can answer the app (snapshots,
+// pause). Only the worker's clock is read here; nothing in the simulation sees it.
 
 /** Cycles per second at 1×. */
 export const REAL_TIME_CPS = 20;
@@ -11,44 +10,37 @@ export type Speed = number | "max";
 
 export class Scheduler {
   private acc = 0;
-  /** Never run more than this many frames' worth of backlog (a hidden tab, a slow frame). */
+  /** Never run more than this much backlog at once (a throttled worker, a slow cycle). */
   private static readonly MAX_BACKLOG_S = 0.25;
-  /** Cycles run between clock reads at "max" (1: a slow cycle overshoots by itself only). */
-  static readonly MAX_CHUNK = 1;
-  /** The per-frame simulation budget at "max". */
-  readonly budget = new FrameBudget();
+  /** At "max": ms of cycles between two looks at the worker's message queue. */
+  static readonly SLICE_MS = 4;
+  /** At a real-time speed: ms between two ticks. */
+  static readonly TICK_MS = 10;
 
   constructor(public speed: Speed = 1) {}
 
   /** Forget any accumulated fraction (after pause, reset, a speed change). */
   clear(): void {
     this.acc = 0;
-    this.budget.reset();
   }
 
   /**
-   * Runs the cycles due after `dtMs` of wall time through `run(n) -> ran`. Returns cycles run.
-   * `now` gives the clock for the "max" budget.
+   * Runs the cycles due after `dtMs` of wall time through `run(n) -> ran`; at "max", one cycle
+   * at a time for `SLICE_MS` of `now`. Returns cycles run (fewer once the run is over).
    */
   tick(dtMs: number, run: (n: number) => number, now: () => number = () => performance.now()): number {
     if (this.speed === "max") {
-      this.budget.update(dtMs);
-      const budget = this.budget.ms;
       const t0 = now();
       let total = 0;
-      let spent = 0;
-      while (spent < budget) {
-        const ran = run(Scheduler.MAX_CHUNK);
+      do {
+        const ran = run(1);
         total += ran;
-        spent = now() - t0;
-        if (ran < Scheduler.MAX_CHUNK) break;
-      }
-      this.budget.spent(spent, budget);
+        if (ran < 1) break;
+      } while (now() - t0 < Scheduler.SLICE_MS);
       return total;
     }
-    const rate = REAL_TIME_CPS * this.speed;
     const dt = Math.min(Math.max(dtMs, 0) / 1000, Scheduler.MAX_BACKLOG_S);
-    this.acc += dt * rate;
+    this.acc += dt * REAL_TIME_CPS * this.speed;
     const due = Math.floor(this.acc);
     this.acc -= due;
     if (due <= 0) return 0;

@@ -12,8 +12,8 @@ export interface ToolbarTarget {
   step(n: number): void;
   reset(): void;
   setSpeed(s: Speed): void;
-  configure(c: RunConfig): boolean;
-  loadSource(s: MazeSource): boolean;
+  configure(c: RunConfig): Promise<boolean>;
+  loadSource(s: MazeSource): Promise<boolean>;
   currentSource(): MazeSource;
   readonly banner: { show(m: string): void };
 }
@@ -50,13 +50,13 @@ export class Toolbar {
       const s = parseSpeed(this.speed.value);
       if (s !== null) app.setSpeed(s);
     });
-    const reconfigure = () => app.configure(this.config());
+    const reconfigure = () => void app.configure(this.config());
     this.seed.addEventListener("change", reconfigure);
     this.agent.addEventListener("change", reconfigure);
     this.noise.addEventListener("change", reconfigure);
     this.maze.addEventListener("change", () => {
       const m = [...this.opened, ...this.mazes].find((x) => x.name === this.maze.value);
-      if (m) app.loadSource(m);
+      if (m) void app.loadSource(m);
     });
     this.file.addEventListener("change", () => void this.openFiles());
   }
@@ -102,7 +102,7 @@ export class Toolbar {
       return;
     }
     const source: MazeSource = { name: `file:${lab.file}`, lab, grid: pick(["grid"]), params: pick(["params"]) };
-    if (this.app.loadSource(source)) {
+    if (await this.app.loadSource(source)) {
       this.opened = [source, ...this.opened.filter((o) => o.name !== source.name)];
       if (![...this.maze.options].some((o) => o.value === source.name)) {
         this.maze.prepend(h("option", { value: source.name }, source.name));

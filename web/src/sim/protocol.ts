@@ -1,0 +1,47 @@
+// The messages between the app (main thread) and the simulation worker (sim.worker.ts). The
+// worker owns the run; the app sends commands and asks for at most one snapshot per animation
+// frame, so no message ever queues up unboundedly. Typed arrays travel as transferables.
+import type { MazeSource, RunConfig, Summary } from "./client";
+import type { Speed } from "./scheduler";
+
+/** Everything the app shows of a run at one moment (the latest one the worker had). */
+export interface Snapshot {
+  cycle: number;
+  over: boolean;
+  /** Whether the worker is still running cycles on its own clock. */
+  running: boolean;
+  /** The parity digest at `cycle` (16 hex digits). */
+  digest: string;
+  /** The render frame, serialised (`Sim.frameBytes`), for `Renderer.draw`. */
+  frame: Uint8Array;
+  summary: Summary;
+  /** Cycles run and ms spent simulating since the previous snapshot (the stats line). */
+  ran: number;
+  simMs: number;
+}
+
+/** What does not change during a run. */
+export interface RunInfo {
+  labName: string;
+  warnings: string[];
+  /** Flattened walls: `[height, n, x0, y0, …]` per wall. */
+  walls: Float64Array;
+}
+
+/** App → worker. Requests with an `id` get exactly one `Reply` with that id. */
+export type Request =
+  | { type: "init"; id: number; module: WebAssembly.Module }
+  | { type: "create"; id: number; source: MazeSource; config: RunConfig }
+  | { type: "reset"; id: number }
+  | { type: "step"; id: number; n: number }
+  | { type: "pause"; id: number }
+  | { type: "play"; speed: Speed }
+  | { type: "speed"; speed: Speed }
+  | { type: "snapshot" };
+
+/** Worker → app. */
+export type Reply =
+  | { type: "reply"; id: number; ok: true; info?: RunInfo; snapshot?: Snapshot }
+  | { type: "reply"; id: number; ok: false; error: string }
+  | { type: "snapshot"; snapshot: Snapshot }
+  | { type: "panic"; error: string };

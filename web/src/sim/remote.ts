@@ -1,0 +1,143 @@
+// The app's handle on the simulation worker (sim.worker.ts): sends commands, resolves their
+// replies, keeps the latest snapshot and the current run's fixed facts, and asks for at most one
+// snapshot at a time. Everything the panels and tests read comes from here, synchronously.
+import type { MazeSource, RunConfig } from "./client";
+import type { Reply, Request, RunInfo, Snapshot } from "./protocol";
+import type { Speed } from "./scheduler";
+
+type Pending = { resolve(r: Extract<Reply, { ok: true }>): void; reject(e: Error): void };
+type Command = Request extends infer R ? (R extends { id: number } ? Omit<R, "id"> : never) : never;
+
+export class RemoteSim {
+  private readonly worker: Worker;
+  private readonly pending = new Map<number, Pending>();
+  private nextId = 1;
+  /** Snapshot requests on their way (at most MAX_ASKS). */
+  private asks = 0;
+  /**
+   * The main thread reads messages only after it has drawn and composited a frame, so a reply
+   * usually lands after the next animation frame has started: with two requests in flight,
+   * every frame still finds a fresh snapshot, and nothing queues beyond two.
+   */
+  static readonly MAX_ASKS = 2;
+  private fatal: string | null = null;
+  private ranSinceTake = 0;
+  private simMsSinceTake = 0;
+  /** The latest snapshot (a new object each time one arrives). */
+  latest!: Snapshot;
+  info!: RunInfo;
+  source!: MazeSource;
+  config!: RunConfig;
+  /** Called once when the worker panics or dies (the app stops and reports it). */
+  onFatal: (message: string) => void = () => {};
+
+  private constructor() {
+    this.worker = new Worker(new URL("./sim.worker.ts", import.meta.url), { type: "module" });
+    this.worker.onmessage = (e: MessageEvent<Reply>) => this.receive(e.data);
+    this.worker.onerror = (e) => this.die(`the simulation worker failed: ${e.message || "error"}`);
+    this.worker.onmessageerror = () => this.die("the simulation worker sent an unreadable message");
+  }
+
+  /** Starts the worker on the compiled module and builds the first run. */
+  static async start(module: WebAssembly.Module, source: MazeSource, config: RunConfig): Promise<RemoteSim> {
+    const r = new RemoteSim();
+    await r.request({ type: "init", module });
+    await r.create(source, config);
+    return r;
+  }
+
+  /** Replaces the run; rejects with the located error and keeps the old run. */
+  async create(source: MazeSource, config: RunConfig): Promise<void> {
+    const r = await this.request({ type: "create", source, config });
+    if (!r.info) throw new Error("the worker sent no run info");
+    this.info = r.info;
+    this.source = source;
+    this.config = config;
+  }
+
+  /** Restarts the run from cycle 0 (the worker stops running). */
+  async reset(): Promise<void> {
+    await this.request({ type: "reset" });
+  }
+
+  /** Runs exactly `n` cycles (fewer at the end of the run); resolves with the new snapshot. */
+  async step(n: number): Promise<Snapshot> {
+    await this.request({ type: "step", n });
+    return this.latest;
+  }
+
+  /** Stops the worker's clock; resolves with the exact snapshot it stopped at. */
+  async pause(): Promise<Snapshot> {
+    await this.request({ type: "pause" });
+    return this.latest;
+  }
+
+  play(speed: Speed): void {
+    this.send({ type: "play", speed });
+  }
+
+  setSpeed(speed: Speed): void {
+    this.send({ type: "speed", speed });
+  }
+
+  /** Asks for a fresh snapshot (once per animation frame) unless enough are on their way. */
+  askSnapshot(): void {
+    if (this.asks >= RemoteSim.MAX_ASKS || this.fatal) return;
+    this.asks += 1;
+    this.send({ type: "snapshot" });
+  }
+
+  /** Cycles run and ms the worker simulated since the last call. */
+  take(): { ran: number; simMs: number } {
+    const t = { ran: this.ranSinceTake, simMs: this.simMsSinceTake };
+    this.ranSinceTake = 0;
+    this.simMsSinceTake = 0;
+    return t;
+  }
+
+  private send(m: Request): void {
+    if (!this.fatal) this.worker.postMessage(m);
+  }
+
+  private request(c: Command): Promise<Extract<Reply, { ok: true }>> {
+    if (this.fatal) return Promise.reject(new Error(this.fatal));
+    const id = this.nextId++;
+    return new Promise((resolve, reject) => {
+      this.pending.set(id, { resolve, reject });
+      this.worker.postMessage({ ...c, id } as Request);
+    });
+  }
+
+  private receive(r: Reply): void {
+    switch (r.type) {
+      case "snapshot":
+        this.asks -= 1;
+        return this.accept(r.snapshot);
+      case "panic":
+        return this.die(r.error);
+      case "reply": {
+        const p = this.pending.get(r.id);
+        this.pending.delete(r.id);
+        if (r.ok && r.snapshot) this.accept(r.snapshot);
+        if (!p) return;
+        if (r.ok) p.resolve(r);
+        else p.reject(new Error(r.error));
+      }
+    }
+  }
+
+  private accept(s: Snapshot): void {
+    this.latest = s;
+    this.ranSinceTake += s.ran;
+    this.simMsSinceTake += s.simMs;
+  }
+
+  private die(message: string): void {
+    if (this.fatal) return;
+    this.fatal = message;
+    for (const p of this.pending.values()) p.reject(new Error(message));
+    this.pending.clear();
+    this.worker.terminate();
+    this.onFatal(message);
+  }
+}

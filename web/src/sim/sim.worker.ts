@@ -1,0 +1,168 @@
+// The simulation worker: owns its own instance of the WASM module and the run (a SimHandle),
+// runs cycles at the requested speed on its own clock (sim/scheduler.ts) and answers the app's
+// requests (sim/protocol.ts) with snapshots. It never draws; the main thread renders the
+// latest snapshot, so simulating and drawing overlap on two cores.
+import { hasPanicked, loadCompiled, SimHandle } from "./client";
+import type { Reply, Request, RunInfo, Snapshot } from "./protocol";
+import { Scheduler } from "./scheduler";
+
+/** The worker's side of the channel (the DOM typings do not describe worker scopes). */
+interface Port {
+  postMessage(m: Reply, options?: { transfer?: Transferable[] }): void;
+  onmessage: ((e: MessageEvent<Request>) => void) | null;
+}
+const port = self as unknown as Port;
+
+const scheduler = new Scheduler();
+let sim: SimHandle | null = null;
+let running = false;
+let scheduled = false;
+let lastTick = 0;
+/** Cycles run and ms simulated since the last snapshot. */
+let ran = 0;
+let simMs = 0;
+/** Wakes the loop right after pending messages at "max" (setTimeout(0) would be clamped). */
+const wake = new MessageChannel();
+wake.port1.onmessage = () => loop();
+
+function current(): SimHandle {
+  if (!sim) throw new Error("no run yet");
+  return sim;
+}
+
+function snapshot(): Snapshot {
+  const s = current();
+  const snap: Snapshot = {
+    cycle: s.cycle,
+    over: s.isOver,
+    running,
+    digest: s.digest(),
+    frame: s.frameBytes(),
+    summary: s.summary(),
+    ran,
+    simMs,
+  };
+  ran = 0;
+  simMs = 0;
+  return snap;
+}
+
+function post(reply: Reply): void {
+  const transfer: Transferable[] = [];
+  if ("snapshot" in reply && reply.snapshot) transfer.push(reply.snapshot.frame.buffer);
+  if ("info" in reply && reply.info) transfer.push(reply.info.walls.buffer);
+  port.postMessage(reply, { transfer });
+}
+
+function simulate(run: () => number): void {
+  const t0 = performance.now();
+  ran += run();
+  simMs += performance.now() - t0;
+}
+
+function loop(): void {
+  scheduled = false;
+  if (!running || !sim) return;
+  const s = sim;
+  const now = performance.now();
+  const dt = now - lastTick;
+  lastTick = now;
+  try {
+    simulate(() => scheduler.tick(dt, (n) => s.step(n)));
+  } catch (err) {
+    return failed(err, null);
+  }
+  if (s.isOver) running = false; // the app sees it in its next snapshot
+  else schedule();
+}
+
+function schedule(): void {
+  if (scheduled) return;
+  scheduled = true;
+  if (scheduler.speed === "max") wake.port2.postMessage(null);
+  else setTimeout(loop, Scheduler.TICK_MS);
+}
+
+/** Handles one request; returns the reply's payload for requests that carry an id. */
+async function handle(req: Request): Promise<{ info?: RunInfo; snapshot?: Snapshot } | undefined> {
+  switch (req.type) {
+    case "init":
+      await loadCompiled(req.module);
+      return {};
+    case "create": {
+      const next = SimHandle.create(req.source, req.config); // throws the located error
+      sim?.free();
+      sim = next;
+      running = false;
+      ran = 0;
+      simMs = 0;
+      scheduler.clear();
+      const info: RunInfo = { labName: next.labName, warnings: next.warnings, walls: next.walls() };
+      return { info, snapshot: snapshot() };
+    }
+    case "reset":
+      running = false;
+      current().reset();
+      ran = 0;
+      simMs = 0;
+      return { snapshot: snapshot() };
+    case "step": {
+      running = false;
+      const s = current();
+      simulate(() => s.step(Math.max(1, Math.floor(req.n))));
+      return { snapshot: snapshot() };
+    }
+    case "pause":
+      running = false;
+      return { snapshot: snapshot() };
+    case "play":
+      scheduler.speed = req.speed;
+      scheduler.clear();
+      running = sim !== null && !sim.isOver;
+      lastTick = performance.now();
+      if (running) schedule();
+      return undefined;
+    case "speed":
+      scheduler.speed = req.speed;
+      scheduler.clear();
+      if (running) schedule();
+      return undefined;
+    case "snapshot":
+      if (sim) post({ type: "snapshot", snapshot: snapshot() });
+      return undefined;
+  }
+}
+
+function message(e: unknown): string {
+  return e instanceof Error ? e.message : String(e);
+}
+
+port.onmessage = (e) => {
+  const req = e.data;
+  const id = "id" in req ? req.id : null;
+  handle(req).then(
+    (payload) => {
+      if (id !== null) post({ type: "reply", id, ok: true, ...payload });
+    },
+    (err: unknown) => failed(err, id),
+  );
+};
+
+/** Reports an error: a panic stops the worker's run for good; else the request fails. */
+function failed(err: unknown, id: number | null): void {
+  const panicked = hasPanickedSafe();
+  if (panicked || id === null) {
+    running = false;
+    const what = panicked ? "panicked" : "failed";
+    post({ type: "panic", error: `the simulator ${what} (${message(err)}); see the console` });
+  } else post({ type: "reply", id, ok: false, error: message(err) });
+}
+
+/** `hasPanicked` needs an instantiated module; before `init` nothing can have panicked. */
+function hasPanickedSafe(): boolean {
+  try {
+    return hasPanicked();
+  } catch {
+    return false;
+  }
+}
