@@ -9,9 +9,14 @@ fn session() -> Session {
     let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../../mazes/");
     let lab = std::fs::read_to_string(format!("{root}default-lab.xml")).expect("default lab");
     let grid = std::fs::read_to_string(format!("{root}default-grid.xml")).expect("default grid");
-    let maze = load_maze("default-lab.xml", &lab, Some(("default-grid.xml", &grid)), None)
-        .expect("default maze parses")
-        .value;
+    let maze = load_maze(
+        "default-lab.xml",
+        &lab,
+        Some(("default-grid.xml", &grid)),
+        None,
+    )
+    .expect("default maze parses")
+    .value;
     let agent = rato_session::by_name("paper").expect("paper agent");
     Session::new(maze, 1, vec![agent]).expect("session")
 }
