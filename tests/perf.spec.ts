@@ -1,7 +1,9 @@
 // Sustained top-speed throughput (issue 4's target: ≥ 5 000 cycles/s while drawing ≥ 30 fps):
 // the longest built-in runs at speed=max from Play to FINISHED, in each backend project. The
 // figures depend on the machine (headless Chromium draws with SwiftShader on the CPU), so they
-// are logged and attached, and only sane lower bounds far below the target are asserted.
+// are logged and attached, and only sane lower bounds far below the target are asserted. The
+// simulation runs in a Web Worker: "sim" is the worker's simulating time per drawn frame (it
+// overlaps drawing), "draw" and "panels" are the main thread's.
 import { expect, test } from "@playwright/test";
 import { assertNoErrors, boot } from "./helpers";
 
@@ -21,7 +23,7 @@ for (const { maze, minCycles } of RUNS) {
     const line = await page.getByTestId("stats").textContent();
     console.log(
       `[${info.project.name}] ${maze}: ${r.cycles} cycles in ${r.ms.toFixed(0)} ms = ${r.cps.toFixed(0)} cycles/s at ${r.fps.toFixed(1)} fps ` +
-        `(${r.frames} frames; per frame sim ${per(r.simMs)} ms, draw ${per(r.drawMs)} ms, panels ${per(r.panelMs)} ms; peak ${s.peakCps.toFixed(0)} cycles/s); stats line "${line}"`,
+        `(${r.frames} frames; per drawn frame worker sim ${per(r.simMs)} ms, draw ${per(r.drawMs)} ms, panels ${per(r.panelMs)} ms; peak ${s.peakCps.toFixed(0)} cycles/s); stats line "${line}"`,
     );
     info.annotations.push({ type: "throughput", description: JSON.stringify({ maze, ...r, peakCps: s.peakCps }) });
     expect(r.cycles).toBeGreaterThanOrEqual(minCycles);
