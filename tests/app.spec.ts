@@ -111,3 +111,16 @@ test("a malformed XML shows the located error while the previous maze keeps work
   await expect(page.getByTestId("cycle")).toHaveText("2");
   assertNoErrors(b);
 });
+
+test("a failure in the simulation worker is reported in the banner, not a hang", async ({ page }) => {
+  const b = await boot(page);
+  const worker = page.workers()[0];
+  expect(worker, "the simulation worker").toBeDefined();
+  // An uncaught error inside the worker, as a crash there would raise.
+  await worker!.evaluate(() => void setTimeout(() => { throw new Error("boom in the worker"); }));
+  await expect(page.getByTestId("error")).toBeVisible();
+  await expect(page.getByTestId("error")).toContainText(/simulation worker failed.*boom in the worker/);
+  // Commands no longer reach a dead worker, and nothing throws on the page.
+  await page.getByTestId("step").click();
+  expect(b.errors.filter((e) => e.startsWith("pageerror")), b.errors.join("\n")).toEqual([]);
+});
