@@ -86,7 +86,7 @@ export class App implements EditorHost {
   }
 
   /** Builds the app from the URL parameters and starts the animation loop. */
-  static async start(module: WebAssembly.Module): Promise<App> {
+  static async start(module: WebAssembly.Module, remote: RemoteSim): Promise<App> {
     const p = readParams();
     const agents = client.agentNames();
     const source = (p.maze && findMaze(p.maze)) || findMaze("default") || catalogue[0];
@@ -98,7 +98,7 @@ export class App implements EditorHost {
     };
     // The worker builds the run while the main thread binds the canvas.
     const [sim, renderer] = await Promise.all([
-      RemoteSim.start(module, source, config),
+      remote.start(module, source, config),
       RendererHandle.create(byId<HTMLCanvasElement>("canvas"), p.backend),
     ]);
     const app = new App(sim, renderer);

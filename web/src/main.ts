@@ -3,13 +3,15 @@
 import "./style.css";
 import { App } from "./app";
 import { load } from "./sim/client";
+import { RemoteSim } from "./sim/remote";
 import { mountEditor } from "./editor";
 import { startSource } from "./library/share";
 
 async function boot(): Promise<void> {
   try {
+    const remote = new RemoteSim(); // the worker's script loads while the module compiles
     const module = await load();
-    const app = await App.start(module);
+    const app = await App.start(module, remote);
     window.__rato = app.testHandle();
     mountEditor(app);
     // A shared link (#maze=…) or a library maze (?maze=my:NAME) replaces the built-in start maze.

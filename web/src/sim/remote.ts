@@ -31,19 +31,19 @@ export class RemoteSim {
   /** Called once when the worker panics or dies (the app stops and reports it). */
   onFatal: (message: string) => void = () => {};
 
-  private constructor() {
+  /** Spawns the worker (its script loads while the main thread compiles the module). */
+  constructor() {
     this.worker = new Worker(new URL("./sim.worker.ts", import.meta.url), { type: "module" });
     this.worker.onmessage = (e: MessageEvent<Reply>) => this.receive(e.data);
     this.worker.onerror = (e) => this.die(`the simulation worker failed: ${e.message || "error"}`);
     this.worker.onmessageerror = () => this.die("the simulation worker sent an unreadable message");
   }
 
-  /** Starts the worker on the compiled module and builds the first run. */
-  static async start(module: WebAssembly.Module, source: MazeSource, config: RunConfig): Promise<RemoteSim> {
-    const r = new RemoteSim();
-    await r.request({ type: "init", module });
-    await r.create(source, config);
-    return r;
+  /** Instantiates the compiled module in the worker and builds the first run. */
+  async start(module: WebAssembly.Module, source: MazeSource, config: RunConfig): Promise<this> {
+    await this.request({ type: "init", module });
+    await this.create(source, config);
+    return this;
   }
 
   /** Replaces the run; rejects with the located error and keeps the old run. */
