@@ -124,7 +124,13 @@ export class App implements EditorHost {
   pause(): void {
     if (!this.controller.send("pause")) return;
     // The worker stops at an exact cycle; its snapshot (cycle, digest) is drawn next.
-    this.sim.pause().then(() => (this.dirty = true), (e: unknown) => this.fail(e));
+    this.sim.pause().then(
+      (s) => {
+        if (s.over) this.controller.send("finish"); // it ended just before the pause arrived
+        this.dirty = true;
+      },
+      (e: unknown) => this.fail(e),
+    );
   }
 
   /** Runs exactly `n` cycles (fewer at the end of the run) while not running. */
@@ -145,6 +151,7 @@ export class App implements EditorHost {
     this.plot.clear();
     this.sim.reset().then(
       () => {
+        // A snapshot of the old run may have landed (and been drawn) meanwhile: forget it.
         this.sim.take();
         this.plot.clear();
         this.dirty = true;
@@ -240,7 +247,8 @@ export class App implements EditorHost {
     if (running) {
       this.stats.run.simMs += simMs;
       this.stats.running(dt, ran, drew);
-      if (snap.over) this.controller.send("finish");
+      // Only a snapshot taken after the last command counts (not the end of a run just reset).
+      if (snap.over && this.sim.isCurrent(snap)) this.controller.send("finish");
     }
     if (client.hasPanicked()) {
       this.stopped = true;

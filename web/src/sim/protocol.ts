@@ -6,6 +6,8 @@ import type { Speed } from "./scheduler";
 
 /** Everything the app shows of a run at one moment (the latest one the worker had). */
 export interface Snapshot {
+  /** How many commands (every request but `snapshot`) the worker had handled when it took this. */
+  epoch: number;
   cycle: number;
   over: boolean;
   /** Whether the worker is still running cycles on its own clock. */

@@ -12,6 +12,8 @@ export class RemoteSim {
   private readonly worker: Worker;
   private readonly pending = new Map<number, Pending>();
   private nextId = 1;
+  /** Commands sent (every request but `snapshot`), to compare with `Snapshot.epoch`. */
+  private sent = 0;
   /** Snapshot requests on their way (at most MAX_ASKS). */
   private asks = 0;
   /**
@@ -87,6 +89,11 @@ export class RemoteSim {
     this.send({ type: "snapshot" });
   }
 
+  /** Whether `s` was taken after the worker had handled every command sent so far. */
+  isCurrent(s: Snapshot): boolean {
+    return s.epoch === this.sent;
+  }
+
   /** Cycles run and ms the worker simulated since the last call. */
   take(): { ran: number; simMs: number } {
     const t = { ran: this.ranSinceTake, simMs: this.simMsSinceTake };
@@ -96,7 +103,9 @@ export class RemoteSim {
   }
 
   private send(m: Request): void {
-    if (!this.fatal) this.worker.postMessage(m);
+    if (this.fatal) return;
+    if (m.type !== "snapshot") this.sent += 1;
+    this.worker.postMessage(m);
   }
 
   private request(c: Command): Promise<Extract<Reply, { ok: true }>> {
@@ -104,7 +113,7 @@ export class RemoteSim {
     const id = this.nextId++;
     return new Promise((resolve, reject) => {
       this.pending.set(id, { resolve, reject });
-      this.worker.postMessage({ ...c, id } as Request);
+      this.send({ ...c, id } as Request);
     });
   }
 

@@ -18,6 +18,8 @@ let sim: SimHandle | null = null;
 let running = false;
 let scheduled = false;
 let lastTick = 0;
+/** Commands handled so far (the app counts the ones it sent: equal means up to date). */
+let epoch = 0;
 /** Cycles run and ms simulated since the last snapshot. */
 let ran = 0;
 let simMs = 0;
@@ -33,6 +35,7 @@ function current(): SimHandle {
 function snapshot(): Snapshot {
   const s = current();
   const snap: Snapshot = {
+    epoch,
     cycle: s.cycle,
     over: s.isOver,
     running,
@@ -85,6 +88,7 @@ function schedule(): void {
 
 /** Handles one request; returns the reply's payload for requests that carry an id. */
 async function handle(req: Request): Promise<{ info?: RunInfo; snapshot?: Snapshot } | undefined> {
+  if (req.type !== "snapshot") epoch += 1;
   switch (req.type) {
     case "init":
       await loadCompiled(req.module);
