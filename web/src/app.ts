@@ -65,6 +65,8 @@ export class App implements EditorHost {
   private lastPanels = 0;
   /** The snapshot drawn last (a new one arrives as a new object). */
   private drawn: Snapshot | null = null;
+  /** Whether an animation frame has begun since the last draw. */
+  private frameOpen = false;
   /** Period of the sensor panel and plot refresh while running, ms. */
   static readonly PANEL_PERIOD_MS = 100;
 
@@ -72,6 +74,7 @@ export class App implements EditorHost {
     private readonly sim: RemoteSim,
     private readonly renderer: RendererHandle,
   ) {
+    sim.onSnapshot = () => this.drawIfDue();
     sim.onFatal = (m) => {
       this.stopped = true;
       this.banner.show(`internal error: ${m}; reload the page`);
@@ -237,19 +240,13 @@ export class App implements EditorHost {
     if (this.stopped) return;
     const dt = this.last === 0 ? 0 : now - this.last;
     this.last = now;
-    const running = this.controller.mode === "Running";
-    if (running) this.sim.askSnapshot(); // answered before the next frame, usually
-    const snap = this.sim.latest;
-    this.resize();
-    const fresh = snap !== this.drawn;
-    const { ran, simMs } = running ? this.sim.take() : { ran: 0, simMs: 0 };
-    const drew = (fresh || this.dirty) && this.render(now, ran, snap);
-    if (running) {
-      this.stats.run.simMs += simMs;
-      this.stats.running(dt, ran, drew);
-      // Only a snapshot taken after the last command counts (not the end of a run just reset).
-      if (snap.over && this.sim.isCurrent(snap)) this.controller.send("finish");
+    if (this.controller.mode === "Running") {
+      this.sim.askSnapshot();
+      this.stats.running(dt, 0, false);
     }
+    this.resize();
+    this.frameOpen = true;
+    this.drawIfDue(now);
     if (client.hasPanicked()) {
       this.stopped = true;
       this.banner.show("internal error: the renderer panicked (see the console); reload the page");
@@ -260,6 +257,28 @@ export class App implements EditorHost {
       autoplay = false;
     }
     requestAnimationFrame((t) => this.frame(t, autoplay && this.controller.mode === "Idle"));
+  }
+
+  /**
+   * Draws the latest snapshot if it is new (or the view changed), at most once per animation
+   * frame: from the frame callback, or as soon as the snapshot arrives when this frame has not
+   * drawn yet. (The main thread often reads the worker's messages only after the next frame
+   * callback has run, e.g. behind WebGL's synchronous canvas read-back; waiting for the next
+   * callback would then skip every other frame.)
+   */
+  private drawIfDue(now: number = performance.now()): void {
+    if (!this.frameOpen || this.stopped) return;
+    const snap = this.sim.latest;
+    if (snap === this.drawn && !this.dirty) return;
+    const running = this.controller.mode === "Running";
+    const { ran, simMs } = this.sim.take();
+    if (!this.render(now, running ? ran : 0, snap)) return;
+    this.frameOpen = false;
+    if (!running) return;
+    this.stats.run.simMs += simMs;
+    this.stats.running(0, ran, true);
+    // Only a snapshot taken after the last command counts (not the end of a run just reset).
+    if (snap.over && this.sim.isCurrent(snap)) this.controller.send("finish");
   }
 
   /** Draws the current frame and updates the panels; false when nothing was drawn. */

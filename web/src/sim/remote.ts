@@ -30,6 +30,8 @@ export class RemoteSim {
   info!: RunInfo;
   source!: MazeSource;
   config!: RunConfig;
+  /** Called after each snapshot that arrives (the app may draw it at once). */
+  onSnapshot: () => void = () => {};
   /** Called once when the worker panics or dies (the app stops and reports it). */
   onFatal: (message: string) => void = () => {};
 
@@ -139,6 +141,7 @@ export class RemoteSim {
     this.latest = s;
     this.ranSinceTake += s.ran;
     this.simMsSinceTake += s.simMs;
+    this.onSnapshot();
   }
 
   private die(message: string): void {
