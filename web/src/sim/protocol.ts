@@ -10,8 +10,6 @@ export interface Snapshot {
   epoch: number;
   cycle: number;
   over: boolean;
-  /** Whether the worker is still running cycles on its own clock. */
-  running: boolean;
   /** The parity digest at `cycle` (16 hex digits). */
   digest: string;
   /** The render frame, serialised (`Sim.frameBytes`), for `Renderer.draw`. */

@@ -38,7 +38,6 @@ function snapshot(): Snapshot {
     epoch,
     cycle: s.cycle,
     over: s.isOver,
-    running,
     digest: s.digest(),
     frame: s.frameBytes(),
     summary: s.summary(),
