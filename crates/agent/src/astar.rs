@@ -29,13 +29,7 @@ pub fn astar(
         h((start % w) as isize, (start / w) as isize),
         start,
     );
-    while let Some(o) = s.heap.pop() {
-        let i = o.idx as usize;
-        if s.is_closed(i) {
-            continue;
-        }
-        s.close(i);
-        s.expanded += 1;
+    while let Some(i) = s.pop_open() {
         if i == goal {
             return Some(s.path(start, goal));
         }
@@ -51,10 +45,7 @@ pub fn astar(
             if j != goal && !passable(grid, nx, ny, mode, r) {
                 continue;
             }
-            if s.is_closed(j) || (s.seen(j) && s.g[j] <= g + 1) {
-                continue;
-            }
-            s.push(j, g + 1, h(nx, ny), i);
+            s.offer(j, g + 1, h(nx, ny), i);
         }
     }
     None

@@ -66,19 +66,13 @@ pub fn nearest_unknown_in(
     s.push(start, 0, 0, start);
     // (score, cell, cost of the first goal found)
     let mut best: Option<(u32, usize, u32)> = None;
-    while let Some(o) = s.heap.pop() {
-        let i = o.idx as usize;
-        if s.is_closed(i) {
-            continue;
-        }
+    while let Some(i) = s.pop_open() {
         let g = s.g[i];
         if let (Some((_, _, g0)), Some(p)) = (best, prefer) {
             if g > g0 + p.window {
                 break;
             }
         }
-        s.close(i);
-        s.expanded += 1;
         if g >= min_cost && grid.state(i) == rato_types::CellState::Unknown && goal_ok(i) {
             let Some(p) = prefer else {
                 return Some(s.path(start, i));
@@ -99,10 +93,7 @@ pub fn nearest_unknown_in(
                 continue;
             }
             let j = ny as usize * w + nx as usize;
-            if s.is_closed(j) || (s.seen(j) && s.g[j] <= g + 1) {
-                continue;
-            }
-            s.push(j, g + 1, 0, i);
+            s.offer(j, g + 1, 0, i);
         }
     }
     best.map(|(_, i, _)| s.path(start, i))
@@ -149,13 +140,7 @@ pub fn nearest_uncovered(
     }
     s.begin(n);
     s.push(start, 0, 0, start);
-    while let Some(o) = s.heap.pop() {
-        let i = o.idx as usize;
-        if s.is_closed(i) {
-            continue;
-        }
-        s.close(i);
-        s.expanded += 1;
+    while let Some(i) = s.pop_open() {
         let g = s.g[i];
         if i != start && goal(i) {
             return Some(s.path(start, i));
@@ -175,10 +160,7 @@ pub fn nearest_uncovered(
                 continue;
             }
             let j = ny as usize * w + nx as usize;
-            if s.is_closed(j) || (s.seen(j) && s.g[j] <= g + 1) {
-                continue;
-            }
-            s.push(j, g + 1, 0, i);
+            s.offer(j, g + 1, 0, i);
         }
     }
     None

@@ -113,6 +113,30 @@ impl SearchScratch {
         self.seq = self.seq.wrapping_add(1);
     }
 
+    /// Pops the open cell with the smallest priority that is not closed yet, closes it and counts
+    /// it as expanded; `None` when the open list is exhausted.
+    pub(crate) fn pop_open(&mut self) -> Option<usize> {
+        while let Some(o) = self.heap.pop() {
+            let i = o.idx as usize;
+            if self.is_closed(i) {
+                continue;
+            }
+            self.close(i);
+            self.expanded += 1;
+            return Some(i);
+        }
+        None
+    }
+
+    /// Offers cell `j` at cost `g` (heuristic `h`) from `parent`: pushed unless it is closed or
+    /// already reached at a cost no higher.
+    pub(crate) fn offer(&mut self, j: usize, g: u32, h: u32, parent: usize) {
+        if self.is_closed(j) || (self.seen(j) && self.g[j] <= g) {
+            return;
+        }
+        self.push(j, g, h, parent);
+    }
+
     /// The parent chain from `goal` back to `start`, returned start first.
     pub(crate) fn path(&self, start: usize, goal: usize) -> Vec<usize> {
         let mut path = vec![goal];

@@ -53,18 +53,21 @@ fn main() {
     let mut trail = Vec::new();
     let mut est = Vec::new();
     let mut watched: Option<CellState> = None;
+    // WATCH="x,y": report every change of the agent's cell state at lab point (x, y).
+    let watch: Option<Vec<f64>> = std::env::var("WATCH")
+        .ok()
+        .map(|w| w.split(',').map(|t| t.parse().expect("x,y")).collect());
     while !s.is_over() && s.time() < until {
         s.step();
-        let f = s.frame();
-        let r = &f.robots[0];
-        trail.push(r.pose);
-        if let Some(e) = r.estimated {
+        // The cheap per-cycle view; the full frame (map included) only for WATCH.
+        let r = s.summary().robots.swap_remove(0);
+        let pose = r.true_pose;
+        trail.push(pose);
+        if let Some(e) = r.estimated_pose {
             est.push(e);
         }
-        if let Ok(watch) = std::env::var("WATCH") {
-            // WATCH="x,y": report every change of the agent's cell state at lab point (x, y).
-            let v: Vec<f64> = watch.split(',').map(|t| t.parse().expect("x,y")).collect();
-            if let Some(o) = &f.occupancy {
+        if let Some(v) = &watch {
+            if let Some(o) = &s.frame().occupancy {
                 let (i, j) = (
                     ((v[0] - o.origin.x) / o.cell_size) as usize,
                     ((v[1] - o.origin.y) / o.cell_size) as usize,
@@ -81,10 +84,10 @@ fn main() {
                         s.time(),
                         watched,
                         st,
-                        r.pose.x,
-                        r.pose.y,
-                        r.pose.heading.to_degrees(),
-                        r.ir_values
+                        pose.x,
+                        pose.y,
+                        pose.heading.to_degrees(),
+                        r.ir
                     );
                     watched = st;
                 }
@@ -95,7 +98,7 @@ fn main() {
             let (state, reason) = st
                 .map(|x| (x.state, x.last_replan_reason))
                 .unwrap_or_default();
-            let e = r.estimated.unwrap_or(r.pose);
+            let e = r.estimated_pose.unwrap_or(pose);
             if std::env::var_os("TRACE_PATHS").is_some() {
                 if let Some(d) = s.agent(0).and_then(|a| a.debug()) {
                     let fmt = |v: &[rato_types::Point]| {
@@ -117,12 +120,12 @@ fn main() {
                 "{:5} {:22} true ({:6.2},{:6.2},{:5.0}°) est ({:6.2},{:6.2}) err {:.2}  [{reason}]",
                 s.time(),
                 state,
-                r.pose.x,
-                r.pose.y,
-                r.pose.heading.to_degrees(),
+                pose.x,
+                pose.y,
+                pose.heading.to_degrees(),
                 e.x,
                 e.y,
-                ((e.x - r.pose.x).powi(2) + (e.y - r.pose.y).powi(2)).sqrt()
+                ((e.x - pose.x).powi(2) + (e.y - pose.y).powi(2)).sqrt()
             );
         }
     }
