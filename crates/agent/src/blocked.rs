@@ -16,7 +16,7 @@ const AHEAD_DEG: f64 = 25.0;
 
 impl PathfinderAgent {
     /// Whether the current waypoint is blocked by what the front sensor (or bumper) reports; if
-    /// so, paints the wall ahead into the map. Returns true when it painted.
+    /// so, paints the wall ahead into the map. Returns true when it did (the caller replans).
     pub(crate) fn blocked_ahead(&mut self) -> bool {
         if !self.config.blocked_path_guard {
             return false;
@@ -43,7 +43,6 @@ impl PathfinderAgent {
             return false;
         }
         let (c, s) = (libm::cos(pose.heading), libm::sin(pose.heading));
-        let mut painted = false;
         for lateral in [-0.75, -0.5, -0.25, 0.0, 0.25, 0.5, 0.75] {
             for extra in [0.0, 0.1] {
                 let r = reach + extra;
@@ -53,13 +52,11 @@ impl PathfinderAgent {
                 };
                 if self.grid.state(idx) != CellState::Wall {
                     self.grid.force_wall(idx);
-                    painted = true;
                 }
             }
         }
         // Replan even when every cell ahead already read WALL: the path then slips through a
         // hole beside the waypoint line, which the band above has just closed.
-        let _ = painted;
         self.replanned("path blocked: wall painted");
         true
     }
