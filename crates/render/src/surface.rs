@@ -20,9 +20,11 @@ impl SurfaceTarget {
         width: u32,
         height: u32,
     ) -> Result<Self, String> {
-        let config = surface
+        let mut config = surface
             .get_default_config(&gpu.adapter, width.max(1), height.max(1))
             .ok_or("the surface is not supported by this adapter")?;
+        let formats = surface.get_capabilities(&gpu.adapter).formats;
+        config.format = encoded_format(config.format, &formats);
         surface.configure(&gpu.device, &config);
         let painter = Painter::new(&gpu.device, config.format);
         Ok(Self {
@@ -77,5 +79,51 @@ impl SurfaceTarget {
         self.painter.draw(gpu, &view, mesh, clear);
         gpu.queue.present(tex);
         Ok(true)
+    }
+}
+
+/// The surface format to draw in: a non-sRGB one when the surface offers it, so colours are
+/// written and blended as the sRGB-encoded values they are, as browsers composite pages. (On
+/// WebGL2 wgpu's default is `Rgba8UnormSrgb`, which costs a linear-light fragment shader, sRGB
+/// blending and a full-screen conversion pass on present: with a software rasterizer it was
+/// most of a frame's cost.)
+fn encoded_format(
+    default: wgpu::TextureFormat,
+    offered: &[wgpu::TextureFormat],
+) -> wgpu::TextureFormat {
+    if !default.is_srgb() {
+        return default;
+    }
+    let plain = default.remove_srgb_suffix();
+    if offered.contains(&plain) {
+        return plain;
+    }
+    offered
+        .iter()
+        .copied()
+        .find(|f| !f.is_srgb())
+        .unwrap_or(default)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::encoded_format;
+    use wgpu::TextureFormat as F;
+
+    #[test]
+    fn prefers_the_non_srgb_twin_of_the_default() {
+        let offered = [F::Rgba8UnormSrgb, F::Rgba8Unorm];
+        assert_eq!(encoded_format(F::Rgba8UnormSrgb, &offered), F::Rgba8Unorm);
+        assert_eq!(encoded_format(F::Bgra8Unorm, &offered), F::Bgra8Unorm);
+    }
+
+    #[test]
+    fn falls_back_to_any_non_srgb_format_then_to_the_default() {
+        let offered = [F::Bgra8UnormSrgb, F::Rgba16Float];
+        assert_eq!(encoded_format(F::Bgra8UnormSrgb, &offered), F::Rgba16Float);
+        assert_eq!(
+            encoded_format(F::Bgra8UnormSrgb, &[F::Bgra8UnormSrgb]),
+            F::Bgra8UnormSrgb
+        );
     }
 }
