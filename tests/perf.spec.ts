@@ -1,11 +1,14 @@
-// Sustained top-speed throughput (issue 4's target: ≥ 5 000 cycles/s while drawing ≥ 30 fps):
-// the longest built-in runs at speed=max from Play to FINISHED, in each backend project. The
-// figures depend on the machine (headless Chromium draws with SwiftShader on the CPU), so they
-// are logged and attached, and only sane lower bounds far below the target are asserted. Each
-// maze runs twice on one page: cold (right after loading) and warm (after Reset). The
-// simulation runs in a Web Worker: "sim" is the worker's simulating time per drawn frame (it
-// overlaps drawing), "draw" and "panels" are the main thread's.
-import { expect, test } from "@playwright/test";
+// Top-speed throughput (issue 4's target: ≥ 5 000 cycles/s while drawing ≥ 30 fps): the longest
+// built-in runs at speed=max from Play to FINISHED, in each backend project. Each maze runs on
+// one page first "cold" (autoplay right after loading: the WASM code still tiering up, the GPU
+// pipelines new), then "sustained": WARM_RUNS more runs after Reset, totalled (cycles, frames
+// and wall time summed), which is the figure the target is about. The figures depend on the
+// machine (headless Chromium draws with SwiftShader on the CPU), so they are logged, attached
+// and written to test-results/perf/ for `npm run perf:report`; only sane lower bounds far below
+// the target are asserted. "sim" is the worker's simulating time per drawn frame (it overlaps
+// drawing); "draw" and "panels" are the main thread's.
+import { mkdirSync, writeFileSync } from "node:fs";
+import { expect, test, type Page } from "@playwright/test";
 import { assertNoErrors, boot } from "./helpers";
 
 /** far-target: ~3 750 cycles (there and back); unreachable-target: the full SimTime of 5 000. */
@@ -13,33 +16,85 @@ const RUNS = [
   { maze: "far-target", minCycles: 3000 },
   { maze: "unreachable-target", minCycles: 5000 },
 ];
+/** Runs after the cold one, summed into the sustained figure (~0.5–1 s each). */
+const WARM_RUNS = 4;
+
+interface RunTotals {
+  ms: number;
+  cycles: number;
+  frames: number;
+  simMs: number;
+  drawMs: number;
+  panelMs: number;
+}
+
+async function runToEnd(page: Page): Promise<RunTotals> {
+  await expect(page.getByTestId("mode")).toHaveText("Finished", { timeout: 80_000 });
+  const r = await page.evaluate(() => window.__rato!.stats().run);
+  return { ms: r.ms, cycles: r.cycles, frames: r.frames, simMs: r.simMs, drawMs: r.drawMs, panelMs: r.panelMs };
+}
+
+function rates(r: RunTotals) {
+  const s = r.ms / 1000;
+  return { cps: s > 0 ? r.cycles / s : 0, fps: s > 0 ? r.frames / s : 0 };
+}
+
+function describe(r: RunTotals): string {
+  const { cps, fps } = rates(r);
+  const per = (ms: number) => (r.frames > 0 ? ms / r.frames : 0).toFixed(1);
+  return (
+    `${r.cycles} cycles in ${r.ms.toFixed(0)} ms = ${cps.toFixed(0)} cycles/s at ${fps.toFixed(1)} fps ` +
+    `(${r.frames} frames; per drawn frame worker sim ${per(r.simMs)} ms, draw ${per(r.drawMs)} ms, panels ${per(r.panelMs)} ms)`
+  );
+}
 
 for (const { maze, minCycles } of RUNS) {
-  test(`sustained top speed on ${maze}: logs cycles/s and fps`, async ({ page }, info) => {
+  test(`top speed on ${maze}: logs cycles/s and fps, cold and sustained`, async ({ page }, info) => {
     const b = await boot(page, `/?maze=${maze}&seed=1&speed=max&autoplay=1`);
-    // "cold": the first run right after loading (the WASM code still tiering up, the GPU
-    // pipelines new); "warm": the same run again after Reset on the same page.
-    for (const phase of ["cold", "warm"] as const) {
-      if (phase === "warm") {
-        await page.getByTestId("reset").click();
-        await expect(page.getByTestId("cycle")).toHaveText("0");
-        await page.getByTestId("play").click();
-      }
-      await expect(page.getByTestId("mode")).toHaveText("Finished", { timeout: 80_000 });
-      const s = await page.evaluate(() => window.__rato!.stats());
-      const r = s.run;
-      const per = (ms: number) => (r.frames > 0 ? ms / r.frames : 0).toFixed(1);
-      const line = await page.getByTestId("stats").textContent();
-      console.log(
-        `[${info.project.name}] ${maze} (${phase}): ${r.cycles} cycles in ${r.ms.toFixed(0)} ms = ${r.cps.toFixed(0)} cycles/s at ${r.fps.toFixed(1)} fps ` +
-          `(${r.frames} frames; per drawn frame worker sim ${per(r.simMs)} ms, draw ${per(r.drawMs)} ms, panels ${per(r.panelMs)} ms; peak ${s.peakCps.toFixed(0)} cycles/s); stats line "${line}"`,
-      );
-      info.annotations.push({ type: "throughput", description: JSON.stringify({ maze, phase, ...r, peakCps: s.peakCps }) });
-      expect(r.cycles).toBeGreaterThanOrEqual(minCycles);
-      expect(line).toMatch(/^\d+ cycles\/s · \d+ fps$/);
-      // Sanity only (the target is 5 000 / 30): a broken scheduler or renderer lands far below.
-      expect(r.cps).toBeGreaterThan(300);
-      expect(r.fps).toBeGreaterThan(3);
+    const cold = await runToEnd(page);
+    const warm: RunTotals[] = [];
+    for (let i = 0; i < WARM_RUNS; i++) {
+      await page.getByTestId("reset").click();
+      await expect(page.getByTestId("cycle")).toHaveText("0");
+      await page.getByTestId("play").click();
+      warm.push(await runToEnd(page));
+    }
+    const line = await page.getByTestId("stats").textContent();
+    const sum = warm.reduce<RunTotals>(
+      (a, r) => ({
+        ms: a.ms + r.ms,
+        cycles: a.cycles + r.cycles,
+        frames: a.frames + r.frames,
+        simMs: a.simMs + r.simMs,
+        drawMs: a.drawMs + r.drawMs,
+        panelMs: a.panelMs + r.panelMs,
+      }),
+      { ms: 0, cycles: 0, frames: 0, simMs: 0, drawMs: 0, panelMs: 0 },
+    );
+    const tag = `[${info.project.name}] ${maze}`;
+    console.log(`${tag} cold: ${describe(cold)}`);
+    warm.forEach((r, i) => console.log(`${tag} run ${i + 2}: ${describe(r)}`));
+    console.log(`${tag} sustained (runs 2–${WARM_RUNS + 1}): ${describe(sum)}; stats line at the end "${line}"`);
+
+    const result = {
+      project: info.project.name,
+      maze,
+      repeat: info.repeatEachIndex,
+      firstFrameMs: b.firstFrameMs,
+      cold: { ...cold, ...rates(cold) },
+      sustained: { ...sum, ...rates(sum) },
+      runs: warm.map((r) => ({ ...r, ...rates(r) })),
+    };
+    info.annotations.push({ type: "throughput", description: JSON.stringify(result) });
+    mkdirSync("test-results/perf", { recursive: true });
+    writeFileSync(`test-results/perf/${info.project.name}-${maze}-${info.repeatEachIndex}.json`, JSON.stringify(result));
+
+    for (const r of [cold, ...warm]) expect(r.cycles).toBeGreaterThanOrEqual(minCycles);
+    expect(line).toMatch(/^\d+ cycles\/s · \d+ fps$/);
+    // Sanity only (the target is 5 000 / 30): a broken scheduler or renderer lands far below.
+    for (const r of [cold, sum]) {
+      expect(rates(r).cps).toBeGreaterThan(300);
+      expect(rates(r).fps).toBeGreaterThan(3);
     }
     assertNoErrors(b);
   });

@@ -62,6 +62,8 @@ export class App implements EditorHost {
   private draws = 0;
   private stopped = false;
   private sizeKey = "";
+  /** The canvas' CSS size, kept by a ResizeObserver (reading clientWidth each frame would force a layout). */
+  private cssSize: { w: number; h: number } | null = null;
   private lastPanels = 0;
   /** The snapshot drawn last (a new one arrives as a new object). */
   private drawn: Snapshot | null = null;
@@ -84,6 +86,10 @@ export class App implements EditorHost {
     this.toolbar = new Toolbar(this, client.agentNames(), catalogue);
     this.controller.onChange((to) => this.toolbar.reflect(to));
     bindKeys({ togglePlay: () => this.togglePlay(), step: () => this.step(1), reset: () => this.reset() });
+    new ResizeObserver((entries) => {
+      const box = entries[entries.length - 1]?.contentRect;
+      if (box) this.cssSize = { w: box.width, h: box.height };
+    }).observe(renderer.canvas);
     setText(byId("backend"), renderer.backend);
     byId("backend").title = renderer.adapter;
   }
@@ -121,7 +127,9 @@ export class App implements EditorHost {
   }
 
   play(): void {
-    if (this.controller.send("play")) this.sim.play(this.speed);
+    if (!this.controller.send("play")) return;
+    this.stats.restartWindow(performance.now());
+    this.sim.play(this.speed);
   }
 
   pause(): void {
@@ -305,7 +313,8 @@ export class App implements EditorHost {
       this.sensors.update(s);
       this.plot.draw();
     }
-    this.stats.frame(now, ran);
+    if (this.controller.mode === "Running") this.stats.frame(now, ran);
+    else this.stats.drawn(now);
     this.stats.run.panelMs += performance.now() - t1;
     return true;
   }
@@ -313,8 +322,9 @@ export class App implements EditorHost {
   private resize(): void {
     const c = this.renderer.canvas;
     const dpr = window.devicePixelRatio || 1;
-    const w = Math.max(1, Math.round(c.clientWidth * dpr));
-    const h = Math.max(1, Math.round(c.clientHeight * dpr));
+    const css = this.cssSize ?? { w: c.clientWidth, h: c.clientHeight };
+    const w = Math.max(1, Math.round(css.w * dpr));
+    const h = Math.max(1, Math.round(css.h * dpr));
     const key = `${w}x${h}@${dpr}`;
     if (key === this.sizeKey) return;
     this.sizeKey = key;

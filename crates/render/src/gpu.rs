@@ -2,7 +2,6 @@
 //! triangles with alpha blending, and (natively) an offscreen render with read-back for tests.
 
 use crate::mesh::{Mesh, Vertex};
-use crate::palette::Rgba;
 
 const SHADER: &str = r#"
 struct VOut {
@@ -142,8 +141,9 @@ impl Painter {
         }
     }
 
-    /// Clears `view` to `clear` and draws `mesh` on it.
-    pub fn draw(&mut self, gpu: &Gpu, view: &wgpu::TextureView, mesh: &Mesh, clear: Rgba) {
+    /// Clears `view` to the mesh's clear colour and draws `mesh` on it.
+    pub fn draw(&mut self, gpu: &Gpu, view: &wgpu::TextureView, mesh: &Mesh) {
+        let clear = mesh.clear_color();
         let bytes = mesh.bytes();
         if bytes.len() as u64 > self.buffer.size() {
             self.buffer = vertex_buffer(&gpu.device, (bytes.len() as u64).next_power_of_two());
@@ -197,13 +197,7 @@ fn vertex_buffer(device: &wgpu::Device, size: u64) -> wgpu::Buffer {
 /// Renders `mesh` into a `w` × `h` RGBA8 texture and reads it back (rows top to bottom, 4 bytes
 /// a pixel). Native only: for tests and headless tools.
 #[cfg(not(target_arch = "wasm32"))]
-pub fn render_offscreen(
-    gpu: &Gpu,
-    mesh: &Mesh,
-    w: u32,
-    h: u32,
-    clear: Rgba,
-) -> Result<Vec<u8>, String> {
+pub fn render_offscreen(gpu: &Gpu, mesh: &Mesh, w: u32, h: u32) -> Result<Vec<u8>, String> {
     let format = wgpu::TextureFormat::Rgba8Unorm;
     let size = wgpu::Extent3d {
         width: w,
@@ -221,7 +215,7 @@ pub fn render_offscreen(
         view_formats: &[],
     });
     let mut painter = Painter::new(&gpu.device, format);
-    painter.draw(gpu, &tex.create_view(&Default::default()), mesh, clear);
+    painter.draw(gpu, &tex.create_view(&Default::default()), mesh);
     let bpr = (w * 4).div_ceil(256) * 256;
     let buf = gpu.device.create_buffer(&wgpu::BufferDescriptor {
         label: Some("rato-render readback"),

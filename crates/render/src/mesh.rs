@@ -38,6 +38,8 @@ pub struct Mesh {
     clip: Vec<[[f32; 2]; 3]>,
     /// Colour of each triangle (kept for inspection and tests).
     colors: Vec<Rgba>,
+    /// What the target is cleared to before the triangles are drawn.
+    clear: Rgba,
 }
 
 /// Most segments used for a full circle (large discs such as the robot body).
@@ -49,14 +51,20 @@ pub const MIN_CIRCLE_SEGMENTS: usize = 8;
 pub const MAX_CHORD_PX: f64 = 3.0;
 
 impl Mesh {
-    /// An empty mesh for `view`.
-    pub fn new(view: LabView) -> Self {
+    /// An empty mesh for `view`, drawn over a target cleared to `clear`.
+    pub fn new(view: LabView, clear: Rgba) -> Self {
         Self {
             view,
             bytes: Vec::new(),
             clip: Vec::new(),
             colors: Vec::new(),
+            clear,
         }
+    }
+
+    /// The colour the target is cleared to before the triangles are drawn.
+    pub fn clear_color(&self) -> Rgba {
+        self.clear
     }
 
     /// The transform this mesh was built for.
@@ -103,6 +111,12 @@ impl Mesh {
             .rev()
             .find(|(t, _)| covers(t, q))
             .map(|(_, c)| *c)
+    }
+
+    /// What is seen at lab point `p` when the topmost triangle there is opaque: its colour, or
+    /// the clear colour where no triangle covers `p`.
+    pub fn color_at(&self, p: Point) -> Rgba {
+        self.topmost_at(p).unwrap_or(self.clear)
     }
 
     /// One triangle.
@@ -229,7 +243,10 @@ mod tests {
     use crate::view::Viewport;
 
     fn mesh() -> Mesh {
-        Mesh::new(LabView::fit(Viewport::new(100, 100, 1.0), 10.0, 10.0))
+        Mesh::new(
+            LabView::fit(Viewport::new(100, 100, 1.0), 10.0, 10.0),
+            Rgba::rgb(0, 0, 0),
+        )
     }
 
     #[test]

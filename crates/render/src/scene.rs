@@ -1,5 +1,6 @@
 //! Scene building: a [`Frame`] becomes a [`Mesh`] (CPU only, unit-tested). Drawing order, bottom
-//! to top: floor, occupancy map, targets, starts, walls, border, trail, paths, beacons, robots
+//! to top: floor (the clear colour, or the map's most common cell colour) and the margin around
+//! the lab, occupancy map, targets, starts, walls, border, trail, paths, beacons, robots
 //! (IR cones, ghost of the estimate, body, heading, collision flash).
 
 use rato_types::{
@@ -24,15 +25,24 @@ pub const GHOST_MIN_HEADING: f64 = 0.01;
 /// Builds the mesh of `frame` for `viewport` with `layers` shown. Never changes the frame.
 pub fn build(frame: &Frame, layers: Layers, viewport: Viewport) -> Mesh {
     let view = LabView::fit(viewport, frame.lab.width, frame.lab.height);
-    let mut m = Mesh::new(view);
     let (w, h) = (frame.lab.width.max(0.0), frame.lab.height.max(0.0));
     let px = |css: f64| view.units_for_css_px(css);
-
-    m.rect(Point::new(0.0, 0.0), Point::new(w, h), palette::FLOOR);
-    if layers.has(Layers::OCCUPANCY) {
-        if let Some(occ) = &frame.occupancy {
-            occupancy(&mut m, occ, w, h);
-        }
+    // The lab's most common under-colour is the clear colour, and the margin around the lab is
+    // drawn instead: every full-canvas layer costs a software rasterizer a few ms a frame.
+    let map = frame
+        .occupancy
+        .as_ref()
+        .filter(|occ| layers.has(Layers::OCCUPANCY) && covers_lab(occ, w, h));
+    let under = map.map_or(palette::FLOOR, |occ| cell_color(dominant_state(occ)));
+    let mut m = Mesh::new(view, under);
+    margins(&mut m, w, h, palette::BACKGROUND);
+    match map {
+        Some(occ) => occupancy(&mut m, occ, w, h, Some(dominant_state(occ))),
+        // A map that leaves part of the lab uncovered is drawn cell by cell on the floor.
+        None => match &frame.occupancy {
+            Some(occ) if layers.has(Layers::OCCUPANCY) => occupancy(&mut m, occ, w, h, None),
+            _ => {}
+        },
     }
     for t in &frame.lab.targets {
         m.disc(t.center, t.radius, palette::TARGET);
@@ -135,8 +145,51 @@ pub fn cell_color(s: CellState) -> Rgba {
     c.over(palette::FLOOR)
 }
 
-/// Occupancy cells clipped to the lab, one rectangle per run of equal cells in a row.
-fn occupancy(m: &mut Mesh, occ: &OccupancyView, lab_w: f64, lab_h: f64) {
+/// Whether `occ` is well formed and its cells cover the whole `lab_w` × `lab_h` lab.
+fn covers_lab(occ: &OccupancyView, lab_w: f64, lab_h: f64) -> bool {
+    let cs = occ.cell_size;
+    cs > 0.0
+        && occ.cells.len() >= occ.width * occ.height
+        && occ.origin.x <= 0.0
+        && occ.origin.y <= 0.0
+        && occ.origin.x + occ.width as f64 * cs >= lab_w
+        && occ.origin.y + occ.height as f64 * cs >= lab_h
+}
+
+/// The state most cells of `occ` are in (ties: unknown, then ground, then wall).
+pub fn dominant_state(occ: &OccupancyView) -> CellState {
+    let mut n = [0usize; 3];
+    for c in &occ.cells[..(occ.width * occ.height).min(occ.cells.len())] {
+        n[match c {
+            CellState::Unknown => 0,
+            CellState::Ground => 1,
+            CellState::Wall => 2,
+        }] += 1;
+    }
+    if n[0] >= n[1] && n[0] >= n[2] {
+        CellState::Unknown
+    } else if n[1] >= n[2] {
+        CellState::Ground
+    } else {
+        CellState::Wall
+    }
+}
+
+/// The canvas around the lab (the viewport minus the lab rectangle) in `color`.
+fn margins(m: &mut Mesh, lab_w: f64, lab_h: f64, color: Rgba) {
+    let v = *m.view();
+    let a = v.from_pixels(0.0, f64::from(v.viewport.height));
+    let b = v.from_pixels(f64::from(v.viewport.width), 0.0);
+    let (x0, y0, x1, y1) = (a.x.min(0.0), a.y.min(0.0), b.x.max(lab_w), b.y.max(lab_h));
+    m.rect(Point::new(x0, y0), Point::new(0.0, y1), color);
+    m.rect(Point::new(lab_w, y0), Point::new(x1, y1), color);
+    m.rect(Point::new(0.0, y0), Point::new(lab_w, 0.0), color);
+    m.rect(Point::new(0.0, lab_h), Point::new(lab_w, y1), color);
+}
+
+/// Occupancy cells clipped to the lab, one rectangle per run of equal cells in a row; cells in
+/// state `skip` are left out (the clear colour already shows them).
+fn occupancy(m: &mut Mesh, occ: &OccupancyView, lab_w: f64, lab_h: f64, skip: Option<CellState>) {
     if occ.cell_size <= 0.0 || occ.cells.len() < occ.width * occ.height {
         return;
     }
@@ -153,7 +206,7 @@ fn occupancy(m: &mut Mesh, occ: &OccupancyView, lab_w: f64, lab_h: f64) {
             let run = row[x..].iter().take_while(|&&c| c == row[x]).count();
             let x0 = (occ.origin.x + x as f64 * cs).max(0.0);
             let x1 = (occ.origin.x + (x + run) as f64 * cs).min(lab_w);
-            if x1 > x0 {
+            if x1 > x0 && skip != Some(row[x]) {
                 m.rect(Point::new(x0, y0), Point::new(x1, y1), cell_color(row[x]));
             }
             x += run;

@@ -11,36 +11,36 @@ fn walls_floor_and_map_where_expected() {
     let f = sample::frame();
     let m = build(&f, Layers::default(), vp());
     assert_eq!(
-        m.topmost_at(Point::new(5.0, 3.5)),
-        Some(palette::WALL),
+        m.color_at(Point::new(5.0, 3.5)),
+        palette::WALL,
         "square wall"
     );
     assert_eq!(
-        m.topmost_at(Point::new(9.5, 2.5)),
-        Some(palette::WALL),
+        m.color_at(Point::new(9.5, 2.5)),
+        palette::WALL,
         "concave L wall"
     );
     assert_eq!(
-        m.topmost_at(Point::new(11.0, 3.0)),
-        Some(cell_color(CellState::Unknown)),
+        m.color_at(Point::new(11.0, 3.0)),
+        cell_color(CellState::Unknown),
         "the L's notch"
     );
     assert_eq!(
-        m.topmost_at(Point::new(8.5, 3.0)),
-        Some(cell_color(CellState::Wall)),
+        m.color_at(Point::new(8.5, 3.0)),
+        cell_color(CellState::Wall),
         "map wall, no true wall"
     );
     assert_eq!(
-        m.topmost_at(Point::new(1.0, 6.0)),
-        Some(cell_color(CellState::Ground))
+        m.color_at(Point::new(1.0, 6.0)),
+        cell_color(CellState::Ground)
     );
     assert_eq!(
-        m.topmost_at(Point::new(13.0, 3.0)),
-        Some(cell_color(CellState::Unknown))
+        m.color_at(Point::new(13.0, 3.0)),
+        cell_color(CellState::Unknown)
     );
     assert_eq!(
-        m.topmost_at(Point::new(-0.5, 3.0)),
-        None,
+        m.color_at(Point::new(-0.05, 3.0)),
+        palette::BACKGROUND,
         "outside the lab is background"
     );
 }
@@ -49,21 +49,12 @@ fn walls_floor_and_map_where_expected() {
 fn layers_switch_parts_off() {
     let f = sample::frame();
     let only_floor = build(&f, Layers(0), vp());
-    assert_eq!(
-        only_floor.topmost_at(Point::new(1.0, 6.0)),
-        Some(palette::FLOOR)
-    );
-    assert_eq!(
-        only_floor.topmost_at(Point::new(5.0, 3.5)),
-        Some(palette::FLOOR)
-    );
+    assert_eq!(only_floor.color_at(Point::new(1.0, 6.0)), palette::FLOOR);
+    assert_eq!(only_floor.color_at(Point::new(5.0, 3.5)), palette::FLOOR);
     let walls = build(&f, Layers(Layers::WALLS), vp());
-    assert_eq!(walls.topmost_at(Point::new(5.0, 3.5)), Some(palette::WALL));
-    assert_eq!(
-        walls.topmost_at(Point::new(11.0, 3.0)),
-        Some(palette::FLOOR)
-    );
-    assert_eq!(walls.topmost_at(Point::new(8.5, 3.0)), Some(palette::FLOOR));
+    assert_eq!(walls.color_at(Point::new(5.0, 3.5)), palette::WALL);
+    assert_eq!(walls.color_at(Point::new(11.0, 3.0)), palette::FLOOR);
+    assert_eq!(walls.color_at(Point::new(8.5, 3.0)), palette::FLOOR);
     assert!(build(&f, Layers::default(), vp()).triangle_count() > walls.triangle_count());
 }
 
@@ -71,51 +62,32 @@ fn layers_switch_parts_off() {
 fn paths_have_the_paper_colours() {
     let f = sample::frame();
     let m = build(&f, Layers::default(), vp());
-    assert_eq!(
-        m.topmost_at(Point::new(2.0, 4.0)),
-        Some(palette::PATH_EXPLORATION)
-    );
-    assert_eq!(
-        m.topmost_at(Point::new(5.0, 6.5)),
-        Some(palette::PATH_KNOWN)
-    );
-    assert_eq!(
-        m.topmost_at(Point::new(5.0, 6.0)),
-        Some(palette::PATH_UNKNOWN)
-    );
-    assert_eq!(
-        m.topmost_at(Point::new(5.0, 5.5)),
-        Some(palette::PATH_RETURN)
-    );
+    assert_eq!(m.color_at(Point::new(2.0, 4.0)), palette::PATH_EXPLORATION);
+    assert_eq!(m.color_at(Point::new(5.0, 6.5)), palette::PATH_KNOWN);
+    assert_eq!(m.color_at(Point::new(5.0, 6.0)), palette::PATH_UNKNOWN);
+    assert_eq!(m.color_at(Point::new(5.0, 5.5)), palette::PATH_RETURN);
     let none = build(&f, Layers(Layers::ALL & !Layers::KNOWN_PATH), vp());
-    assert_ne!(
-        none.topmost_at(Point::new(5.0, 6.5)),
-        Some(palette::PATH_KNOWN)
-    );
+    assert_ne!(none.color_at(Point::new(5.0, 6.5)), palette::PATH_KNOWN);
 }
 
 #[test]
 fn robot_heading_collision_and_ir() {
     let f = sample::frame();
     let m = build(&f, Layers::default(), vp());
+    assert_eq!(m.color_at(Point::new(2.0, 0.75)), palette::ROBOT, "body");
     assert_eq!(
-        m.topmost_at(Point::new(2.0, 0.75)),
-        Some(palette::ROBOT),
-        "body"
-    );
-    assert_eq!(
-        m.topmost_at(Point::new(2.3, 1.0)),
-        Some(palette::HEADING),
+        m.color_at(Point::new(2.3, 1.0)),
+        palette::HEADING,
         "heading mark east"
     );
     // Flash ring just outside the body (3 css px at 50 px/unit ≈ 0.06 units).
     let s = m.view().scale;
     assert_eq!(
-        m.topmost_at(Point::new(2.0, 1.0 - 0.5 - 3.0 / s)),
-        Some(palette::COLLISION)
+        m.color_at(Point::new(2.0, 1.0 - 0.5 - 3.0 / s)),
+        palette::COLLISION
     );
     // Front IR reads 0.5 → cone 2 units long; a point 1.5 units ahead of the rim is in it.
-    assert_eq!(m.topmost_at(Point::new(4.0, 1.0)), Some(palette::IR_CONE));
+    assert_eq!(m.color_at(Point::new(4.0, 1.0)), palette::IR_CONE);
     let no_ir = build(&f, Layers(Layers::ALL & !Layers::IR_CONES), vp());
     assert_ne!(
         no_ir.topmost_at(Point::new(4.0, 1.0)),
@@ -151,14 +123,44 @@ fn map_cells_merge_and_clip_to_the_lab() {
     f.starts.clear();
     let base = build(&f, Layers(0), vp()).triangle_count();
     let m = build(&f, Layers(Layers::OCCUPANCY), vp());
-    // 28 rows × 3 runs × 2 triangles.
-    assert_eq!(m.triangle_count() - base, 28 * 3 * 2);
+    // Most cells are ground: the clear colour shows them; 28 rows × 2 runs × 2 triangles.
+    assert_eq!(m.clear_color(), cell_color(CellState::Ground));
+    assert_eq!(m.triangle_count() - base, 28 * 2 * 2);
+    assert_eq!(
+        m.color_at(Point::new(1.0, 3.0)),
+        cell_color(CellState::Ground)
+    );
+    assert_eq!(
+        m.color_at(Point::new(9.0, 3.0)),
+        cell_color(CellState::Wall)
+    );
+    assert_eq!(
+        m.color_at(Point::new(13.0, 3.0)),
+        cell_color(CellState::Unknown)
+    );
+    // Without the map the floor is the clear colour.
+    assert_eq!(build(&f, Layers(0), vp()).clear_color(), palette::FLOOR);
     // A map larger than the lab does not spill outside.
     if let Some(o) = f.occupancy.as_mut() {
         o.origin = Point::new(-2.0, -2.0);
     }
     let m = build(&f, Layers(Layers::OCCUPANCY), vp());
-    assert_eq!(m.topmost_at(Point::new(-0.5, 3.0)), None);
+    assert_eq!(m.color_at(Point::new(-0.05, 3.0)), palette::BACKGROUND);
+    // A map that leaves part of the lab uncovered: floor there, every run drawn.
+    if let Some(o) = f.occupancy.as_mut() {
+        o.origin = Point::new(0.5, 0.0);
+    }
+    let m = build(&f, Layers(Layers::OCCUPANCY), vp());
+    assert_eq!(m.clear_color(), palette::FLOOR);
+    assert_eq!(m.color_at(Point::new(0.25, 3.0)), palette::FLOOR);
+    assert_eq!(
+        m.color_at(Point::new(1.0, 3.0)),
+        cell_color(CellState::Ground)
+    );
+    assert_eq!(m.triangle_count() - base, 28 * 3 * 2);
+    if let Some(o) = f.occupancy.as_mut() {
+        o.origin = Point::new(0.0, 0.0);
+    }
     // A malformed map (too few cells) is ignored, not a panic.
     if let Some(o) = f.occupancy.as_mut() {
         o.cells.truncate(3);
@@ -192,4 +194,37 @@ fn trail_decimation_keeps_ends_and_spacing() {
         .all(|w| w[0].distance(w[1]) >= 0.1 - 1e-12));
     assert!(decimate(&[], 1.0).is_empty());
     assert_eq!(decimate(&pts[..1], 1.0).len(), 1);
+}
+
+#[test]
+fn the_margin_around_the_lab_is_background_and_the_lab_edge_is_not() {
+    let f = sample::frame();
+    // A tall viewport: wide bands above and below the 14 × 7 lab.
+    let m = build(&f, Layers(0), Viewport::new(300, 600, 1.0));
+    let v = *m.view();
+    for (x, y) in [(1.0, 1.0), (150.0, 5.0), (150.0, 595.0), (299.0, 599.0)] {
+        assert_eq!(
+            m.color_at(v.from_pixels(x, y)),
+            palette::BACKGROUND,
+            "({x}, {y})"
+        );
+    }
+    assert_eq!(m.color_at(Point::new(0.05, 0.05)), palette::FLOOR);
+    assert_eq!(m.color_at(Point::new(13.95, 6.95)), palette::FLOOR);
+}
+
+#[test]
+fn dominant_state_counts_cells_with_unknown_winning_ties() {
+    let occ = |cells: Vec<CellState>| OccupancyView {
+        origin: Point::new(0.0, 0.0),
+        cell_size: 1.0,
+        width: cells.len(),
+        height: 1,
+        cells,
+    };
+    use CellState::{Ground as G, Unknown as U, Wall as W};
+    assert_eq!(dominant_state(&occ(vec![G, G, W, U])), G);
+    assert_eq!(dominant_state(&occ(vec![G, W, W, U])), W);
+    assert_eq!(dominant_state(&occ(vec![G, W, U])), U);
+    assert_eq!(dominant_state(&occ(vec![])), U);
 }

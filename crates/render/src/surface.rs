@@ -3,7 +3,6 @@
 
 use crate::gpu::{Gpu, Painter};
 use crate::mesh::Mesh;
-use crate::palette::Rgba;
 
 /// A configured surface with its painter.
 pub struct SurfaceTarget {
@@ -54,9 +53,9 @@ impl SurfaceTarget {
         }
     }
 
-    /// Draws `mesh` over `clear` and presents it. A skipped frame (timeout, occluded, outdated)
+    /// Draws `mesh` (over its clear colour) and presents it. A skipped frame (timeout, occluded, outdated)
     /// is not an error: the surface is reconfigured and the next call draws.
-    pub fn draw(&mut self, gpu: &Gpu, mesh: &Mesh, clear: Rgba) -> Result<bool, String> {
+    pub fn draw(&mut self, gpu: &Gpu, mesh: &Mesh) -> Result<bool, String> {
         let tex = match self.surface.get_current_texture() {
             wgpu::CurrentSurfaceTexture::Success(t) => t,
             wgpu::CurrentSurfaceTexture::Suboptimal(t) => {
@@ -76,7 +75,7 @@ impl SurfaceTarget {
             }
         };
         let view = tex.texture.create_view(&Default::default());
-        self.painter.draw(gpu, &view, mesh, clear);
+        self.painter.draw(gpu, &view, mesh);
         gpu.queue.present(tex);
         Ok(true)
     }

@@ -94,7 +94,11 @@ impl LabView {
 
     /// The lab point under a CSS-pixel position (inverse of [`LabView::to_css`]; for editors).
     pub fn from_css(&self, x: f64, y: f64) -> Point {
-        let (px, py) = (x * self.viewport.pixel_ratio, y * self.viewport.pixel_ratio);
+        self.from_pixels(x * self.viewport.pixel_ratio, y * self.viewport.pixel_ratio)
+    }
+
+    /// The lab point under a device-pixel position (inverse of [`LabView::to_pixels`]).
+    pub fn from_pixels(&self, px: f64, py: f64) -> Point {
         Point::new(
             (px - self.left) / self.scale,
             self.lab_height - (py - self.top) / self.scale,

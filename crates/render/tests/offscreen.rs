@@ -23,8 +23,7 @@ fn offscreen_sample_frame_or_skip() {
     let (w, h) = (280u32, 160u32);
     let frame = sample::frame();
     let mesh = scene::build(&frame, Layers(Layers::WALLS), Viewport::new(w, h, 1.0));
-    let px =
-        rato_render::gpu::render_offscreen(&gpu, &mesh, w, h, palette::BACKGROUND).expect("render");
+    let px = rato_render::gpu::render_offscreen(&gpu, &mesh, w, h).expect("render");
     let at = |p: Point| {
         let (x, y) = mesh.view().to_pixels(p);
         let i = ((y as u32) * w + x as u32) as usize * 4;

@@ -92,7 +92,7 @@ impl Renderer {
         );
         self.view = Some(*mesh.view());
         self.target
-            .draw(&self.gpu, &mesh, palette::BACKGROUND)
+            .draw(&self.gpu, &mesh)
             .map_err(|e| JsError::new(&e))
     }
 

@@ -1,5 +1,6 @@
 // The stats line: simulated cycles per second and rendered frames per second over the last
-// second, plus the time of the first rendered frame since navigation.
+// second of running (the window restarts at Play, so idle time before a run never counts), plus
+// the time of the first rendered frame since navigation.
 import { setText } from "../ui/dom";
 
 export class Stats {
@@ -32,8 +33,20 @@ export class Stats {
     this.run.panelMs = 0;
   }
 
-  frame(now: number, cyclesRun: number): void {
+  /** Starts a new measuring window at `now` (Play). */
+  restartWindow(now: number): void {
+    this.frames = [now];
+    this.cycles = [{ t: now, n: 0 }];
+  }
+
+  /** Accounts a drawn frame (at any time: the first one is the first-frame time). */
+  drawn(now: number): void {
     if (this.firstFrameMs === null) this.firstFrameMs = now;
+  }
+
+  /** Accounts a frame drawn while running, with the cycles run since the previous one. */
+  frame(now: number, cyclesRun: number): void {
+    this.drawn(now);
     this.frames.push(now);
     this.cycles.push({ t: now, n: cyclesRun });
     const cut = now - 1000;

@@ -1,0 +1,41 @@
+// Summarises the throughput results of tests/perf.spec.ts (test-results/perf/*.json, one per
+// project × maze × repeat): the median over repeats of cycles/s and fps, cold and sustained,
+// against the issue's target (>= 5 000 cycles/s while drawing >= 30 fps).
+import { readdirSync, readFileSync } from "node:fs";
+
+const dir = "test-results/perf";
+const CPS = 5000;
+const FPS = 30;
+let files;
+try {
+  files = readdirSync(dir).filter((f) => f.endsWith(".json"));
+} catch {
+  files = [];
+}
+if (files.length === 0) {
+  console.error(`perf-report: no results in ${dir} (run: npx playwright test tests/perf.spec.ts)`);
+  process.exit(1);
+}
+const groups = new Map();
+for (const f of files) {
+  const r = JSON.parse(readFileSync(`${dir}/${f}`, "utf8"));
+  const key = `${r.project} ${r.maze}`;
+  if (!groups.has(key)) groups.set(key, []);
+  groups.get(key).push(r);
+}
+const median = (xs) => {
+  const s = [...xs].sort((a, b) => a - b);
+  const m = s.length >> 1;
+  return s.length % 2 ? s[m] : (s[m - 1] + s[m]) / 2;
+};
+const fmt = (cps, fps) => `${Math.round(cps)} cycles/s @ ${fps.toFixed(1)} fps${cps >= CPS && fps >= FPS ? " (meets)" : ""}`;
+console.log(`perf-report: medians over repeats; target >= ${CPS} cycles/s at >= ${FPS} fps`);
+for (const [key, rs] of [...groups].sort()) {
+  const cold = fmt(median(rs.map((r) => r.cold.cps)), median(rs.map((r) => r.cold.fps)));
+  const sus = fmt(median(rs.map((r) => r.sustained.cps)), median(rs.map((r) => r.sustained.fps)));
+  const range = (xs) => `${Math.min(...xs).toFixed(1)}–${Math.max(...xs).toFixed(1)}`;
+  console.log(
+    `${key} (${rs.length} repeats): sustained ${sus} [fps ${range(rs.map((r) => r.sustained.fps))}]; ` +
+      `cold ${cold}; first frame ${Math.round(median(rs.map((r) => r.firstFrameMs)))} ms`,
+  );
+}
