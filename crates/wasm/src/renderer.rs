@@ -1,6 +1,6 @@
 //! The canvas handle: a `rato-render` surface on an HTML canvas, WebGPU or WebGL2.
 
-use rato_render::{palette, scene, wgpu, Gpu, LabView, Layers, SurfaceTarget, Viewport};
+use rato_render::{scene, wgpu, Gpu, LabView, Layers, SurfaceTarget, Viewport};
 use wasm_bindgen::prelude::*;
 
 /// An opaque renderer bound to one canvas.
