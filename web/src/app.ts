@@ -69,7 +69,7 @@ export class App implements EditorHost {
   private drawn: Snapshot | null = null;
   /** Whether an animation frame has begun since the last draw. */
   private frameOpen = false;
-  /** Period of the sensor panel and plot refresh while running, ms. */
+  /** Period of the panels' refresh (run readout, sensors, plot) while running, ms. */
   static readonly PANEL_PERIOD_MS = 100;
 
   private constructor(
@@ -304,12 +304,13 @@ export class App implements EditorHost {
     this.dirty = false;
     this.drawn = snap;
     const s = snap.summary;
-    this.readout.update(s);
     const r = s.robots[0];
     this.plot.push(s.cycle, r?.ir ?? [], r?.pose_error);
-    // The heavier panels follow at most every PANEL_PERIOD_MS while running.
-    if (this.controller.mode !== "Running" || now - this.lastPanels >= App.PANEL_PERIOD_MS) {
+    // While running, the panels (text and plot) follow at most every PANEL_PERIOD_MS: faster
+    // text cannot be read, and every changed glyph costs layout, raster and compositing.
+    if (this.controller.mode !== "Running" || snap.over || now - this.lastPanels >= App.PANEL_PERIOD_MS) {
       this.lastPanels = now;
+      this.readout.update(s);
       this.sensors.update(s);
       this.plot.draw();
     }

@@ -11,6 +11,9 @@ export class Stats {
   peakCps = 0;
   lastCps = 0;
   lastFps = 0;
+  private lastShown = -Infinity;
+  /** The line's text changes at most this often (ms): readable, and cheap to lay out. */
+  static readonly TEXT_PERIOD_MS = 250;
 
   /** Totals while Running: wall time, cycles and drawn frames (the Targets' measurement). */
   readonly run = { ms: 0, cycles: 0, frames: 0, simMs: 0, drawMs: 0, panelMs: 0 };
@@ -57,6 +60,9 @@ export class Stats {
     const n = this.cycles.slice(1).reduce((a, c) => a + c.n, 0);
     this.lastCps = this.frames.length > 1 ? n / span : 0;
     if (span > 0.5) this.peakCps = Math.max(this.peakCps, this.lastCps);
-    setText(this.el, `${Math.round(this.lastCps)} cycles/s · ${Math.round(this.lastFps)} fps`);
+    if (now - this.lastShown >= Stats.TEXT_PERIOD_MS) {
+      this.lastShown = now;
+      setText(this.el, `${Math.round(this.lastCps)} cycles/s · ${Math.round(this.lastFps)} fps`);
+    }
   }
 }
