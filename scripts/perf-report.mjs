@@ -1,6 +1,7 @@
 // Summarises the throughput results of tests/perf.spec.ts (test-results/perf/*.json, one per
-// project × maze × repeat): the median over repeats of cycles/s and fps, cold and sustained,
-// against the issue's target (>= 5 000 cycles/s while drawing >= 30 fps).
+// project × maze × repeat): the median over repeats of cycles/s and fps (frames the app drew;
+// and frames the browser's compositor displayed), cold and sustained, against the issue's target
+// (>= 5 000 cycles/s while drawing >= 30 fps).
 import { readdirSync, readFileSync } from "node:fs";
 
 const dir = "test-results/perf";
@@ -34,8 +35,10 @@ for (const [key, rs] of [...groups].sort()) {
   const cold = fmt(median(rs.map((r) => r.cold.cps)), median(rs.map((r) => r.cold.fps)));
   const sus = fmt(median(rs.map((r) => r.sustained.cps)), median(rs.map((r) => r.sustained.fps)));
   const range = (xs) => `${Math.min(...xs).toFixed(1)}–${Math.max(...xs).toFixed(1)}`;
+  const shown = (part) => median(rs.map((r) => r[part].displayedFps ?? 0)).toFixed(1);
   console.log(
-    `${key} (${rs.length} repeats): sustained ${sus} [fps ${range(rs.map((r) => r.sustained.fps))}]; ` +
-      `cold ${cold}; first frame ${Math.round(median(rs.map((r) => r.firstFrameMs)))} ms`,
+    `${key} (${rs.length} repeats): sustained ${sus} [drawn fps ${range(rs.map((r) => r.sustained.fps))}; ` +
+      `displayed ${shown("sustained")} fps]; cold ${cold} [displayed ${shown("cold")} fps]; ` +
+      `first frame ${Math.round(median(rs.map((r) => r.firstFrameMs)))} ms`,
   );
 }

@@ -6,7 +6,10 @@
 // machine (headless Chromium draws with SwiftShader on the CPU), so they are logged, attached
 // and written to test-results/perf/ for `npm run perf:report`; only sane lower bounds far below
 // the target are asserted. "sim" is the worker's simulating time per drawn frame (it overlaps
-// drawing); "draw" and "panels" are the main thread's.
+// drawing); "draw" and "panels" are the main thread's. "displayed" counts the frames the
+// browser's display compositor actually drew (Display::DrawAndSwap in a Chrome trace between the
+// app's rato:run-start / rato:run-end marks): with the CPU saturated it can drop some of the
+// frames the app drew.
 import { mkdirSync, writeFileSync } from "node:fs";
 import { expect, test, type Page } from "@playwright/test";
 import { assertNoErrors, boot } from "./helpers";
@@ -48,8 +51,29 @@ function describe(r: RunTotals): string {
   );
 }
 
+interface TraceEvent {
+  name: string;
+  ph: string;
+  ts: number;
+}
+
+/** Frames the display compositor drew per second in each run window of `trace`, in run order. */
+function displayedFps(trace: { traceEvents: TraceEvent[] }): number[] {
+  const ev = trace.traceEvents;
+  const at = (name: string) => ev.filter((e) => e.name === name).map((e) => e.ts).sort((a, b) => a - b);
+  const starts = at("rato:run-start");
+  const ends = at("rato:run-end");
+  const swaps = ev.filter((e) => e.ph === "X" && e.name === "Display::DrawAndSwap").map((e) => e.ts);
+  return starts.map((a, i) => {
+    const z = ends.find((t) => t > a) ?? a;
+    const n = swaps.filter((t) => t >= a && t <= z).length;
+    return z > a ? n / ((z - a) / 1e6) : 0;
+  });
+}
+
 for (const { maze, minCycles } of RUNS) {
-  test(`top speed on ${maze}: logs cycles/s and fps, cold and sustained`, async ({ page }, info) => {
+  test(`top speed on ${maze}: logs cycles/s and fps, cold and sustained`, async ({ page, browser }, info) => {
+    await browser.startTracing(page, { categories: ["viz", "blink.user_timing"] });
     const b = await boot(page, `/?maze=${maze}&seed=1&speed=max&autoplay=1`);
     const cold = await runToEnd(page);
     const warm: RunTotals[] = [];
@@ -60,6 +84,11 @@ for (const { maze, minCycles } of RUNS) {
       warm.push(await runToEnd(page));
     }
     const line = await page.getByTestId("stats").textContent();
+    const shown = displayedFps(JSON.parse((await browser.stopTracing()).toString()));
+    expect(shown.length, "one rato:run-start / run-end window per run").toBe(WARM_RUNS + 1);
+    // Sustained displayed rate: frames over time, summed like the other totals.
+    const sumMs = warm.reduce((a, r) => a + r.ms, 0);
+    const shownSustained = warm.reduce((a, r, i) => a + shown[i + 1]! * r.ms, 0) / Math.max(sumMs, 1);
     const sum = warm.reduce<RunTotals>(
       (a, r) => ({
         ms: a.ms + r.ms,
@@ -72,18 +101,21 @@ for (const { maze, minCycles } of RUNS) {
       { ms: 0, cycles: 0, frames: 0, simMs: 0, drawMs: 0, panelMs: 0 },
     );
     const tag = `[${info.project.name}] ${maze}`;
-    console.log(`${tag} cold: ${describe(cold)}`);
-    warm.forEach((r, i) => console.log(`${tag} run ${i + 2}: ${describe(r)}`));
-    console.log(`${tag} sustained (runs 2–${WARM_RUNS + 1}): ${describe(sum)}; stats line at the end "${line}"`);
+    const disp = (f: number | undefined) => `; displayed ${(f ?? 0).toFixed(1)} fps`;
+    console.log(`${tag} cold: ${describe(cold)}${disp(shown[0])}`);
+    warm.forEach((r, i) => console.log(`${tag} run ${i + 2}: ${describe(r)}${disp(shown[i + 1])}`));
+    console.log(
+      `${tag} sustained (runs 2–${WARM_RUNS + 1}): ${describe(sum)}${disp(shownSustained)}; stats line at the end "${line}"`,
+    );
 
     const result = {
       project: info.project.name,
       maze,
       repeat: info.repeatEachIndex,
       firstFrameMs: b.firstFrameMs,
-      cold: { ...cold, ...rates(cold) },
-      sustained: { ...sum, ...rates(sum) },
-      runs: warm.map((r) => ({ ...r, ...rates(r) })),
+      cold: { ...cold, ...rates(cold), displayedFps: shown[0] },
+      sustained: { ...sum, ...rates(sum), displayedFps: shownSustained },
+      runs: warm.map((r, i) => ({ ...r, ...rates(r), displayedFps: shown[i + 1] })),
     };
     info.annotations.push({ type: "throughput", description: JSON.stringify(result) });
     mkdirSync("test-results/perf", { recursive: true });

@@ -85,6 +85,11 @@ export class App implements EditorHost {
     fillLegend(client.legend());
     this.toolbar = new Toolbar(this, client.agentNames(), catalogue);
     this.controller.onChange((to) => this.toolbar.reflect(to));
+    // User-timing marks around each run, for profilers (DevTools, the perf test's frame count).
+    this.controller.onChange((to, from) => {
+      if (to === "Running") performance.mark("rato:run-start");
+      else if (from === "Running") performance.mark("rato:run-end");
+    });
     bindKeys({ togglePlay: () => this.togglePlay(), step: () => this.step(1), reset: () => this.reset() });
     new ResizeObserver((entries) => {
       const box = entries[entries.length - 1]?.contentRect;
