@@ -27,6 +27,40 @@ let simMs = 0;
 const wake = new MessageChannel();
 wake.port1.onmessage = () => loop();
 
+/**
+ * A throwaway copy of the first run, stepped in short slices while nothing else happens after
+ * loading, so the engine compiles the simulator's hot code to its optimising tier before the
+ * user's first run instead of during it. It stops for good at the first request that runs,
+ * steps, resets or replaces the run, or after WARM_UP_CYCLES; it never touches the real run.
+ */
+let warmUp: SimHandle | null = null;
+let warmedUp = false;
+const WARM_UP_CYCLES = 2000;
+const WARM_UP_SLICE_MS = 8;
+
+function startWarmUp(source: Parameters<typeof SimHandle.create>[0], config: Parameters<typeof SimHandle.create>[1]): void {
+  try {
+    warmUp = SimHandle.create(source, config);
+  } catch {
+    return; // the real run was built from the same input; nothing to warm if this fails
+  }
+  let done = 0;
+  const slice = () => {
+    const w = warmUp;
+    if (!w) return;
+    const t0 = performance.now();
+    while (done < WARM_UP_CYCLES && !w.isOver && performance.now() - t0 < WARM_UP_SLICE_MS) done += w.step(1);
+    if (done < WARM_UP_CYCLES && !w.isOver) setTimeout(slice, 0);
+    else stopWarmUp();
+  };
+  setTimeout(slice, 0);
+}
+
+function stopWarmUp(): void {
+  warmUp?.free();
+  warmUp = null;
+}
+
 function current(): SimHandle {
   if (!sim) throw new Error("no run yet");
   return sim;
@@ -88,6 +122,7 @@ function schedule(): void {
 /** Handles one request; returns the reply's payload for requests that carry an id. */
 async function handle(req: Request): Promise<{ info?: RunInfo; snapshot?: Snapshot } | undefined> {
   if (req.type !== "snapshot") epoch += 1;
+  if (req.type !== "snapshot" && req.type !== "speed") stopWarmUp();
   switch (req.type) {
     case "init":
       await loadCompiled(req.module);
@@ -101,6 +136,10 @@ async function handle(req: Request): Promise<{ info?: RunInfo; snapshot?: Snapsh
       simMs = 0;
       scheduler.clear();
       const info: RunInfo = { labName: next.labName, warnings: next.warnings, walls: next.walls() };
+      if (!warmedUp) {
+        warmedUp = true;
+        startWarmUp(req.source, req.config);
+      }
       return { info, snapshot: snapshot() };
     }
     case "reset":
