@@ -69,6 +69,10 @@ export class App implements EditorHost {
   private drawn: Snapshot | null = null;
   /** Whether an animation frame has begun since the last draw. */
   private frameOpen = false;
+  /** Animation frames begun since the first draw. */
+  private framesSinceFirstDraw = 0;
+  /** Autoplay waits this many animation frames after the first draw. */
+  static readonly AUTOPLAY_AFTER_FRAMES = 2;
   /** Period of the panels' refresh (run readout, sensors, plot) while running, ms. */
   static readonly PANEL_PERIOD_MS = 100;
 
@@ -265,7 +269,10 @@ export class App implements EditorHost {
       this.banner.show("internal error: the renderer panicked (see the console); reload the page");
       return;
     }
-    if (autoplay && this.draws > 0 && this.controller.mode === "Idle") {
+    // Autoplay once the first drawn frame is on screen: a later animation frame begins only after
+    // the browser has composited the earlier ones (the first ones after loading can take long).
+    if (this.draws > 0) this.framesSinceFirstDraw += 1;
+    if (autoplay && this.framesSinceFirstDraw > App.AUTOPLAY_AFTER_FRAMES && this.controller.mode === "Idle") {
       this.play();
       autoplay = false;
     }
