@@ -92,7 +92,10 @@ export class App implements EditorHost {
     // User-timing marks around each run, for profilers (DevTools, the perf test's frame count).
     this.controller.onChange((to, from) => {
       if (to === "Running") performance.mark("rato:run-start");
-      else if (from === "Running") performance.mark("rato:run-end");
+      else if (from === "Running") {
+        performance.mark("rato:run-end");
+        this.stats.flush();
+      }
     });
     bindKeys({ togglePlay: () => this.togglePlay(), step: () => this.step(1), reset: () => this.reset() });
     new ResizeObserver((entries) => {
@@ -316,14 +319,13 @@ export class App implements EditorHost {
     this.dirty = false;
     this.drawn = snap;
     const s = snap.summary;
-    const r = s.robots[0];
-    this.plot.push(s.cycle, r?.ir ?? [], r?.pose_error);
     // While running, the panels (text and plot) follow at most every PANEL_PERIOD_MS: faster
     // text cannot be read, and every changed glyph costs layout, raster and compositing.
     if (this.controller.mode !== "Running" || snap.over || now - this.lastPanels >= App.PANEL_PERIOD_MS) {
       this.lastPanels = now;
       this.readout.update(s);
       this.sensors.update(s);
+      this.plot.setHistory(snap.history);
       this.plot.draw();
     }
     if (this.controller.mode === "Running") this.stats.frame(now, ran);

@@ -27,6 +27,6 @@ pub use agents::{by_name, names, UnknownAgent};
 pub use event::{Event, EventKind};
 pub use reactive::ReactiveAgent;
 pub use session::{Session, SessionError, SessionOptions};
-pub use slot::IoRecord;
+pub use slot::{HistorySample, IoRecord};
 pub use stats::RunStats;
 pub use summary::{RobotSummary, Summary};

@@ -12,7 +12,7 @@ use rato_types::Agent;
 
 use crate::agents;
 use crate::event::Event;
-use crate::slot::{IoRecord, Slot};
+use crate::slot::{HistorySample, IoRecord, Slot};
 
 /// Cycle cap of a session whose SimTime is 0 (untimed).
 pub const UNTIMED_MAX_CYCLES: u32 = 100_000;
@@ -22,6 +22,9 @@ pub const UNTIMED_MAX_CYCLES: u32 = 100_000;
 pub struct SessionOptions {
     /// Trail length per robot in positions (one per cycle). Default 3000.
     pub trail_len: usize,
+    /// Per-cycle sensor and pose-error samples kept per robot, for live plots
+    /// ([`Session::history`]). Default 400.
+    pub history_len: usize,
     /// Record every agent exchange (Measures in, Actions out) for replay tests. Default off.
     pub record_io: bool,
     /// Stop after this many cycles even if SimTime is later (or 0). Default: SimTime, or
@@ -33,6 +36,7 @@ impl Default for SessionOptions {
     fn default() -> Self {
         Self {
             trail_len: 3000,
+            history_len: 400,
             record_io: false,
             max_cycles: None,
         }
@@ -231,6 +235,15 @@ impl Session {
         &self.events
     }
 
+    /// The last [`SessionOptions::history_len`] cycles of robot `index` (0-based), oldest
+    /// first: what a live plot of its IR readings and pose error needs at any speed.
+    pub fn history(&self, index: usize) -> impl ExactSizeIterator<Item = &HistorySample> + '_ {
+        self.slots
+            .get(index)
+            .map(|s| s.history.iter())
+            .unwrap_or_default()
+    }
+
     /// The recorded exchanges of robot `index` (0-based); empty unless
     /// [`SessionOptions::record_io`].
     pub fn io(&self, index: usize) -> &[IoRecord] {
@@ -254,6 +267,13 @@ impl Session {
             let finished = matches!(truth.state, RobotState::Finished | RobotState::Removed);
             slot.observe_world(cycle, truth.collisions, finished, &mut self.events);
             slot.push_trail(truth.pose.position(), self.options.trail_len);
+            let estimated = slot.status.as_ref().and_then(|s| s.estimated_pose);
+            let sample = HistorySample {
+                cycle,
+                ir: slot.measures.ir,
+                pose_error: estimated.map(|e| e.position().distance(truth.pose.position())),
+            };
+            slot.push_history(sample, self.options.history_len);
         }
     }
 }

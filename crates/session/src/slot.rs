@@ -16,6 +16,17 @@ pub struct IoRecord {
     pub actions: Actions,
 }
 
+/// One cycle of a robot, as a live plot shows it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HistorySample {
+    /// The cycle.
+    pub cycle: u32,
+    /// The IR readings the agent received (`None`: not sent that cycle).
+    pub ir: [Option<f64>; rato_types::NUM_IR_SENSORS],
+    /// Distance between the agent's estimated position and the true one, if it reports one.
+    pub pose_error: Option<f64>,
+}
+
 /// The per-robot state of a session.
 pub(crate) struct Slot {
     /// The simulator's id for this robot (its grid position, 1-based).
@@ -31,6 +42,8 @@ pub(crate) struct Slot {
     pub actions: Actions,
     pub status: Option<AgentStatus>,
     pub trail: VecDeque<Point>,
+    /// The last cycles' plot samples (capped by `SessionOptions::history_len`).
+    pub history: VecDeque<HistorySample>,
     pub collisions_seen: u32,
     pub leds: Leds,
     pub targets_found: Vec<bool>,
@@ -50,6 +63,7 @@ impl Slot {
             actions: Actions::default(),
             status: None,
             trail: VecDeque::new(),
+            history: VecDeque::new(),
             collisions_seen: 0,
             leds: Leds::default(),
             targets_found: vec![false; n_targets],
@@ -154,6 +168,16 @@ impl Slot {
             self.trail.pop_front();
         }
         self.trail.push_back(p);
+    }
+
+    pub fn push_history(&mut self, sample: HistorySample, cap: usize) {
+        if cap == 0 {
+            return;
+        }
+        if self.history.len() >= cap {
+            self.history.pop_front();
+        }
+        self.history.push_back(sample);
     }
 
     fn push(&self, events: &mut Vec<Event>, cycle: u32, kind: EventKind) {

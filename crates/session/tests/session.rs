@@ -189,6 +189,41 @@ fn trail_is_capped() {
 }
 
 #[test]
+fn history_keeps_every_cycle_of_the_last_few_hundred() {
+    let maze = common::default_maze(short(300));
+    let options = SessionOptions {
+        history_len: 40,
+        ..SessionOptions::default()
+    };
+    let mut s = Session::from_names(maze, 1, &["paper"], options).unwrap_or_else(|e| panic!("{e}"));
+    s.step_n(25);
+    assert_eq!(
+        s.history(0).len(),
+        26,
+        "cycles 0 (the Time-0 Measures) to 25"
+    );
+    s.step_n(100);
+    let h: Vec<_> = s.history(0).copied().collect();
+    assert_eq!(h.len(), 40, "capped");
+    let cycles: Vec<u32> = h.iter().map(|x| x.cycle).collect();
+    assert_eq!(
+        cycles,
+        (s.time() - 39..=s.time()).collect::<Vec<_>>(),
+        "one per cycle, oldest first"
+    );
+    // The last sample is what the panels show for the same cycle.
+    let sum = s.summary();
+    let last = h[h.len() - 1];
+    assert_eq!(last.ir, sum.robots[0].ir);
+    assert_eq!(last.pose_error, sum.robots[0].pose_error);
+    assert!(
+        last.pose_error.is_some(),
+        "the paper agent reports an estimate"
+    );
+    assert_eq!(s.history(5).len(), 0, "no such robot");
+}
+
+#[test]
 fn several_robots_share_the_lab() {
     let maze = common::default_maze(short(200));
     let mut s = Session::from_names(

@@ -157,6 +157,20 @@ impl Sim {
         format!("{:016x}", self.session.digest())
     }
 
+    /// Robot 1's last cycles for the live plot, oldest first: six numbers per cycle (cycle, the
+    /// four IR readings, the pose error), NaN where a value is missing.
+    #[wasm_bindgen(js_name = plotHistory)]
+    pub fn plot_history(&self) -> Vec<f32> {
+        let nan = |v: Option<f64>| v.map_or(f32::NAN, |x| x as f32);
+        self.session
+            .history(0)
+            .flat_map(|h| {
+                let [a, b, c, d] = h.ir.map(nan);
+                [h.cycle as f32, a, b, c, d, nan(h.pose_error)]
+            })
+            .collect()
+    }
+
     /// The current render frame, serialised (postcard) for [`crate::renderer::Renderer::draw`],
     /// which may live in another module instance (the simulation runs in a Web Worker).
     #[wasm_bindgen(js_name = frameBytes)]

@@ -1,6 +1,7 @@
 // A live plot of the last few hundred cycles: the four IR readings and the pose error, drawn on
-// a canvas of its own (no charting dependency). One sample per drawn frame, x = cycle. The
-// canvas size comes from a ResizeObserver, so drawing never forces a layout mid-frame.
+// a canvas of its own (no charting dependency). Every cycle is plotted at any speed: each
+// snapshot carries the session's per-cycle history (`Sim.plotHistory`), x = cycle. The canvas
+// size comes from a ResizeObserver, so drawing never forces a layout mid-frame.
 const WINDOW_CYCLES = 400;
 const COLORS = ["#e03131", "#1c7ed6", "#2f9e44", "#9c36b5", "#111111"];
 const LABELS = ["IR front", "IR left", "IR right", "IR back", "pose error ×10"];
@@ -17,7 +18,10 @@ export class Plot {
   private css = { w: 0, h: 0 };
 
   constructor(private readonly canvas: HTMLCanvasElement) {
-    this.ctx = canvas.getContext("2d");
+    // A CPU-backed canvas: a few thousand short strokes rasterise faster on the CPU than through
+    // the GPU canvas path, and with a software GPU (SwiftShader) the GPU process is the one
+    // that also composites every frame of the maze view.
+    this.ctx = canvas.getContext("2d", { willReadFrequently: true });
     this.css = { w: canvas.clientWidth, h: canvas.clientHeight };
     new ResizeObserver((entries) => {
       const box = entries[entries.length - 1]?.contentRect;
@@ -29,15 +33,15 @@ export class Plot {
     this.samples = [];
   }
 
-  push(cycle: number, ir: ArrayLike<number | null | undefined>, poseError: number | null | undefined): void {
-    const last = this.samples[this.samples.length - 1];
-    if (last && last.cycle === cycle) return;
-    if (last && cycle < last.cycle) this.samples = [];
-    const v: number[] = [];
-    for (let i = 0; i < 4; i++) v.push(ir[i] ?? NaN);
-    v.push(poseError == null ? NaN : poseError * 10);
-    this.samples.push({ cycle, v });
-    while (this.samples.length > 0 && this.samples[0]!.cycle < cycle - WINDOW_CYCLES) this.samples.shift();
+  /** Replaces the samples with a snapshot's history: six numbers a cycle (cycle, 4 IR, pose error). */
+  setHistory(h: Float32Array): void {
+    const samples: Sample[] = [];
+    for (let i = 0; i + 6 <= h.length; i += 6) {
+      const err = h[i + 5]!;
+      samples.push({ cycle: h[i]!, v: [h[i + 1]!, h[i + 2]!, h[i + 3]!, h[i + 4]!, err * 10] });
+    }
+    const last = samples[samples.length - 1];
+    this.samples = last ? samples.filter((s) => s.cycle >= last.cycle - WINDOW_CYCLES) : samples;
   }
 
   draw(): void {

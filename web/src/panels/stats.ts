@@ -14,6 +14,8 @@ export class Stats {
   private lastShown = -Infinity;
   /** The line's text changes at most this often (ms): readable, and cheap to lay out. */
   static readonly TEXT_PERIOD_MS = 250;
+  /** Rates are shown once the window holds this much running time (s), or at the run's end. */
+  static readonly MIN_SPAN_S = 0.25;
 
   /** Totals while Running: wall time, cycles and drawn frames (the Targets' measurement). */
   readonly run = { ms: 0, cycles: 0, frames: 0, simMs: 0, drawMs: 0, panelMs: 0 };
@@ -60,9 +62,17 @@ export class Stats {
     const n = this.cycles.slice(1).reduce((a, c) => a + c.n, 0);
     this.lastCps = this.frames.length > 1 ? n / span : 0;
     if (span > 0.5) this.peakCps = Math.max(this.peakCps, this.lastCps);
-    if (now - this.lastShown >= Stats.TEXT_PERIOD_MS) {
-      this.lastShown = now;
-      setText(this.el, `${Math.round(this.lastCps)} cycles/s · ${Math.round(this.lastFps)} fps`);
-    }
+    // A rate over the first few ms of a run means nothing: wait for MIN_SPAN_S of it.
+    if (span >= Stats.MIN_SPAN_S && now - this.lastShown >= Stats.TEXT_PERIOD_MS) this.show(now);
+  }
+
+  /** Shows the latest figures now, however short the run was (at the end of a run). */
+  flush(now: number = performance.now()): void {
+    if (this.frames.length > 1) this.show(now);
+  }
+
+  private show(now: number): void {
+    this.lastShown = now;
+    setText(this.el, `${Math.round(this.lastCps)} cycles/s · ${Math.round(this.lastFps)} fps`);
   }
 }

@@ -14,6 +14,8 @@ export interface Snapshot {
   digest: string;
   /** The render frame, serialised (`Sim.frameBytes`), for `Renderer.draw`. */
   frame: Uint8Array;
+  /** Robot 1's last cycles for the plot (`Sim.plotHistory`: cycle, 4 IR, pose error per cycle). */
+  history: Float32Array;
   summary: Summary;
   /** Cycles run and ms spent simulating since the previous snapshot (the stats line). */
   ran: number;

@@ -74,6 +74,7 @@ function snapshot(): Snapshot {
     over: s.isOver,
     digest: s.digest(),
     frame: s.frameBytes(),
+    history: s.plotHistory(),
     summary: s.summary(),
     ran,
     simMs,
@@ -85,7 +86,7 @@ function snapshot(): Snapshot {
 
 function post(reply: Reply): void {
   const transfer: Transferable[] = [];
-  if ("snapshot" in reply && reply.snapshot) transfer.push(reply.snapshot.frame.buffer);
+  if ("snapshot" in reply && reply.snapshot) transfer.push(reply.snapshot.frame.buffer, reply.snapshot.history.buffer);
   if ("info" in reply && reply.info) transfer.push(reply.info.walls.buffer);
   port.postMessage(reply, { transfer });
 }
