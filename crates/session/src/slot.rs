@@ -161,23 +161,12 @@ impl Slot {
 
     /// Append a position to the trail, dropping the oldest beyond `cap`.
     pub fn push_trail(&mut self, p: Point, cap: usize) {
-        if cap == 0 {
-            return;
-        }
-        if self.trail.len() >= cap {
-            self.trail.pop_front();
-        }
-        self.trail.push_back(p);
+        push_capped(&mut self.trail, p, cap);
     }
 
+    /// Append a plot sample to the history, dropping the oldest beyond `cap`.
     pub fn push_history(&mut self, sample: HistorySample, cap: usize) {
-        if cap == 0 {
-            return;
-        }
-        if self.history.len() >= cap {
-            self.history.pop_front();
-        }
-        self.history.push_back(sample);
+        push_capped(&mut self.history, sample, cap);
     }
 
     fn push(&self, events: &mut Vec<Event>, cycle: u32, kind: EventKind) {
@@ -187,4 +176,15 @@ impl Slot {
             kind,
         });
     }
+}
+
+/// Appends `item` to `queue`, dropping the oldest items beyond `cap` (nothing is kept at 0).
+fn push_capped<T>(queue: &mut VecDeque<T>, item: T, cap: usize) {
+    if cap == 0 {
+        return;
+    }
+    while queue.len() >= cap {
+        queue.pop_front();
+    }
+    queue.push_back(item);
 }
