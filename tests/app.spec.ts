@@ -77,6 +77,12 @@ test("the default maze at top speed reaches FINISHED with success", async ({ pag
   );
   info.annotations.push({ type: "run", description: JSON.stringify(s.run) });
   expect(line).toMatch(/\d+ cycles\/s · \d+ fps/);
+  // The live plot holds every one of the last 400 cycles, though each drawn frame ran many.
+  const cycles = await page.evaluate(() => window.__rato!.plotCycles());
+  const end = await page.evaluate(() => window.__rato!.cycle());
+  expect(cycles.length).toBe(Math.min(400, end + 1));
+  expect(cycles[cycles.length - 1]).toBe(end);
+  expect(cycles.every((c, i) => i === 0 || c === cycles[i - 1]! + 1)).toBe(true);
   assertNoErrors(b);
 });
 

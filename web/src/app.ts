@@ -37,6 +37,8 @@ export interface TestHandle {
   };
   walls(): Float64Array;
   summary(): client.Summary;
+  /** The cycles the live plot holds, oldest first. */
+  plotCycles(): number[];
   palette(name: string): number[];
 }
 
@@ -369,6 +371,7 @@ export class App implements EditorHost {
       },
       walls: () => this.sim.info.walls.slice(),
       summary: () => this.sim.latest.summary,
+      plotCycles: () => this.plot.cycles(),
       palette: (name) => client.paletteColor(name),
     };
   }

@@ -33,6 +33,11 @@ export class Plot {
     this.samples = [];
   }
 
+  /** The cycles plotted, oldest first. */
+  cycles(): number[] {
+    return this.samples.map((s) => s.cycle);
+  }
+
   /** Replaces the samples with a snapshot's history: six numbers a cycle (cycle, 4 IR, pose error). */
   setHistory(h: Float32Array): void {
     const samples: Sample[] = [];
