@@ -49,6 +49,35 @@ test("loads with no console errors, shows the backend and draws walls and floor"
   assertNoErrors(b);
 });
 
+test.describe("on a high-DPI screen", () => {
+  test.use({ deviceScaleFactor: 2 });
+
+  test("the canvas has twice the device pixels and walls, floor and margin stay where they are", async ({ page }) => {
+    const b = await boot(page);
+    const size = await page.getByTestId("canvas").evaluate((c) => {
+      const canvas = c as HTMLCanvasElement;
+      return { w: canvas.width, h: canvas.height, cw: canvas.clientWidth, ch: canvas.clientHeight, dpr: window.devicePixelRatio };
+    });
+    expect(size.dpr).toBe(2);
+    expect(size.w).toBe(Math.round(size.cw * 2));
+    expect(size.h).toBe(Math.round(size.ch * 2));
+    const { wall, floor } = await wallAndFloorPoints(page);
+    const colors = await page.evaluate(() => ({
+      wall: window.__rato!.palette("wall"),
+      floor: window.__rato!.palette("floor"),
+      background: window.__rato!.palette("background"),
+    }));
+    await redrawn(page, () => page.getByTestId("layer-occupancy").uncheck());
+    // Beside the left edge: the margin outside, bare floor a few pixels inside the border.
+    const [w, f, outside, edgeIn] = await labPixels(page, [wall, floor, [-0.1, 7], [0.2, 7]]);
+    expect(near(w!, colors.wall), `wall at ${wall}: ${w}`).toBe(true);
+    expect(near(f!, colors.floor), `floor at ${floor}: ${f}`).toBe(true);
+    expect(near(outside!, colors.background), `outside: ${outside}`).toBe(true);
+    expect(near(edgeIn!, colors.floor), `just inside the border: ${edgeIn}`).toBe(true);
+    assertNoErrors(b);
+  });
+});
+
 test("Step runs exactly one cycle (button and → key)", async ({ page }) => {
   const b = await boot(page);
   expect(await cycle(page)).toBe(0);

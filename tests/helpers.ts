@@ -32,23 +32,28 @@ export async function redrawn(page: Page, action: () => Promise<unknown>): Promi
   await page.waitForFunction((d) => window.__rato!.stats().draws > d, d0);
 }
 
-/** RGBA of the canvas at the given lab points, from a screenshot of the canvas element. */
+/**
+ * RGBA of the canvas at the given lab points, from a screenshot of the canvas element (taken at
+ * device resolution, so CSS positions are scaled by the image / CSS width ratio).
+ */
 export async function labPixels(page: Page, points: [number, number][]): Promise<number[][]> {
   const css = await page.evaluate((pts) => pts.map(([x, y]) => window.__rato!.labToCss(x, y)), points);
+  const cssWidth = await page.getByTestId("canvas").evaluate((c) => c.clientWidth);
   const png = await page.getByTestId("canvas").screenshot();
   return page.evaluate(
-    async ({ b64, css }) => {
+    async ({ b64, css, cssWidth }) => {
       const img = new Image();
       img.src = `data:image/png;base64,${b64}`;
       await img.decode();
+      const k = img.width / cssWidth;
       const c = document.createElement("canvas");
       c.width = img.width;
       c.height = img.height;
       const ctx = c.getContext("2d", { willReadFrequently: true })!;
       ctx.drawImage(img, 0, 0);
-      return css.map((p) => (p ? Array.from(ctx.getImageData(Math.round(p[0]), Math.round(p[1]), 1, 1).data) : []));
+      return css.map((p) => (p ? Array.from(ctx.getImageData(Math.round(p[0] * k), Math.round(p[1] * k), 1, 1).data) : []));
     },
-    { b64: png.toString("base64"), css },
+    { b64: png.toString("base64"), css, cssWidth },
   );
 }
 
