@@ -3,33 +3,14 @@
 //! per wheel per cycle; GPS N(0, 0.5²) per axis. Sample sizes keep the checks within a few
 //! standard errors.
 
+mod common;
+
+use common::{corridor, grid_of};
 use rato_sim::Simulator;
-use rato_types::{Actions, Grid, GridPosition, Lab, Point, RobotSpec, SimParams, Wall};
+use rato_types::{Actions, RobotSpec, SimParams};
 
 fn corridor_sim(seed: u64, params: SimParams) -> (Simulator, u32) {
-    let c = Point::new;
-    let rect = |x0, y0, x1, y1| Wall {
-        height: 4.0,
-        corners: vec![c(x0, y0), c(x1, y0), c(x1, y1), c(x0, y1)],
-    };
-    let lab = Lab {
-        name: "corridor".into(),
-        width: 20.0,
-        height: 4.0,
-        walls: vec![
-            rect(0.0, 0.9, 20.0, 1.1),
-            rect(0.0, 2.9, 20.0, 3.1),
-            rect(10.9, 1.1, 11.1, 2.9),
-        ],
-        ..Lab::default()
-    };
-    let grid = Grid {
-        positions: vec![GridPosition {
-            position: c(10.0, 2.0),
-            heading_deg: 0.0,
-        }],
-    };
-    let mut s = Simulator::from_parts(lab, grid, params, seed);
+    let mut s = Simulator::from_parts(corridor(), grid_of(&[(10.0, 2.0, 0.0)]), params, seed);
     let id = s.register(&RobotSpec::default()).expect("register");
     (s, id)
 }

@@ -2,28 +2,16 @@
 //! registration, removal), a scripted competitive run through the score's states, and the
 //! shortest disc path on the default lab.
 
+mod common;
+
+use common::{grid_of, open_lab};
 use rato_sim::format::default_maze;
 use rato_sim::world::wall_geometry::WallSet;
 use rato_sim::{shortest_disc_path, RegisterError, RobotState, Simulator};
 use rato_types::{Actions, Grid, GridPosition, Lab, Leds, Point, RobotSpec, SimParams, Target};
 
 fn open_sim(starts: &[(f64, f64, f64)], params: SimParams) -> Simulator {
-    let lab = Lab {
-        name: "open".into(),
-        width: 28.0,
-        height: 14.0,
-        ..Lab::default()
-    };
-    let grid = Grid {
-        positions: starts
-            .iter()
-            .map(|&(x, y, d)| GridPosition {
-                position: Point::new(x, y),
-                heading_deg: d,
-            })
-            .collect(),
-    };
-    Simulator::from_parts(lab, grid, params, 11)
+    Simulator::from_parts(open_lab(), grid_of(starts), params, 11)
 }
 
 #[test]

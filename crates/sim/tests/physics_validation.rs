@@ -2,50 +2,11 @@
 //! step response, the IR readings in a 2-unit corridor (≈2.1 on the ±60° sensors, 2.5 facing
 //! a wall 0.9 away), the ground boundary at Radius − 0.5, latency, requests, switches.
 
+mod common;
+
+use common::{corridor, grid_of, open_lab};
 use rato_sim::Simulator;
-use rato_types::{Actions, Grid, GridPosition, Lab, Point, RobotSpec, SimParams, Target, Wall};
-
-fn rect(x0: f64, y0: f64, x1: f64, y1: f64) -> Wall {
-    let c = Point::new;
-    Wall {
-        height: 4.0,
-        corners: vec![c(x0, y0), c(x1, y0), c(x1, y1), c(x0, y1)],
-    }
-}
-
-fn grid(x: f64, y: f64, deg: f64) -> Grid {
-    Grid {
-        positions: vec![GridPosition {
-            position: Point::new(x, y),
-            heading_deg: deg,
-        }],
-    }
-}
-
-fn open_lab() -> Lab {
-    Lab {
-        name: "open".into(),
-        width: 28.0,
-        height: 14.0,
-        ..Lab::default()
-    }
-}
-
-/// A corridor along x, 2 units wide between 0.2-thick walls (faces at y = 1.1 and 2.9),
-/// closed by an end wall whose face is at x = 10.9.
-fn corridor() -> Lab {
-    Lab {
-        name: "corridor".into(),
-        width: 20.0,
-        height: 4.0,
-        walls: vec![
-            rect(0.0, 0.9, 20.0, 1.1),
-            rect(0.0, 2.9, 20.0, 3.1),
-            rect(10.9, 1.1, 11.1, 2.9),
-        ],
-        ..Lab::default()
-    }
-}
+use rato_types::{Actions, Grid, Lab, Point, RobotSpec, SimParams, Target};
 
 fn sim(lab: Lab, g: Grid, params: SimParams) -> (Simulator, u32) {
     let mut s = Simulator::from_parts(lab, g, params, 3);
@@ -55,7 +16,11 @@ fn sim(lab: Lab, g: Grid, params: SimParams) -> (Simulator, u32) {
 
 #[test]
 fn step_response_covers_the_filtered_distance() {
-    let (mut s, id) = sim(open_lab(), grid(2.0, 7.0, 0.0), SimParams::noiseless());
+    let (mut s, id) = sim(
+        open_lab(),
+        grid_of(&[(2.0, 7.0, 0.0)]),
+        SimParams::noiseless(),
+    );
     s.start();
     let mut expected = 2.0;
     for k in 1..=40 {
@@ -78,7 +43,11 @@ fn step_response_covers_the_filtered_distance() {
 
 #[test]
 fn corridor_ir_readings() {
-    let (s, id) = sim(corridor(), grid(10.0, 2.0, 0.0), SimParams::noiseless());
+    let (s, id) = sim(
+        corridor(),
+        grid_of(&[(10.0, 2.0, 0.0)]),
+        SimParams::noiseless(),
+    );
     let m = s.measures(id);
     assert_eq!(m.ir[0], Some(2.5), "front sensor 0.4 from the end wall");
     assert_eq!(
@@ -107,7 +76,11 @@ fn ground_boundary_at_radius_minus_half() {
         (10.0, 0),
         (11.0, -1),
     ] {
-        let (s, id) = sim(lab.clone(), grid(x, 7.0, 0.0), SimParams::noiseless());
+        let (s, id) = sim(
+            lab.clone(),
+            grid_of(&[(x, 7.0, 0.0)]),
+            SimParams::noiseless(),
+        );
         assert_eq!(s.measures(id).ground, Some(expect), "x = {x}");
     }
 }
@@ -115,7 +88,11 @@ fn ground_boundary_at_radius_minus_half() {
 #[test]
 fn collision_is_strict_and_freezes_position_not_heading() {
     // Robot 0.6 from the right border, pushing into it while turning.
-    let (mut s, id) = sim(open_lab(), grid(27.3, 7.0, 0.0), SimParams::noiseless());
+    let (mut s, id) = sim(
+        open_lab(),
+        grid_of(&[(27.3, 7.0, 0.0)]),
+        SimParams::noiseless(),
+    );
     s.start();
     let mut collided_at = None;
     for t in 1..=10 {
@@ -148,7 +125,7 @@ fn compass_latency_reports_defaults_first() {
         compass_latency: 2,
         ..SimParams::noiseless()
     };
-    let (mut s, id) = sim(open_lab(), grid(5.0, 7.0, 90.0), params);
+    let (mut s, id) = sim(open_lab(), grid_of(&[(5.0, 7.0, 90.0)]), params);
     // Registration made the first update: still the default.
     assert_eq!(s.measures(id).compass, Some(0.0));
     s.step();
@@ -164,7 +141,7 @@ fn requests_limit_and_requestable_sensors() {
         n_requests_per_cycle: 2,
         ..SimParams::noiseless()
     };
-    let (mut s, id) = sim(corridor(), grid(10.0, 2.0, 0.0), params);
+    let (mut s, id) = sim(corridor(), grid_of(&[(10.0, 2.0, 0.0)]), params);
     assert_eq!(
         s.measures(id).ir,
         [None; 4],
@@ -200,7 +177,7 @@ fn switches_gps_beacon_compass() {
         compass_sensor: false,
         ..SimParams::noiseless()
     };
-    let (s, id) = sim(lab, grid(10.0, 2.0, 0.0), params);
+    let (s, id) = sim(lab, grid_of(&[(10.0, 2.0, 0.0)]), params);
     let m = s.measures(id);
     assert_eq!(m.compass, None);
     let off = s.robot(id).gps_offset;
@@ -219,7 +196,7 @@ fn absurd_inputs_never_panic_or_hang() {
     for heading in [1e300, f64::NAN, -7.2e9] {
         let mut s = Simulator::from_parts(
             corridor(),
-            grid(10.0, 2.0, heading),
+            grid_of(&[(10.0, 2.0, heading)]),
             SimParams::default(),
             9,
         );
@@ -239,7 +216,7 @@ fn absurd_inputs_never_panic_or_hang() {
         height: 0.0,
         ..Lab::default()
     };
-    let mut s = Simulator::from_parts(empty, grid(5.0, 5.0, 0.0), SimParams::default(), 1);
+    let mut s = Simulator::from_parts(empty, grid_of(&[(5.0, 5.0, 0.0)]), SimParams::default(), 1);
     let id = s.register(&RobotSpec::default()).expect("register");
     s.start();
     s.step();
