@@ -25,6 +25,15 @@ async function wallAndFloorPoints(page: import("@playwright/test").Page): Promis
   });
 }
 
+/** The palette's wall, floor and background colours (RGBA). */
+function labColors(page: import("@playwright/test").Page): Promise<{ wall: number[]; floor: number[]; background: number[] }> {
+  return page.evaluate(() => ({
+    wall: window.__rato!.palette("wall"),
+    floor: window.__rato!.palette("floor"),
+    background: window.__rato!.palette("background"),
+  }));
+}
+
 test("loads with no console errors, shows the backend and draws walls and floor", async ({ page }, info) => {
   const b = await boot(page);
   info.annotations.push({ type: "first-frame-ms", description: b.firstFrameMs.toFixed(0) });
@@ -35,11 +44,7 @@ test("loads with no console errors, shows the backend and draws walls and floor"
   expect(b.firstFrameMs).toBeLessThan(1500);
 
   const { wall, floor } = await wallAndFloorPoints(page);
-  const colors = await page.evaluate(() => ({
-    wall: window.__rato!.palette("wall"),
-    floor: window.__rato!.palette("floor"),
-    background: window.__rato!.palette("background"),
-  }));
+  const colors = await labColors(page);
   // The occupancy map (drawn under the true walls) is switched off so the floor is bare.
   await redrawn(page, () => page.getByTestId("layer-occupancy").uncheck());
   const [w, f, outside] = await labPixels(page, [wall, floor, [-0.1, 7]]);
@@ -62,11 +67,7 @@ test.describe("on a high-DPI screen", () => {
     expect(size.w).toBe(Math.round(size.cw * 2));
     expect(size.h).toBe(Math.round(size.ch * 2));
     const { wall, floor } = await wallAndFloorPoints(page);
-    const colors = await page.evaluate(() => ({
-      wall: window.__rato!.palette("wall"),
-      floor: window.__rato!.palette("floor"),
-      background: window.__rato!.palette("background"),
-    }));
+    const colors = await labColors(page);
     await redrawn(page, () => page.getByTestId("layer-occupancy").uncheck());
     // Beside the left edge: the margin outside, bare floor a few pixels inside the border.
     const [w, f, outside, edgeIn] = await labPixels(page, [wall, floor, [-0.1, 7], [0.2, 7]]);
