@@ -32,12 +32,13 @@ pub fn build(frame: &Frame, layers: Layers, viewport: Viewport) -> Mesh {
     let map = frame
         .occupancy
         .as_ref()
-        .filter(|occ| layers.has(Layers::OCCUPANCY) && covers_lab(occ, w, h));
-    let under = map.map_or(palette::FLOOR, |occ| cell_color(dominant_state(occ)));
+        .filter(|occ| layers.has(Layers::OCCUPANCY) && covers_lab(occ, w, h))
+        .map(|occ| (occ, dominant_state(occ)));
+    let under = map.map_or(palette::FLOOR, |(_, state)| cell_color(state));
     let mut m = Mesh::new(view, under);
     margins(&mut m, w, h, palette::BACKGROUND);
     match map {
-        Some(occ) => occupancy(&mut m, occ, w, h, Some(dominant_state(occ))),
+        Some((occ, state)) => occupancy(&mut m, occ, w, h, Some(state)),
         // A map that leaves part of the lab uncovered is drawn cell by cell on the floor.
         None => match &frame.occupancy {
             Some(occ) if layers.has(Layers::OCCUPANCY) => occupancy(&mut m, occ, w, h, None),

@@ -2,7 +2,7 @@
 // runs cycles at the requested speed on its own clock (sim/scheduler.ts) and answers the app's
 // requests (sim/protocol.ts) with snapshots. It never draws; the main thread renders the
 // latest snapshot, so simulating and drawing overlap on two cores.
-import { hasPanicked, loadCompiled, SimHandle } from "./client";
+import { hasPanicked, loadCompiled, SimHandle, type MazeSource, type RunConfig } from "./client";
 import type { Reply, Request, RunInfo, Snapshot } from "./protocol";
 import { Scheduler } from "./scheduler";
 
@@ -38,7 +38,7 @@ let warmedUp = false;
 const WARM_UP_CYCLES = 2000;
 const WARM_UP_SLICE_MS = 8;
 
-function startWarmUp(source: Parameters<typeof SimHandle.create>[0], config: Parameters<typeof SimHandle.create>[1]): void {
+function startWarmUp(source: MazeSource, config: RunConfig): void {
   try {
     warmUp = SimHandle.create(source, config);
   } catch {
