@@ -16,7 +16,7 @@ import { RemoteSim } from "./sim/remote";
 import type { Speed } from "./sim/scheduler";
 import { Banner } from "./ui/banner";
 import { Controller, type Mode } from "./ui/controller";
-import { byId, setText } from "./ui/dom";
+import { byId, observeCssSize, setText } from "./ui/dom";
 import { bindKeys } from "./ui/keyboard";
 import { readParams, writeParams } from "./ui/params";
 import { Toolbar } from "./ui/toolbar";
@@ -100,10 +100,7 @@ export class App implements EditorHost {
       }
     });
     bindKeys({ togglePlay: () => this.togglePlay(), step: () => this.step(1), reset: () => this.reset() });
-    new ResizeObserver((entries) => {
-      const box = entries[entries.length - 1]?.contentRect;
-      if (box) this.cssSize = { w: box.width, h: box.height };
-    }).observe(renderer.canvas);
+    observeCssSize(renderer.canvas, (w, h) => (this.cssSize = { w, h }));
     setText(byId("backend"), renderer.backend);
     byId("backend").title = renderer.adapter;
   }

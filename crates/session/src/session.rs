@@ -267,11 +267,10 @@ impl Session {
             let finished = matches!(truth.state, RobotState::Finished | RobotState::Removed);
             slot.observe_world(cycle, truth.collisions, finished, &mut self.events);
             slot.push_trail(truth.pose.position(), self.options.trail_len);
-            let estimated = slot.status.as_ref().and_then(|s| s.estimated_pose);
             let sample = HistorySample {
                 cycle,
                 ir: slot.measures.ir,
-                pose_error: estimated.map(|e| e.position().distance(truth.pose.position())),
+                pose_error: slot.pose_error(truth.pose),
             };
             slot.push_history(sample, self.options.history_len);
         }

@@ -3,7 +3,7 @@
 
 use std::collections::VecDeque;
 
-use rato_types::{Actions, Agent, AgentStatus, Leds, Measures, Point};
+use rato_types::{Actions, Agent, AgentStatus, Leds, Measures, Point, Pose};
 
 use crate::event::{Event, EventKind};
 
@@ -157,6 +157,17 @@ impl Slot {
             self.finished = true;
             self.push(events, cycle, EventKind::Finished);
         }
+    }
+
+    /// The agent's estimated pose (lab frame), if it reports one.
+    pub fn estimated_pose(&self) -> Option<Pose> {
+        self.status.as_ref().and_then(|s| s.estimated_pose)
+    }
+
+    /// Distance between the agent's estimated position and `truth`, if it reports an estimate.
+    pub fn pose_error(&self, truth: Pose) -> Option<f64> {
+        self.estimated_pose()
+            .map(|e| e.position().distance(truth.position()))
     }
 
     /// Append a position to the trail, dropping the oldest beyond `cap`.

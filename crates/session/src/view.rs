@@ -52,7 +52,7 @@ impl Session {
         let truth = self.sim.robot(slot.id);
         RobotView {
             pose: truth.pose,
-            estimated: slot.status.as_ref().and_then(|s| s.estimated_pose),
+            estimated: slot.estimated_pose(),
             collided: truth.collided,
             ir_angles: truth.ir_angles.to_vec(),
             ir_values: slot.measures.ir.iter().map(|v| v.unwrap_or(0.0)).collect(),
@@ -73,7 +73,7 @@ impl Session {
     fn robot_summary(&self, slot: &Slot) -> RobotSummary {
         let truth = self.sim.robot(slot.id);
         let stats = self.sim.stats(slot.id);
-        let estimated = slot.status.as_ref().and_then(|s| s.estimated_pose);
+        let estimated = slot.estimated_pose();
         let m = &slot.measures;
         RobotSummary {
             id: slot.id,
@@ -94,7 +94,7 @@ impl Session {
             bumper: m.collision,
             estimated_pose: estimated,
             true_pose: truth.pose,
-            pose_error: estimated.map(|e| e.position().distance(truth.pose.position())),
+            pose_error: slot.pose_error(truth.pose),
             heading_error_deg: estimated
                 .map(|e| wrap_deg((e.heading - truth.pose.heading).to_degrees())),
             visited: stats.visited,

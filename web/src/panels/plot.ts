@@ -2,6 +2,8 @@
 // a canvas of its own (no charting dependency). Every cycle is plotted at any speed: each
 // snapshot carries the session's per-cycle history (`Sim.plotHistory`), x = cycle. The canvas
 // size comes from a ResizeObserver, so drawing never forces a layout mid-frame.
+import { observeCssSize } from "../ui/dom";
+
 const WINDOW_CYCLES = 400;
 const COLORS = ["#e03131", "#1c7ed6", "#2f9e44", "#9c36b5", "#111111"];
 const LABELS = ["IR front", "IR left", "IR right", "IR back", "pose error ×10"];
@@ -23,10 +25,7 @@ export class Plot {
     // that also composites every frame of the maze view.
     this.ctx = canvas.getContext("2d", { willReadFrequently: true });
     this.css = { w: canvas.clientWidth, h: canvas.clientHeight };
-    new ResizeObserver((entries) => {
-      const box = entries[entries.length - 1]?.contentRect;
-      if (box) this.css = { w: box.width, h: box.height };
-    }).observe(canvas);
+    observeCssSize(canvas, (w, h) => (this.css = { w, h }));
   }
 
   clear(): void {

@@ -145,12 +145,11 @@ export class SimHandle {
   walls(): Float64Array {
     return this.inner.walls();
   }
-  /** The render frame, serialised for `RendererHandle.draw` (a copy, transferable). */
   /** Robot 1's last cycles, six numbers each: cycle, the four IR readings, the pose error. */
   plotHistory(): Float32Array {
     return this.inner.plotHistory();
   }
-
+  /** The render frame, serialised for `RendererHandle.draw` (a copy, transferable). */
   frameBytes(): Uint8Array {
     return this.inner.frameBytes();
   }

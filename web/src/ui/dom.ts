@@ -22,3 +22,14 @@ export function h<K extends keyof HTMLElementTagNameMap>(
   el.append(...children);
   return el;
 }
+
+/**
+ * Calls `onSize(width, height)` (CSS px) whenever `el`'s content box changes size: reading
+ * `clientWidth` once a frame instead would force a layout mid-frame.
+ */
+export function observeCssSize(el: Element, onSize: (w: number, h: number) => void): void {
+  new ResizeObserver((entries) => {
+    const box = entries[entries.length - 1]?.contentRect;
+    if (box) onSize(box.width, box.height);
+  }).observe(el);
+}
