@@ -78,6 +78,13 @@ pub struct PathfinderAgent {
     /// Estimated headings of the last cycles (newest last), as long as the longest IR filter.
     pub(crate) recent_headings: std::collections::VecDeque<f64>,
     pub(crate) leds: Leds,
+    /// The any-angle path being followed on a leg over known cells (profile `swift`).
+    pub(crate) pursuit: Option<crate::pursuit::Pursuit>,
+    /// Cycle of the last contact replan of a pursuit leg.
+    pub(crate) contact_replan: u32,
+    /// Contacts during the current pursuit leg; at [`crate::decisions`]' limit the leg falls
+    /// back to cell-centre waypoints and the PD follower.
+    pub(crate) leg_contacts: u32,
     display_origin: Point,
 }
 
@@ -133,6 +140,9 @@ impl PathfinderAgent {
             last_replan_reason: String::new(),
             recent_headings: Default::default(),
             leds: Leds::default(),
+            pursuit: None,
+            contact_replan: 0,
+            leg_contacts: 0,
             display_origin: Point::default(),
             config,
         }
@@ -256,6 +266,10 @@ impl Agent for PathfinderAgent {
         };
         mapping::integrate(&mut self.grid, self.pose.pose, &distances, &self.config);
         self.cover();
+        self.scratch.window = self
+            .config
+            .search_margin_cells
+            .and_then(|m| self.grid.observed_window(m));
 
         if self.state == AgentState::Stopped && (m.buttons.start || m.time > 0) {
             self.set_state(AgentState::ExploringObjective);

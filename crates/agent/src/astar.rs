@@ -40,6 +40,9 @@ pub fn astar(
             if nx < 0 || ny < 0 || nx as usize >= w || ny as usize >= grid.height() {
                 continue;
             }
+            if !s.in_window(nx, ny) {
+                continue;
+            }
             let j = ny as usize * w + nx as usize;
             let r = if g < relax { 0 } else { clearance };
             if j != goal && !passable(grid, nx, ny, mode, r) {

@@ -200,6 +200,16 @@ pub struct AgentConfig {
     /// mean of readings taken at different headings paints walls across open corridors when the
     /// robot turns in place). `None` = always filtered (paper). Default `None`; `tuned` 10°.
     pub raw_mapping_turn_deg: Option<f64>,
+    /// Planner searches stay inside the map's observed bounding box grown by this many grid
+    /// cells ([`crate::search::SearchScratch::window`]): their cost follows what the robot has
+    /// seen, not the grid's allocation (a failed search over UNKNOWN space otherwise floods the
+    /// whole 1 056 × 1 056 grid). `None` = the whole grid (paper, tuned). `swift`: 24 (three
+    /// maze squares: room for optimistic paths round the known region).
+    pub search_margin_cells: Option<usize>,
+    /// Drive the legs over known cells (back to the target, and home) along an any-angle path
+    /// pulled taut over the known map with this follower ([`crate::smooth`],
+    /// [`crate::pursuit`]); `None` = cell-centre waypoints with the PD follower (paper, tuned).
+    pub pursuit: Option<crate::pursuit::PursuitConfig>,
 }
 
 impl Default for AgentConfig {
@@ -208,13 +218,47 @@ impl Default for AgentConfig {
     }
 }
 
-/// Names accepted by [`AgentConfig::profile`].
-pub const PROFILES: &[&str] = &["paper", "paper-text", "tuned"];
+/// One named profile: its name, a one-line summary (CLI help, web picker) and its constants.
+#[derive(Debug, Clone, Copy)]
+pub struct Profile {
+    /// The name [`AgentConfig::profile`] accepts, e.g. `swift`.
+    pub name: &'static str,
+    /// What the profile is, in one line.
+    pub summary: &'static str,
+    /// Builds its constants.
+    pub build: fn() -> AgentConfig,
+}
+
+/// Every profile, the recommended one ([`RECOMMENDED`]) first: the one table that the CLI
+/// help, `rato_session::agents::by_name` and the web picker read.
+pub const PROFILES: &[Profile] = &[
+    Profile {
+        name: "swift",
+        summary: "recommended: tuned's mapping, planners bounded to what was seen, a smooth \
+                  any-angle return at top speed",
+        build: AgentConfig::swift,
+    },
+    Profile {
+        name: "paper",
+        summary: "the seed paper's author's final code (2016), with its documented failure fixes",
+        build: AgentConfig::paper,
+    },
+    Profile {
+        name: "paper-text",
+        summary: "paper with the position-correction thresholds printed in the paper",
+        build: AgentConfig::paper_text,
+    },
+    Profile {
+        name: "tuned",
+        summary: "round-1 improvements: lattice walls and localisation, full power, clearance A*",
+        build: AgentConfig::tuned,
+    },
+];
+
+/// The recommended profile's name (the default of the CLI and the web app).
+pub const RECOMMENDED: &str = "swift";
 
 impl AgentConfig {
-    /// Names accepted by [`AgentConfig::profile`] (same list as the free [`PROFILES`]).
-    pub const PROFILES: &'static [&'static str] = PROFILES;
-
     /// The seed paper's author's final values (the default profile).
     pub fn paper() -> Self {
         Self {
@@ -271,6 +315,8 @@ impl AgentConfig {
             corner_clearance: None,
             explore_turn_penalty_cells: 0,
             raw_mapping_turn_deg: None,
+            search_margin_cells: None,
+            pursuit: None,
         }
     }
 
@@ -302,14 +348,24 @@ impl AgentConfig {
         }
     }
 
+    /// The recommended profile (see the crate docs): `tuned`'s mapping and localisation with
+    /// planner searches bounded to the observed map.
+    pub fn swift() -> Self {
+        Self {
+            name: "swift".into(),
+            search_margin_cells: Some(24),
+            pursuit: Some(crate::pursuit::PursuitConfig::default()),
+            home_reached: 0.5,
+            ..Self::tuned()
+        }
+    }
+
     /// A named profile (see [`PROFILES`]), or `None` for an unknown name.
     pub fn profile(name: &str) -> Option<Self> {
-        match name {
-            "paper" => Some(Self::paper()),
-            "paper-text" => Some(Self::paper_text()),
-            "tuned" => Some(Self::tuned()),
-            _ => None,
-        }
+        PROFILES
+            .iter()
+            .find(|p| p.name == name)
+            .map(|p| (p.build)())
     }
 
     /// Occupancy cells per maze square (8 by default).
@@ -329,10 +385,11 @@ mod tests {
 
     #[test]
     fn every_listed_profile_resolves_and_unknown_does_not() {
-        for name in PROFILES {
-            let c = AgentConfig::profile(name).expect("listed profile");
-            assert_eq!(&c.name, name);
+        for p in PROFILES {
+            let c = AgentConfig::profile(p.name).expect("listed profile");
+            assert_eq!(c.name, p.name);
         }
+        assert_eq!(PROFILES[0].name, RECOMMENDED);
         assert!(AgentConfig::profile("nope").is_none());
     }
 

@@ -22,6 +22,13 @@ const TIME_CHECK_REFRESH: u32 = 10;
 /// Consecutive bumped cycles after which a return leg replans from where the robot is.
 const BUMP_STREAK_REPLAN: u32 = 8;
 
+/// Cycles between two contact replans of a pursuit leg.
+const CONTACT_REPLAN_CYCLES: u32 = 5;
+
+/// Contact replans after which a pursuit leg falls back to cell-centre waypoints (the PD
+/// follower, slower but proven in tight spots).
+const LEG_CONTACT_LIMIT: u32 = 2;
+
 /// Trips through weak walls (Traverse::Hopeful) allowed between two ordinary exploration goals.
 const MAX_HOPEFUL_TRIPS: u32 = 2;
 
@@ -320,6 +327,15 @@ impl PathfinderAgent {
 
     fn go_to_objective(&mut self, reason: &str) {
         self.replanned(reason);
+        if let (Some(obj), Some(_)) = (self.objective, self.config.pursuit) {
+            let end = self.objective_point;
+            self.waypoints.clear();
+            self.probe = None;
+            self.leg_contacts = 0;
+            self.pursue(obj, end);
+            self.set_state(AgentState::ReturnToObjective);
+            return;
+        }
         let cells = self.path_to_objective();
         let robot = self.pose.pose.position();
         self.waypoints = self.path_waypoints(&cells, robot);
@@ -383,6 +399,23 @@ impl PathfinderAgent {
     }
 
     fn return_to_objective(&mut self) -> (f64, f64) {
+        if self.on_target() && self.config.pursuit.is_some() {
+            self.replanned("on target: any-angle return planned");
+            self.leg_contacts = 0;
+            self.pursue(self.start_cell, Some(Point::new(0.0, 0.0)));
+            self.return_waypoints = self
+                .pursuit
+                .as_ref()
+                .map(|p| p.path().to_vec())
+                .unwrap_or_default();
+            self.set_state(AgentState::PrepareToReturn);
+            return self.prepare_to_return();
+        }
+        if self.config.pursuit.is_some() && self.leg_contacts < LEG_CONTACT_LIMIT {
+            let obj = self.objective.unwrap_or(self.start_cell);
+            let end = self.objective_point;
+            return self.pursue_leg(obj, end);
+        }
         if self.on_target() {
             let (cl, relax) = (
                 &self.config.astar_clearance_cells,
@@ -420,7 +453,13 @@ impl PathfinderAgent {
     }
 
     fn prepare_to_return(&mut self) -> (f64, f64) {
-        let Some(&first) = self.waypoints.first() else {
+        let pc = self.config.pursuit.unwrap_or_default();
+        let robot = self.pose.pose.position();
+        let aim = match self.pursuit.as_mut() {
+            Some(p) => p.goal(robot, &pc),
+            None => self.waypoints.first().copied(),
+        };
+        let Some(first) = aim else {
             self.leds.returning = Some(true);
             self.set_state(AgentState::ReturnToStart);
             return (0.0, 0.0);
@@ -442,6 +481,9 @@ impl PathfinderAgent {
             self.leds.end = Some(true);
             return (0.0, 0.0);
         }
+        if self.config.pursuit.is_some() && self.leg_contacts < LEG_CONTACT_LIMIT {
+            return self.pursue_leg(self.start_cell, Some(home));
+        }
         if self.blocked_ahead() || self.stuck_returning() {
             self.replan_known_to(self.start_cell);
             self.return_waypoints = self.waypoints.clone();
@@ -450,6 +492,72 @@ impl PathfinderAgent {
             return self.pd.follow(self.pose.pose, home, &self.config);
         }
         self.follow()
+    }
+
+    /// Plans the any-angle path over known cells (else optimistic ones) from the robot to
+    /// `goal`, ending at `end` (default: the goal cell's centre), and follows it from now on.
+    fn pursue(&mut self, goal: usize, end: Option<Point>) {
+        let Some(pc) = self.config.pursuit else {
+            return;
+        };
+        let (cl, relax) = (
+            &self.config.astar_clearance_cells,
+            self.config.clearance_relax_cells,
+        );
+        let from = self.robot_cell();
+        let cells = [Traverse::Known, Traverse::Optimistic]
+            .into_iter()
+            .find_map(|t| {
+                astar_with_fallback(&self.grid, from, goal, t, cl, relax, &mut self.scratch)
+            })
+            .unwrap_or_default();
+        let robot = self.pose.pose.position();
+        let mut path = crate::smooth::pull(&self.grid, &cells, robot, pc.clearance);
+        if let (Some(e), Some(last)) = (end, path.last_mut()) {
+            *last = e;
+        }
+        if path.len() < 2 {
+            path = vec![robot, end.unwrap_or(self.grid.center(goal))];
+        }
+        self.exploration_cells = cells;
+        self.pursuit = Some(crate::pursuit::Pursuit::new(path));
+    }
+
+    /// One cycle of a pursuit leg toward `goal` (`end`): replans after a contact (at most every
+    /// few cycles) or when stuck, and drives the pursuit follower.
+    fn pursue_leg(&mut self, goal: usize, end: Option<Point>) -> (f64, f64) {
+        let pc = self.config.pursuit.unwrap_or_default();
+        let contact = self.bumped && self.time >= self.contact_replan + CONTACT_REPLAN_CYCLES;
+        if self.pursuit.is_none() || contact || self.stuck_returning() {
+            if contact {
+                self.contact_replan = self.time;
+                self.leg_contacts += 1;
+                if self.leg_contacts >= LEG_CONTACT_LIMIT {
+                    // Tight spot: the rest of this leg on cell-centre waypoints.
+                    self.replanned("contacts: back to cell-centre waypoints");
+                    self.pursuit = None;
+                    self.replan_known_to(goal);
+                    if self.state == AgentState::ReturnToStart {
+                        self.return_waypoints = self.waypoints.clone();
+                    }
+                    return self.follow();
+                }
+                self.replanned("contact: any-angle path replanned");
+            }
+            self.pursue(goal, end);
+            if self.state == AgentState::ReturnToStart {
+                self.return_waypoints = self
+                    .pursuit
+                    .as_ref()
+                    .map(|p| p.path().to_vec())
+                    .unwrap_or_default();
+            }
+        }
+        let (pose, out) = (self.pose.pose, self.pose.outputs());
+        self.pursuit
+            .as_mut()
+            .and_then(|p| p.command(pose, out, &pc))
+            .unwrap_or((0.0, 0.0))
     }
 
     /// Follows the waypoint list with the PD controller, popping reached waypoints.

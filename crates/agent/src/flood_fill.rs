@@ -88,6 +88,9 @@ pub fn nearest_unknown_in(
         let (x, y) = ((i % w) as isize, (i / w) as isize);
         for (dx, dy) in NEIGHBOURS {
             let (nx, ny) = (x + dx, y + dy);
+            if !s.in_window(nx, ny) {
+                continue;
+            }
             let r = if g < relax { 0 } else { clearance };
             if !passable(grid, nx, ny, mode, r) {
                 continue;
@@ -151,6 +154,9 @@ pub fn nearest_uncovered(
         let (x, y) = ((i % w) as isize, (i / w) as isize);
         for (dx, dy) in NEIGHBOURS {
             let (nx, ny) = (x + dx, y + dy);
+            if !s.in_window(nx, ny) {
+                continue;
+            }
             let r = if g < relax { 0 } else { clearance };
             let inside = nx >= 0 && ny >= 0 && (nx as usize) < w && (ny as usize) < grid.height();
             // A cell the robot centre stood in is passable whatever the (over-marked) walls

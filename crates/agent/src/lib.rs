@@ -57,13 +57,15 @@ pub mod mapping;
 pub mod occupancy;
 pub mod path;
 pub mod pose;
+pub mod pursuit;
 mod recovery;
 pub mod search;
 pub mod sensing;
+pub mod smooth;
 pub mod state;
 
 pub use agent::PathfinderAgent;
-pub use config::{AgentConfig, CorrectionConfig, PROFILES};
+pub use config::{AgentConfig, CorrectionConfig, Profile, PROFILES, RECOMMENDED};
 pub use occupancy::OccupancyGrid;
 pub use search::{SearchScratch, Traverse};
 pub use state::AgentState;

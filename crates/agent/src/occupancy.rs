@@ -26,7 +26,14 @@ pub struct OccupancyGrid {
     state: Vec<CellState>,
     revision: u64,
     bbox: Option<(usize, usize, usize, usize)>,
+    /// Per cell, the WALL cells in its (2r+1)² square for r = 1, 2, 3 ([`NEAR_RADII`]), kept up
+    /// to date on every change to or from WALL, so a clearance test is one lookup instead of up
+    /// to 49.
+    wall_near: [Vec<u16>; NEAR_RADII],
 }
+
+/// Clearance radii (cells) whose wall counts the grid keeps: 1, 2 and 3.
+pub const NEAR_RADII: usize = 3;
 
 impl OccupancyGrid {
     /// An all-UNKNOWN grid of `width` × `height` cells of `cell_size` units whose cell (0, 0) has
@@ -51,6 +58,7 @@ impl OccupancyGrid {
             state: vec![CellState::Unknown; n],
             revision: 0,
             bbox: None,
+            wall_near: [vec![0; n], vec![0; n], vec![0; n]],
         }
     }
 
@@ -88,10 +96,55 @@ impl OccupancyGrid {
     pub fn set_state(&mut self, idx: usize, s: CellState) {
         if let Some(c) = self.state.get_mut(idx) {
             if *c != s {
+                let was = *c;
                 *c = s;
                 self.revision += 1;
+                self.track_wall(idx, was, s);
             }
         }
+    }
+
+    /// Keeps [`Self::wall_near`] in step with a state change of cell `idx`.
+    fn track_wall(&mut self, idx: usize, was: CellState, now: CellState) {
+        let delta: i32 = match (was == CellState::Wall, now == CellState::Wall) {
+            (false, true) => 1,
+            (true, false) => -1,
+            _ => return,
+        };
+        let (w, h) = (self.width as isize, self.height as isize);
+        let (x, y) = ((idx % self.width) as isize, (idx / self.width) as isize);
+        let r_max = NEAR_RADII as isize;
+        for dy in -r_max..=r_max {
+            let ny = y + dy;
+            if ny < 0 || ny >= h {
+                continue;
+            }
+            for dx in -r_max..=r_max {
+                let nx = x + dx;
+                if nx < 0 || nx >= w {
+                    continue;
+                }
+                let j = (ny * w + nx) as usize;
+                let reach = dx.abs().max(dy.abs()) as usize;
+                for r in reach.max(1)..=NEAR_RADII {
+                    let c = &mut self.wall_near[r - 1][j];
+                    *c = (*c as i32 + delta) as u16;
+                }
+            }
+        }
+    }
+
+    /// Whether any WALL lies in the (2r+1)² square around (`x`, `y`), counting outside the grid
+    /// as WALL; `None` when `r` is not one of the kept radii (1..=[`NEAR_RADII`]).
+    pub fn wall_within(&self, x: isize, y: isize, r: usize) -> Option<bool> {
+        if r == 0 || r > NEAR_RADII {
+            return None;
+        }
+        let ri = r as isize;
+        if x < ri || y < ri || x + ri >= self.width as isize || y + ri >= self.height as isize {
+            return Some(true);
+        }
+        Some(self.wall_near[r - 1][y as usize * self.width + x as usize] > 0)
     }
 
     /// Columns.
@@ -218,14 +271,30 @@ impl OccupancyGrid {
             CellState::Ground
         };
         if self.state[idx] != s {
+            let was = self.state[idx];
             self.state[idx] = s;
             self.revision += 1;
+            self.track_wall(idx, was, s);
         }
         let (x, y) = (idx % self.width, idx / self.width);
         self.bbox = Some(match self.bbox {
             None => (x, y, x, y),
             Some((a, b, c, d)) => (a.min(x), b.min(y), c.max(x), d.max(y)),
         });
+    }
+
+    /// The observed bounding box (every cell whose counters ever changed) grown by `margin`
+    /// cells each side, as inclusive `(x0, y0, x1, y1)` columns and rows (not clamped to the
+    /// grid: cells outside it read as WALL anyway); `None` before the first observation.
+    pub fn observed_window(&self, margin: usize) -> Option<(isize, isize, isize, isize)> {
+        let (x0, y0, x1, y1) = self.bbox?;
+        let m = margin as isize;
+        Some((
+            x0 as isize - m,
+            y0 as isize - m,
+            x1 as isize + m,
+            y1 as isize + m,
+        ))
     }
 
     /// The debug view: the bounding box of every observed cell plus `margin` cells, in the lab
@@ -283,6 +352,38 @@ mod tests {
         assert_eq!(g.state(i), CellState::Ground, "visited is always ground");
         assert_eq!(g.state_xy(-1, 0), CellState::Wall);
         assert!(g.index_of(Point::new(5.0, 0.0)).is_none());
+    }
+
+    #[test]
+    fn wall_counts_follow_every_change_and_match_a_scan() {
+        let mut g = OccupancyGrid::new(12, 10, 0.25, Point::default(), 0.15);
+        let changes = [
+            (3, 3, true),
+            (4, 3, true),
+            (3, 3, false),
+            (9, 8, true),
+            (0, 0, true),
+        ];
+        for (x, y, wall) in changes {
+            let s = if wall {
+                CellState::Wall
+            } else {
+                CellState::Ground
+            };
+            g.set_state(y * 12 + x, s);
+            for r in 1..=NEAR_RADII {
+                for cy in 0..10isize {
+                    for cx in 0..12isize {
+                        let r_i = r as isize;
+                        let scan = (-r_i..=r_i).any(|dy| {
+                            (-r_i..=r_i).any(|dx| g.state_xy(cx + dx, cy + dy) == CellState::Wall)
+                        });
+                        assert_eq!(g.wall_within(cx, cy, r), Some(scan), "({cx},{cy}) r {r}");
+                    }
+                }
+            }
+        }
+        assert_eq!(g.wall_within(5, 5, 0), None);
     }
 
     #[test]

@@ -62,6 +62,11 @@ impl PoseEstimator {
         self.moving = moving;
     }
 
+    /// The motor filter's current outputs (left, right), units per cycle.
+    pub fn outputs(&self) -> (f64, f64) {
+        (self.out_left, self.out_right)
+    }
+
     /// Linear speed of the filtered motors, units per cycle.
     pub fn linear_speed(&self) -> f64 {
         (self.out_left + self.out_right) / 2.0

@@ -63,6 +63,10 @@ pub struct SearchScratch {
     pub(crate) seq: u32,
     /// Cells expanded by the last search (for tests and benchmarks).
     pub expanded: usize,
+    /// Columns and rows `(x0, y0, x1, y1)`, inclusive, that searches may enter; `None` = the
+    /// whole grid (profile `paper`). Set by the agent from the map's observed bounding box plus
+    /// a margin, so a search costs what the robot has seen, not what the grid allocates.
+    pub window: Option<(isize, isize, isize, isize)>,
 }
 
 impl SearchScratch {
@@ -84,6 +88,13 @@ impl SearchScratch {
         self.heap.clear();
         self.seq = 0;
         self.expanded = 0;
+    }
+
+    /// Whether column `x`, row `y` lies inside the search window (always, without one).
+    #[inline]
+    pub fn in_window(&self, x: isize, y: isize) -> bool {
+        self.window
+            .is_none_or(|(x0, y0, x1, y1)| x >= x0 && x <= x1 && y >= y0 && y <= y1)
     }
 
     /// Whether cell `i` was reached in this search.
@@ -165,6 +176,15 @@ pub fn passable(
     };
     if blocks(x, y) || (mode == Traverse::Known && grid.state_xy(x, y) == CellState::Unknown) {
         return false;
+    }
+    if clearance == 0 {
+        return true;
+    }
+    // The grid's kept wall counts answer in one lookup (weak walls matter only when Hopeful).
+    if mode != Traverse::Hopeful {
+        if let Some(near) = grid.wall_within(x, y, clearance) {
+            return !near;
+        }
     }
     let r = clearance as isize;
     for dy in -r..=r {

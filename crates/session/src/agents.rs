@@ -3,7 +3,7 @@
 //! `reactive` is the fixture agent of this crate; every other name is a profile of
 //! `rato_agent::AgentConfig` (`paper` is the seed paper's author's final code).
 
-use rato_agent::{AgentConfig, PathfinderAgent};
+use rato_agent::{AgentConfig, PathfinderAgent, PROFILES};
 use rato_types::Agent;
 
 use crate::reactive::ReactiveAgent;
@@ -34,11 +34,20 @@ impl std::fmt::Display for UnknownAgent {
 
 impl std::error::Error for UnknownAgent {}
 
-/// Every registered agent name: the `rato-agent` profiles (`paper` first), then `reactive`.
+/// Every registered agent name: the `rato-agent` profiles (the recommended one first), then
+/// `reactive`.
 pub fn names() -> Vec<&'static str> {
-    let mut names: Vec<&'static str> = AgentConfig::PROFILES.to_vec();
+    let mut names: Vec<&'static str> = PROFILES.iter().map(|p| p.name).collect();
     names.push(REACTIVE);
     names
+}
+
+/// The one-line summary of a registered agent (`None` for an unknown name).
+pub fn summary(name: &str) -> Option<&'static str> {
+    if name == REACTIVE {
+        return Some("fixture: a wall-avoiding reactive wanderer (tests)");
+    }
+    PROFILES.iter().find(|p| p.name == name).map(|p| p.summary)
 }
 
 /// A fresh agent by registry name.

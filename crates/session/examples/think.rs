@@ -1,0 +1,189 @@
+//! Developer aid: the agent's thinking time per cycle, next to its outcome, over manifests of
+//! mazes — one run at a time on one thread, so the timings are the agent's alone.
+//!
+//! `cargo run --release -p rato-session --example think -- MANIFEST.json… [--agent NAME]…
+//! [--seeds N] [--first-seed S] [--noise maze|default|double] [--per-run]`
+//!
+//! Each agent's `step` is timed with a wrapper (the clock is read here, never inside the agent
+//! or the session). Prints, per agent: success, runs without collision, median and 90th
+//! percentile return ratio, median cycles to FINISHED, and the per-cycle thinking time (median,
+//! 99.9th percentile, maximum, µs) over every cycle of every run.
+
+use std::sync::{Arc, Mutex};
+use std::time::Instant;
+
+use rato_session::{agents, Session, SessionOptions};
+use rato_sim::format;
+use rato_types::{Actions, Agent, AgentDebug, AgentStatus, Measures, RobotSpec, SimParams};
+
+struct Timed {
+    inner: Box<dyn Agent>,
+    micros: Arc<Mutex<Vec<f32>>>,
+}
+
+impl Agent for Timed {
+    fn spec(&self) -> RobotSpec {
+        self.inner.spec()
+    }
+    fn start(&mut self, p: &SimParams) {
+        self.inner.start(p)
+    }
+    fn step(&mut self, m: &Measures) -> Actions {
+        let t = Instant::now();
+        let a = self.inner.step(m);
+        self.micros
+            .lock()
+            .expect("timings")
+            .push(t.elapsed().as_secs_f32() * 1e6);
+        a
+    }
+    fn debug(&self) -> Option<AgentDebug> {
+        self.inner.debug()
+    }
+    fn set_display_origin(&mut self, start: rato_types::Pose) {
+        self.inner.set_display_origin(start)
+    }
+    fn status(&self) -> Option<AgentStatus> {
+        self.inner.status()
+    }
+}
+
+fn quantile(v: &mut [f64], q: f64) -> f64 {
+    if v.is_empty() {
+        return f64::NAN;
+    }
+    v.sort_by(|a, b| a.total_cmp(b));
+    let i = ((v.len() - 1) as f64 * q).round() as usize;
+    v[i]
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let (mut manifests, mut names) = (Vec::new(), Vec::new());
+    let (mut seeds, mut first, mut noise, mut per_run) = (5u64, 1u64, "default".to_string(), false);
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        let mut value = || it.next().expect("option value").clone();
+        match a.as_str() {
+            "--agent" => names.push(value()),
+            "--seeds" => seeds = value().parse().expect("seeds"),
+            "--first-seed" => first = value().parse().expect("first seed"),
+            "--noise" => noise = value(),
+            "--per-run" => per_run = true,
+            f => manifests.push(f.to_string()),
+        }
+    }
+    if names.is_empty() {
+        names.push(agents::DEFAULT_AGENT.to_string());
+    }
+    let mut mazes = Vec::new();
+    for m in &manifests {
+        let dir = std::path::Path::new(m).parent().expect("manifest folder");
+        let list: Vec<serde_json::Value> =
+            serde_json::from_str(&std::fs::read_to_string(m).expect("manifest")).expect("json");
+        for e in list {
+            let path = |k: &str| {
+                e.get(k)
+                    .and_then(|v| v.as_str())
+                    .map(|p| dir.join(p).to_string_lossy().into_owned())
+            };
+            let read = |p: String| {
+                let t = std::fs::read_to_string(&p).expect("readable maze file");
+                (p, t)
+            };
+            let lab = read(path("lab").expect("lab"));
+            let grid = path("grid").map(read);
+            let params = path("params").map(read);
+            let mut maze = format::load_maze(
+                &lab.0,
+                &lab.1,
+                grid.as_ref().map(|(a, b)| (a.as_str(), b.as_str())),
+                params.as_ref().map(|(a, b)| (a.as_str(), b.as_str())),
+            )
+            .expect("maze")
+            .value;
+            let d = SimParams::default();
+            let k = match noise.as_str() {
+                "maze" => None,
+                "none" => Some(0.0),
+                "double" => Some(2.0),
+                _ => Some(1.0),
+            };
+            if let Some(k) = k {
+                maze.params.compass_noise_deg = k * d.compass_noise_deg;
+                maze.params.obstacle_noise = k * d.obstacle_noise;
+                maze.params.motors_noise_percent = k * d.motors_noise_percent;
+            }
+            let name = e["name"].as_str().unwrap_or("?").to_string();
+            mazes.push((name, maze));
+        }
+    }
+    for agent in &names {
+        let (mut ratios, mut finish, mut micros) = (Vec::new(), Vec::new(), Vec::new());
+        let (mut runs, mut ok, mut clean, mut worst) = (0, 0, 0, (0.0f64, String::new()));
+        for (name, maze) in &mazes {
+            for seed in first..first + seeds {
+                let inner = agents::by_name(agent).expect("agent");
+                let times = Arc::new(Mutex::new(Vec::new()));
+                let timed = Timed {
+                    inner,
+                    micros: times.clone(),
+                };
+                let mut s = Session::with_options(
+                    maze.clone(),
+                    seed,
+                    vec![(agent.clone(), Box::new(timed))],
+                    SessionOptions::default(),
+                )
+                .expect("session");
+                s.run_to_end();
+                let st = s.run_stats().remove(0);
+                runs += 1;
+                ok += usize::from(st.success);
+                clean += usize::from(st.collisions == 0);
+                if let Some(r) = st.return_ratio() {
+                    ratios.push(r);
+                }
+                if let (true, Some(f)) = (st.success, st.finish_cycle) {
+                    finish.push(f as f64);
+                }
+                let m = times.lock().expect("timings");
+                let (arg, run_max) = m
+                    .iter()
+                    .copied()
+                    .enumerate()
+                    .fold((0, 0.0f32), |b, (i, x)| if x > b.1 { (i, x) } else { b });
+                let run_max = run_max as f64;
+                if run_max > worst.0 {
+                    worst = (run_max, format!("{name} seed {seed} cycle {arg}"));
+                }
+                micros.extend(m.iter().map(|&x| x as f64));
+                if per_run {
+                    println!(
+                        "{agent:10} {name:34} s{seed:<3} {:5} coll {:3} ratio {:5} finish {:6} max {:8.0} µs  {}",
+                        if st.success { "ok" } else { "FAIL" },
+                        st.collisions,
+                        st.return_ratio()
+                            .map_or("-".into(), |r| format!("{r:.2}")),
+                        st.finish_cycle.map_or("-".into(), |f| f.to_string()),
+                        run_max,
+                        st.final_state
+                    );
+                }
+            }
+        }
+        let pct = |n: usize| 100.0 * n as f64 / runs.max(1) as f64;
+        println!(
+            "{agent:10} runs {runs:4}  success {:5.1}%  no-coll {:5.1}%  ratio median {:.3} p90 {:.3}  finish median {:.0}  think µs median {:.1} p99.9 {:.0} max {:.0} ({})",
+            pct(ok),
+            pct(clean),
+            quantile(&mut ratios.clone(), 0.5),
+            quantile(&mut ratios, 0.9),
+            quantile(&mut finish, 0.5),
+            quantile(&mut micros.clone(), 0.5),
+            quantile(&mut micros.clone(), 0.999),
+            quantile(&mut micros, 1.0),
+            worst.1
+        );
+    }
+}
