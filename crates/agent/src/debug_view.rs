@@ -29,7 +29,11 @@ pub fn build(a: &PathfinderAgent, o: Point) -> AgentDebug {
             .collect(),
         estimated_pose: Pose::new(p.x + o.x, p.y + o.y, p.heading),
         occupancy: Some(g.view(o, VIEW_MARGIN)),
-        exploration_path: shift(&centres(g, &a.exploration_cells), o),
+        exploration_path: match (&a.pursuit, a.state) {
+            // The any-angle leg back to the target is the path being driven.
+            (Some(p), AgentState::ReturnToObjective) => shift(p.path(), o),
+            _ => shift(&centres(g, &a.exploration_cells), o),
+        },
         known_path: shift(&centres(g, &a.known_cells), o),
         unknown_path: shift(&centres(g, &a.unknown_cells), o),
         return_path: shift(&a.return_waypoints, o),

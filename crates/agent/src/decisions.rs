@@ -512,7 +512,20 @@ impl PathfinderAgent {
             })
             .unwrap_or_default();
         let robot = self.pose.pose.position();
-        let mut path = crate::smooth::pull(&self.grid, &cells, robot, pc.clearance);
+        let posts = self.config.wall_lines_only.then_some(crate::smooth::Posts {
+            square: self.config.square_size,
+            clearance: pc.post_clearance,
+        });
+        // In a lattice maze the fallback points are maze-cell centres (safe to drive between,
+        // whatever the evidence grid says about wall ends); otherwise the A* cells themselves.
+        let points = if posts.is_some() {
+            let mut centres = vec![crate::path::snap(robot, self.config.square_size)];
+            centres.extend(self.path_waypoints(&cells, robot));
+            crate::smooth::orthogonal(&self.grid, &centres)
+        } else {
+            crate::path::centres(&self.grid, &cells)
+        };
+        let mut path = crate::smooth::pull(&self.grid, &points, robot, pc.clearance, posts);
         if let (Some(e), Some(last)) = (end, path.last_mut()) {
             *last = e;
         }

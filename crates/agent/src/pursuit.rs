@@ -20,12 +20,15 @@ use crate::controller::{clip, heading_error_deg};
 /// Tunables of the pursuit follower and of the paths it is given.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PursuitConfig {
-    /// Clearance of a pulled path's legs from WALL cell centres, units (the robot radius, half
-    /// a grid cell for the wall cell's extent, and a margin for pose error). Default 0.75.
+    /// Clearance of a pulled path's legs from WALL and UNKNOWN cell centres, units. Default
+    /// 0.6: with walls on the lattice the evidence grid paints a band 0.3 either side of each
+    /// wall line (the cone's arcs), so a corridor's centre line is 0.625 from the nearest band
+    /// cell while the real face is 0.9 away; wall ends are kept off by the posts' clearance.
     pub clearance: f64,
-    /// Smaller clearance tried when the default one leaves no leg (tight spots), units.
-    /// Default 0.6.
-    pub tight_clearance: f64,
+    /// Clearance of a leg from the maze lattice's vertices (wall posts), when walls lie on the
+    /// lattice ([`crate::config::AgentConfig::wall_lines_only`]), units: the radius, the post's
+    /// half diagonal (0.14) and a margin. Default 0.8.
+    pub post_clearance: f64,
     /// Look-ahead distance along the path, units. Default 0.8.
     pub lookahead: f64,
     /// Top wheel power (the simulator's limit). Default 0.15.
@@ -41,8 +44,8 @@ pub struct PursuitConfig {
 impl Default for PursuitConfig {
     fn default() -> Self {
         Self {
-            clearance: 0.75,
-            tight_clearance: 0.6,
+            clearance: 0.6,
+            post_clearance: 0.8,
             lookahead: 0.8,
             top_speed: 0.15,
             turn_in_place_deg: 60.0,

@@ -158,6 +158,18 @@ fn main() {
                     worst = (run_max, format!("{name} seed {seed} cycle {arg}"));
                 }
                 micros.extend(m.iter().map(|&x| x as f64));
+                if per_run && st.collisions > 0 {
+                    let mut state = String::new();
+                    for e in s.events() {
+                        if let rato_session::EventKind::State { to, .. } = &e.kind {
+                            state = to.clone();
+                        }
+                        if matches!(e.kind, rato_session::EventKind::Collision) {
+                            print!(" {}@{}", e.cycle, state);
+                        }
+                    }
+                    println!();
+                }
                 if per_run {
                     println!(
                         "{agent:10} {name:34} s{seed:<3} {:5} coll {:3} ratio {:5} finish {:6} max {:8.0} µs  {}",
