@@ -2,6 +2,7 @@
 //! and parameters) or a micromouse text maze, or the built-in default lab. Warnings go to
 //! stderr; errors come back located.
 
+use std::io::Read;
 use std::path::{Path, PathBuf};
 
 use clap::ValueEnum;
@@ -9,9 +10,11 @@ use rato_sim::format::{self, Maze, MicromouseOptions};
 use rato_types::SimParams;
 
 use crate::error::CliError;
+use crate::output::eprint_line;
 
-/// Largest input file read, bytes (the parsers also guard; this keeps memory bounded).
-pub const MAX_FILE_BYTES: u64 = 16 * 1024 * 1024;
+/// Largest input file read, bytes: the format module's limit (4 MiB), applied to the bytes
+/// actually read, so `/dev/zero`, a FIFO or a growing file cannot exhaust memory.
+pub const MAX_FILE_BYTES: usize = format::MAX_TEXT_BYTES;
 
 /// Which noise the run uses.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, serde::Serialize)]
@@ -42,30 +45,30 @@ impl Noise {
     }
 }
 
-/// Read a file as text (size-capped; non-UTF-8 decoded as the format module does).
+/// Read a file as text (size-capped on the bytes read; non-UTF-8 decoded as the format
+/// module does). Any readable file works: a regular file, a FIFO, `/dev/stdin`.
 pub fn read_text(path: &Path) -> Result<String, CliError> {
-    let meta = std::fs::metadata(path).map_err(|e| CliError::io(path, &e))?;
-    if meta.len() > MAX_FILE_BYTES {
-        return Err(CliError::failed(format!(
-            "{}: error: file is {} bytes, more than the {} bytes accepted",
-            path.display(),
-            meta.len(),
-            MAX_FILE_BYTES
-        )));
-    }
-    let bytes = std::fs::read(path).map_err(|e| CliError::io(path, &e))?;
-    Ok(format::decode_text(&path.display().to_string(), &bytes)?)
+    let file = std::fs::File::open(path).map_err(|e| CliError::io(path, &e))?;
+    read_bounded(path, file)
 }
 
-/// Whether a file is a micromouse text maze (by extension: `.txt` / `.maz`... text mazes; any
-/// file that does not start with `<` after whitespace also counts).
-pub fn is_micromouse(path: &Path, text: &str) -> bool {
-    let ext = path
-        .extension()
-        .and_then(|e| e.to_str())
-        .unwrap_or("")
-        .to_ascii_lowercase();
-    ext == "txt" || (ext != "xml" && !text.trim_start().starts_with('<'))
+/// Reads at most [`MAX_FILE_BYTES`] bytes from `reader` (named `path` in messages) and decodes
+/// them; one byte more is an error, whatever the source claims its size is.
+pub fn read_bounded(path: &Path, reader: impl Read) -> Result<String, CliError> {
+    let mut bytes = Vec::new();
+    let limit = u64::try_from(MAX_FILE_BYTES).unwrap_or(u64::MAX);
+    reader
+        .take(limit.saturating_add(1))
+        .read_to_end(&mut bytes)
+        .map_err(|e| CliError::io(path, &e))?;
+    if bytes.len() > MAX_FILE_BYTES {
+        return Err(CliError::failed(format!(
+            "{}:1:1: error: the file is larger than the {MAX_FILE_BYTES}-byte limit for labs, \
+             grids, parameters and traces (stopped reading there)",
+            path.display()
+        )));
+    }
+    Ok(format::decode_text(&path.display().to_string(), &bytes)?)
 }
 
 /// The files of one maze.
@@ -98,6 +101,10 @@ pub struct MazeArgs {
     /// Noise preset applied over the parameters.
     #[arg(long, value_enum, default_value_t = Noise::Maze)]
     pub noise: Noise,
+    /// A micromouse maze without `S` or `G` starts in the bottom-left cell with the goal at
+    /// the maze centre (the classic convention), instead of being an error.
+    #[arg(long)]
+    pub default_start_goal: bool,
 }
 
 impl MazeArgs {
@@ -108,71 +115,75 @@ impl MazeArgs {
             grid: self.grid.clone(),
             params: self.params.clone(),
         };
-        let mut maze = load_maze(&files, quiet)?;
+        let settings = LoadSettings {
+            quiet,
+            default_start_goal: self.default_start_goal,
+        };
+        let mut maze = load_maze_with(&files, &settings)?;
         self.noise.apply(&mut maze.params);
         Ok(maze)
     }
 }
 
-/// Load a maze; warnings are printed on stderr unless `quiet`.
-pub fn load_maze(files: &MazeFiles, quiet: bool) -> Result<Maze, CliError> {
-    let grid = files
-        .grid
-        .as_ref()
-        .map(|p| read_text(p).map(|t| (p.display().to_string(), t)));
-    let grid = grid.transpose()?;
-    let params = files
-        .params
-        .as_ref()
-        .map(|p| read_text(p).map(|t| (p.display().to_string(), t)));
-    let params = params.transpose()?;
-    let mut warnings = Vec::new();
-    let maze = match &files.lab {
-        None => {
-            let mut maze = format::default_maze();
-            if let Some((name, text)) = &grid {
-                let parsed = format::parse_grid(name, text)?;
-                warnings.extend(parsed.warnings);
-                maze.grid = parsed.value;
-            }
-            if let Some((name, text)) = &params {
-                let parsed = format::parse_params(name, text)?;
-                warnings.extend(parsed.warnings);
-                maze.params = parsed.value;
-            }
-            maze
-        }
-        Some(path) => {
-            let name = path.display().to_string();
-            let text = read_text(path)?;
-            if is_micromouse(path, &text) {
-                let parsed = format::parse_micromouse(&name, &text, &MicromouseOptions::default())?;
-                warnings.extend(parsed.warnings);
-                let mut maze = parsed.value;
-                if let Some((gname, gtext)) = &grid {
-                    let g = format::parse_grid(gname, gtext)?;
-                    warnings.extend(g.warnings);
-                    maze.grid = g.value;
-                }
-                if let Some((pname, ptext)) = &params {
-                    let p = format::parse_params(pname, ptext)?;
-                    warnings.extend(p.warnings);
-                    maze.params = p.value;
-                }
-                maze
-            } else {
-                let g = grid.as_ref().map(|(n, t)| (n.as_str(), t.as_str()));
-                let p = params.as_ref().map(|(n, t)| (n.as_str(), t.as_str()));
-                let parsed = format::load_maze(&name, &text, g, p)?;
-                warnings.extend(parsed.warnings);
-                parsed.value
-            }
-        }
-    };
-    if !quiet {
-        for w in &warnings {
-            eprintln!("{w}");
+/// How [`load_maze_with`] loads and reports.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct LoadSettings {
+    /// Do not print the warnings.
+    pub quiet: bool,
+    /// A micromouse maze without `S` or `G` takes the classic default
+    /// (`--default-start-goal`).
+    pub default_start_goal: bool,
+}
+
+impl LoadSettings {
+    /// The format module's options for these settings.
+    pub fn options(&self) -> format::LoadOptions {
+        format::LoadOptions {
+            micromouse: MicromouseOptions {
+                default_start_goal: self.default_start_goal,
+            },
         }
     }
-    Ok(maze)
+}
+
+/// Load a maze; warnings are printed on stderr unless `quiet`.
+pub fn load_maze(files: &MazeFiles, quiet: bool) -> Result<Maze, CliError> {
+    let settings = LoadSettings {
+        quiet,
+        ..LoadSettings::default()
+    };
+    load_maze_with(files, &settings)
+}
+
+/// Load a maze with [`format::load_maze_with`] (one rule for every subcommand: micromouse or
+/// Lab XML from the content, a grid and parameters applied over the lab's own); without a
+/// lab file, the built-in default lab and grid.
+pub fn load_maze_with(files: &MazeFiles, settings: &LoadSettings) -> Result<Maze, CliError> {
+    let named = |p: &PathBuf| read_text(p).map(|t| (p.display().to_string(), t));
+    let grid = files.grid.as_ref().map(named).transpose()?;
+    let params = files.params.as_ref().map(named).transpose()?;
+    let lab = match &files.lab {
+        Some(path) => named(path)?,
+        None => (
+            "default-lab.xml".to_string(),
+            format::DEFAULT_LAB_XML.to_string(),
+        ),
+    };
+    let parsed = format::load_maze_with(
+        &lab.0,
+        &lab.1,
+        pair(&grid),
+        pair(&params),
+        &settings.options(),
+    )?;
+    if !settings.quiet {
+        for w in &parsed.warnings {
+            eprint_line(w);
+        }
+    }
+    Ok(parsed.value)
+}
+
+fn pair(file: &Option<(String, String)>) -> Option<(&str, &str)> {
+    file.as_ref().map(|(n, t)| (n.as_str(), t.as_str()))
 }

@@ -8,12 +8,13 @@
 mod cmd;
 mod error;
 mod load;
+mod output;
 
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
-use crate::error::CliResult;
+use crate::error::{CliError, CliResult};
 
 /// Declares the subcommands: one line `Variant => module,` per subcommand, each with its doc
 /// comment (the one-line help). The module `cmd::module` provides `Args` and `run`.
@@ -67,14 +68,61 @@ struct Cli {
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
-    match cli.command.run() {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => return usage_exit(&e),
+    };
+    let outcome = run_guarded(move || cli.command.run());
+    match outcome {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             for line in &e.lines {
-                eprintln!("{line}");
+                output::eprint_line(line);
             }
             ExitCode::from(e.code)
         }
     }
+}
+
+/// Prints clap's help, version or usage error; a failed write is exit 1 as for any output.
+fn usage_exit(e: &clap::Error) -> ExitCode {
+    match e.print() {
+        Ok(()) => ExitCode::from(u8::try_from(e.exit_code()).unwrap_or(2)),
+        Err(io) => {
+            let failed = output::write_error(&io);
+            failed.lines.iter().for_each(output::eprint_line);
+            ExitCode::from(failed.code)
+        }
+    }
+}
+
+/// Runs a subcommand; the standard library's panic for a failed `println!` (in code that
+/// does not yet print through [`output::Stdout`]) becomes the same outcome as a failed
+/// [`output::Stdout`] write: exit 1, with a message unless the pipe was closed. Every other
+/// panic is a bug and unwinds as usual.
+fn run_guarded(run: impl FnOnce() -> CliResult) -> CliResult {
+    let default_hook = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        if panic_text(info.payload())
+            .and_then(output::stdout_panic)
+            .is_none()
+        {
+            default_hook(info);
+        }
+    }));
+    match std::panic::catch_unwind(std::panic::AssertUnwindSafe(run)) {
+        Ok(outcome) => outcome,
+        Err(payload) => match panic_text(payload.as_ref()).and_then(output::stdout_panic) {
+            Some(None) => Err(CliError::silent()),
+            Some(Some(message)) => Err(CliError::failed(message)),
+            None => std::panic::resume_unwind(payload),
+        },
+    }
+}
+
+fn panic_text(payload: &(dyn std::any::Any + Send)) -> Option<&str> {
+    payload
+        .downcast_ref::<String>()
+        .map(String::as_str)
+        .or_else(|| payload.downcast_ref::<&str>().copied())
 }

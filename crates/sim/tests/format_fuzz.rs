@@ -2,12 +2,14 @@
 //! bounded-time property tests (never a panic; errors are located), plus one named test per
 //! bad-input class of the issue (malformed XML, wrong types, NaN, infinities, huge
 //! coordinates, empty lab, short walls, a target outside the lab, an unknown micromouse
-//! character, a 10 MB file, a non-UTF-8 file).
+//! character, a 10 MB file, a non-UTF-8 file), and issue 12's DOCTYPE / entity and element-count
+//! cases with time bounds (the memory bound is `format_memory.rs`, a process of its own).
 
 use proptest::prelude::*;
 use rato_sim::format::{
     check_file, check_text, convert, load_maze, parse_grid, parse_lab, parse_micromouse,
     parse_params, write_lab, FormatError, MicromouseOptions, OutputFormat, DEFAULT_LAB_XML,
+    MAX_DIAGNOSTICS,
 };
 
 const MAZE: &str = "o---o---o\n| S |   |\no   o   o\n|     G |\no---o---o\n";
@@ -36,6 +38,7 @@ fn every_parser(text: &str) {
     let report = check_text("f", text);
     for d in &report.diagnostics {
         assert!(!d.message.is_empty());
+        assert!(d.line >= 1 && d.column >= 1, "no 0:0 location: {d}");
     }
     if let Ok(lab) = parse_lab("f.xml", text) {
         let again = parse_lab("w.xml", &write_lab(&lab.value)).expect("a written lab parses");
@@ -93,6 +96,73 @@ fn xmlish() -> impl Strategy<Value = String> {
             }
         });
     proptest::collection::vec(element, 0..30).prop_map(|v| v.concat())
+}
+
+/// A DOCTYPE with entity definitions (some huge, some nested, some with `>` inside) and
+/// references to them, before a real root.
+fn doctype_with_entities() -> impl Strategy<Value = String> {
+    let value = prop_oneof![
+        Just("A".repeat(10_000)),
+        Just(">".to_string()),
+        Just("&e0;&e0;&e0;&e0;".to_string()),
+        "[a-z<>&;]{0,20}",
+    ];
+    let root = prop_oneof![Just("Lab"), Just("Grid"), Just("Parameters")];
+    (proptest::collection::vec(value, 1..4), root, 0usize..2000).prop_map(|(values, root, refs)| {
+        let defs: String = values
+            .iter()
+            .enumerate()
+            .map(|(i, v)| format!("<!ENTITY e{i} \"{v}\">"))
+            .collect();
+        let uses = "&e0;".repeat(refs);
+        format!("<?xml version=\"1.0\"?>\n<!DOCTYPE {root} [{defs}]>\n<{root}>{uses}</{root}>")
+    })
+}
+
+/// Many copies of one element (known or not, empty or with attributes), on lines or not.
+fn many_elements() -> impl Strategy<Value = String> {
+    let element = prop_oneof![
+        Just("<Foo/>"),
+        Just("<Beacon X=\"1\" Y=\"1\"/>"),
+        Just("<Target X=\"1\" Y=\"a\"/>"),
+        Just("<Position X=\"1\" Y=\"1\" Dir=\"0\"/>"),
+        Just("<Wall><Corner X=\"1\" Y=\"1\"/></Wall>"),
+    ];
+    let root = prop_oneof![Just("Lab"), Just("Grid"), Just("Parameters")];
+    (element, root, 0usize..5_000, any::<bool>()).prop_map(|(e, root, n, lines)| {
+        let sep = if lines { "\n" } else { "" };
+        format!("<{root}>{}</{root}>", format!("{e}{sep}").repeat(n))
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
+
+    /// Entities are never expanded: any DOCTYPE is one located error, quickly.
+    #[test]
+    fn doctypes_are_refused_quickly(text in doctype_with_entities()) {
+        let started = std::time::Instant::now();
+        let r = check_text("d.xml", &text);
+        prop_assert!(!r.is_valid());
+        prop_assert!(r.diagnostics[0].message.contains("DOCTYPE"), "{:?}", r.diagnostics);
+        prop_assert_eq!((r.diagnostics[0].line, r.diagnostics[0].column), (2, 1));
+        prop_assert!(parse_lab("d.xml", &text).is_err());
+        prop_assert!(parse_grid("d.xml", &text).is_err());
+        prop_assert!(parse_params("d.xml", &text).is_err());
+        prop_assert!(started.elapsed().as_millis() < 500, "took {:?}", started.elapsed());
+    }
+
+    /// Up to 5 000 elements (≤ 200 kB): linear time, at most MAX_DIAGNOSTICS of each
+    /// severity kept (memory bounded by the input, not by the diagnostics).
+    #[test]
+    fn element_counts_parse_in_linear_time(text in many_elements()) {
+        let started = std::time::Instant::now();
+        let r = check_text("m.xml", &text);
+        let errors = r.diagnostics.iter().filter(|d| d.is_error()).count();
+        prop_assert!(errors <= MAX_DIAGNOSTICS + 1 && r.diagnostics.len() <= 2 * MAX_DIAGNOSTICS + 2);
+        every_parser(&text);
+        prop_assert!(started.elapsed().as_secs_f64() < 5.0, "took {:?}", started.elapsed());
+    }
 }
 
 proptest! {

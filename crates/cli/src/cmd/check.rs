@@ -1,11 +1,13 @@
-//! `ratolab check`: validate labs, grids, parameter files and micromouse mazes.
+//! `ratolab check`: validate labs, grids, parameter files and micromouse mazes, with the same
+//! detection and parsers as `run` (`rato_sim::format::check_text_with`).
 
 use std::path::{Path, PathBuf};
 
-use rato_sim::format::{self, Diagnostic, MicromouseOptions};
+use rato_sim::format::{self, Diagnostic};
 
 use crate::error::{CliError, CliResult};
-use crate::load::{is_micromouse, read_text};
+use crate::load::{read_text, LoadSettings};
+use crate::output::{eprint_line, Stdout};
 
 /// Validate files; print located errors and warnings; exit status 1 if any file is invalid.
 #[derive(Debug, clap::Args)]
@@ -16,140 +18,60 @@ pub struct Args {
     /// Print only problems, not one line per valid file.
     #[arg(long, short)]
     pub quiet: bool,
+    /// A micromouse maze without `S` or `G` starts in the bottom-left cell with the goal at
+    /// the maze centre, as `run --default-start-goal` would run it.
+    #[arg(long)]
+    pub default_start_goal: bool,
 }
 
-/// What kind of file a path holds.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Kind {
-    Lab,
-    Grid,
-    Params,
-    Micromouse,
-}
-
-/// The kind of an XML file from its root element name; `None` if it has none we know.
-fn xml_kind(text: &str) -> Option<Kind> {
-    let mut rest = text;
-    while let Some(i) = rest.find('<') {
-        rest = &rest[i + 1..];
-        if rest.starts_with('?') || rest.starts_with('!') {
-            continue;
-        }
-        let name: String = rest
-            .chars()
-            .take_while(|c| c.is_alphanumeric() || *c == '_')
-            .collect();
-        return match name.as_str() {
-            "Lab" => Some(Kind::Lab),
-            "Grid" => Some(Kind::Grid),
-            "Parameters" => Some(Kind::Params),
-            _ => None,
-        };
-    }
-    None
-}
-
-/// Check one file: `Ok(summary line)` with its warnings, or its errors.
-fn check_one(path: &Path) -> Result<(String, Vec<Diagnostic>), Vec<String>> {
+/// Check one file: `Ok(summary line)` with its warnings, or every diagnostic.
+fn check_one(
+    path: &Path,
+    settings: &LoadSettings,
+) -> Result<(String, Vec<Diagnostic>), Vec<String>> {
     let name = path.display().to_string();
     let text = read_text(path).map_err(|e| e.lines)?;
-    let kind = if is_micromouse(path, &text) {
-        Some(Kind::Micromouse)
+    let report = format::check_text_with(&name, &text, &settings.options());
+    if report.is_valid() {
+        Ok((report.summary, report.diagnostics))
     } else {
-        xml_kind(&text)
-    };
-    let errs = |e: format::FormatError| {
-        e.diagnostics
-            .iter()
-            .map(ToString::to_string)
-            .collect::<Vec<_>>()
-    };
-    match kind {
-        Some(Kind::Lab) => {
-            let p = format::parse_lab(&name, &text).map_err(errs)?;
-            let lab = &p.value;
-            let summary = format!(
-                "lab '{}' {}x{}, {} walls, {} targets, {} beacons",
-                lab.name,
-                lab.width,
-                lab.height,
-                lab.walls.len(),
-                lab.targets.len(),
-                lab.beacons.len()
-            );
-            Ok((summary, p.warnings))
-        }
-        Some(Kind::Grid) => {
-            let p = format::parse_grid(&name, &text).map_err(errs)?;
-            Ok((
-                format!("grid, {} start positions", p.value.positions.len()),
-                p.warnings,
-            ))
-        }
-        Some(Kind::Params) => {
-            let p = format::parse_params(&name, &text).map_err(errs)?;
-            Ok((
-                format!("parameters, SimTime {}", p.value.sim_time),
-                p.warnings,
-            ))
-        }
-        Some(Kind::Micromouse) => {
-            let p = format::parse_micromouse(&name, &text, &MicromouseOptions::default())
-                .map_err(errs)?;
-            let lab = &p.value.lab;
-            Ok((
-                format!("micromouse maze {}x{} units", lab.width, lab.height),
-                p.warnings,
-            ))
-        }
-        None => Err(vec![format!(
-            "{name}:0:0: error: not a CiberRato Lab, Grid or Parameters file (no <Lab>, <Grid> or \
-             <Parameters> root element) and not a micromouse text maze"
-        )]),
+        Err(report.diagnostics.iter().map(ToString::to_string).collect())
     }
 }
 
 /// Run the subcommand.
 pub fn run(args: Args) -> CliResult {
+    let settings = LoadSettings {
+        quiet: args.quiet,
+        default_start_goal: args.default_start_goal,
+    };
+    let mut out = Stdout::new();
     let mut invalid = 0usize;
     for path in &args.files {
-        match check_one(path) {
+        match check_one(path, &settings) {
             Ok((summary, warnings)) => {
                 for w in &warnings {
-                    eprintln!("{w}");
+                    eprint_line(w);
                 }
                 if !args.quiet {
-                    println!("{}: ok: {summary}", path.display());
+                    out.line(format_args!("{}: ok: {summary}", path.display()))?;
                 }
             }
             Err(lines) => {
                 invalid += 1;
                 for l in &lines {
-                    eprintln!("{l}");
+                    eprint_line(l);
                 }
             }
         }
     }
+    out.finish()?;
     if invalid > 0 {
-        eprintln!("{invalid} of {} files invalid", args.files.len());
+        eprint_line(format_args!(
+            "{invalid} of {} files invalid",
+            args.files.len()
+        ));
         return Err(CliError::silent());
     }
     Ok(())
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn root_element_decides_the_kind() {
-        assert_eq!(
-            xml_kind("<?xml version=\"1.0\"?>\n<!-- c --><Lab Name=\"x\">"),
-            Some(Kind::Lab)
-        );
-        assert_eq!(xml_kind("<Grid>"), Some(Kind::Grid));
-        assert_eq!(xml_kind(" <Parameters SimTime=\"1\"/>"), Some(Kind::Params));
-        assert_eq!(xml_kind("<Robot/>"), None);
-        assert_eq!(xml_kind("no xml"), None);
-    }
 }

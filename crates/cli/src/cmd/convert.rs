@@ -3,10 +3,11 @@
 
 use std::path::{Path, PathBuf};
 
-use rato_sim::format::{self, MicromouseOptions};
+use rato_sim::format::{self, MicromouseOptions, OutputFormat};
 
 use crate::error::{CliError, CliResult};
-use crate::load::{is_micromouse, read_text};
+use crate::load::read_text;
+use crate::output::{eprint_line, Stdout};
 
 /// Convert IN to OUT. A micromouse maze becomes `OUT` (the lab) plus a grid and a parameters
 /// file next to it: `X_lab.xml` → `X_grid.xml`, `X_params.xml`; any other `X.xml` →
@@ -25,6 +26,10 @@ pub struct Args {
     /// Where to write the parameters of a micromouse conversion (default: next to OUT).
     #[arg(long, value_name = "FILE")]
     pub params: Option<PathBuf>,
+    /// A micromouse maze without `S` or `G` starts in the bottom-left cell with the goal at
+    /// the maze centre (the classic convention), instead of being an error.
+    #[arg(long)]
+    pub default_start_goal: bool,
 }
 
 /// `X_lab.xml` → `X_<what>.xml`; `X.xml` → `X_<what>.xml`.
@@ -39,11 +44,12 @@ fn sibling(out: &Path, what: &str) -> PathBuf {
 
 fn write(path: &Path, text: &str) -> CliResult {
     if path.as_os_str() == "-" {
-        print!("{text}");
-        return Ok(());
+        let mut out = Stdout::new();
+        out.text(text)?;
+        return out.finish();
     }
     std::fs::write(path, text).map_err(|e| CliError::io(path, &e))?;
-    eprintln!("wrote {}", path.display());
+    eprint_line(format_args!("wrote {}", path.display()));
     Ok(())
 }
 
@@ -51,46 +57,30 @@ fn write(path: &Path, text: &str) -> CliResult {
 pub fn run(args: Args) -> CliResult {
     let name = args.input.display().to_string();
     let text = read_text(&args.input)?;
-    if is_micromouse(&args.input, &text) {
-        let parsed = format::parse_micromouse(&name, &text, &MicromouseOptions::default())?;
-        parsed.warnings.iter().for_each(|w| eprintln!("{w}"));
-        let maze = parsed.value;
-        write(&args.output, &format::write_lab(&maze.lab))?;
-        if args.output.as_os_str() != "-" {
-            let grid = args
-                .grid
-                .clone()
-                .unwrap_or_else(|| sibling(&args.output, "grid"));
-            write(&grid, &format::write_grid(&maze.grid))?;
-            let params = args
-                .params
-                .clone()
-                .unwrap_or_else(|| sibling(&args.output, "params"));
-            write(&params, &format::write_params(&maze.params))?;
-        }
+    let opts = MicromouseOptions {
+        default_start_goal: args.default_start_goal,
+    };
+    let done = format::convert(&name, &text, OutputFormat::Xml, &opts)?;
+    done.warnings.iter().for_each(eprint_line);
+    write(&args.output, &done.main)?;
+    if args.output.as_os_str() == "-" {
         return Ok(());
     }
-    let root = text.find("<Lab").map(|_| "Lab");
-    let root = root.or_else(|| text.find("<Grid").map(|_| "Grid"));
-    let root = root.or_else(|| text.find("<Parameters").map(|_| "Parameters"));
-    let out = match root {
-        Some("Grid") if !text.contains("<Lab") => {
-            let p = format::parse_grid(&name, &text)?;
-            p.warnings.iter().for_each(|w| eprintln!("{w}"));
-            format::write_grid(&p.value)
-        }
-        Some("Parameters") if !text.contains("<Lab") => {
-            let p = format::parse_params(&name, &text)?;
-            p.warnings.iter().for_each(|w| eprintln!("{w}"));
-            format::write_params(&p.value)
-        }
-        _ => {
-            let p = format::parse_lab(&name, &text)?;
-            p.warnings.iter().for_each(|w| eprintln!("{w}"));
-            format::write_lab(&p.value)
-        }
-    };
-    write(&args.output, &out)
+    if let Some(grid) = &done.grid {
+        let path = args
+            .grid
+            .clone()
+            .unwrap_or_else(|| sibling(&args.output, "grid"));
+        write(&path, grid)?;
+    }
+    if let Some(params) = &done.params {
+        let path = args
+            .params
+            .clone()
+            .unwrap_or_else(|| sibling(&args.output, "params"));
+        write(&path, params)?;
+    }
+    Ok(())
 }
 
 #[cfg(test)]

@@ -3,7 +3,6 @@
 //! compared with the official one cycle by cycle.
 
 use std::collections::BTreeMap;
-use std::io::Write;
 use std::path::PathBuf;
 
 use rato_sim::world::Simulator;
@@ -11,7 +10,8 @@ use rato_types::{Actions, RobotSpec};
 use serde::Serialize;
 
 use crate::error::{CliError, CliResult};
-use crate::load::{read_text, MazeArgs};
+use crate::load::{read_bounded, read_text, MazeArgs};
+use crate::output::Stdout;
 
 /// Replay motor commands. Input: JSON lines with `t`, `L`, `R` — the command consumed by cycle
 /// `t` (lines of the official traces qualify as they are; other fields, header lines and
@@ -124,7 +124,7 @@ fn round1(v: f64) -> f64 {
 /// Run the subcommand.
 pub fn run(args: Args) -> CliResult {
     let text = if args.actions.as_os_str() == "-" {
-        std::io::read_to_string(std::io::stdin()).map_err(|e| CliError::io(&args.actions, &e))?
+        read_bounded(&args.actions, std::io::stdin().lock())?
     } else {
         read_text(&args.actions)?
     };
@@ -138,12 +138,11 @@ pub fn run(args: Args) -> CliResult {
         .register(&RobotSpec::default())
         .map_err(|e| CliError::failed(format!("error: cannot register robot 1: {e}")))?;
     sim.start();
-    let stdout = std::io::stdout();
-    let mut out = std::io::BufWriter::new(stdout.lock());
+    let mut out = Stdout::buffered();
     let mut emit = |line: Line| -> CliResult {
         let json =
             serde_json::to_string(&line).map_err(|e| CliError::failed(format!("error: {e}")))?;
-        writeln!(out, "{json}").map_err(|e| CliError::failed(format!("error: stdout: {e}")))
+        out.line(json)
     };
     emit(line_of(&sim, id))?;
     for t in 1..=cycles {
@@ -160,8 +159,7 @@ pub fn run(args: Args) -> CliResult {
         sim.step();
         emit(line_of(&sim, id))?;
     }
-    out.flush()
-        .map_err(|e| CliError::failed(format!("error: stdout: {e}")))
+    out.finish()
 }
 
 #[cfg(test)]

@@ -10,6 +10,7 @@ use rato_sim::validate::require_valid;
 use rato_types::SimParams;
 
 use crate::error::{CliError, CliResult};
+use crate::output::eprint_line;
 
 /// Generate a maze of W × H cells (2 units each) into DIR as `BASE_lab.xml` and
 /// `BASE_grid.xml` (BASE defaults to `generated-WxH-sN`).
@@ -40,7 +41,7 @@ pub struct Args {
 
 fn write(path: &Path, text: &str) -> CliResult {
     std::fs::write(path, text).map_err(|e| CliError::io(path, &e))?;
-    eprintln!("wrote {}", path.display());
+    eprint_line(format_args!("wrote {}", path.display()));
     Ok(())
 }
 
@@ -83,10 +84,10 @@ pub fn run(args: Args) -> CliResult {
         write(&args.out.join(format!("{base}.txt")), &text)?;
     }
     if let Some(p) = report.path(0, 0) {
-        eprintln!(
+        eprint_line(format_args!(
             "{}: shortest path from the start to the target {:.2} units",
             maze.name, p.length
-        );
+        ));
     }
     Ok(())
 }

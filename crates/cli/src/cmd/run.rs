@@ -7,6 +7,7 @@ use rato_session::{agents, Session, SessionError, SessionOptions};
 
 use crate::error::{CliError, CliResult};
 use crate::load::MazeArgs;
+use crate::output::Stdout;
 
 /// One headless run: load the lab, run the agent to the end, print its statistics.
 #[derive(Debug, clap::Args)]
@@ -31,11 +32,12 @@ pub struct Args {
 
 /// Run the subcommand.
 pub fn run(args: Args) -> CliResult {
+    let mut out = Stdout::new();
     if args.list_agents {
         for name in agents::names() {
-            println!("{name}");
+            out.line(name)?;
         }
-        return Ok(());
+        return out.finish();
     }
     let maze = args.maze.load(false)?;
     let started = Instant::now();
@@ -73,37 +75,40 @@ pub fn run(args: Args) -> CliResult {
     if args.json {
         let text =
             serde_json::to_string(&stats).map_err(|e| CliError::failed(format!("error: {e}")))?;
-        println!("{text}");
-        return Ok(());
+        out.line(text)?;
+        return out.finish();
     }
     let opt = |v: Option<u32>| v.map_or("-".to_string(), |c| c.to_string());
-    println!("lab            {}", stats.lab);
-    println!("agent          {} (seed {})", stats.agent, stats.seed);
-    println!(
+    out.line(format_args!("lab            {}", stats.lab))?;
+    out.line(format_args!(
+        "agent          {} (seed {})",
+        stats.agent, stats.seed
+    ))?;
+    out.line(format_args!(
         "outcome        {} (visited {}, returned {}), final state {}",
         if stats.success { "success" } else { "failure" },
         stats.visited,
         stats.returned,
         stats.final_state
-    );
-    println!("collisions     {}", stats.collisions);
-    println!(
+    ))?;
+    out.line(format_args!("collisions     {}", stats.collisions))?;
+    out.line(format_args!(
         "cycles         arrival {}, return start {}, finish {}, simulated {}",
         opt(stats.arrival_cycle),
         opt(stats.return_start_cycle),
         opt(stats.finish_cycle),
         stats.cycles_simulated
-    );
+    ))?;
     let lb = stats
         .return_distance_lower_bound
         .map_or("-".to_string(), |d| format!("{d:.2} units"));
-    println!(
+    out.line(format_args!(
         "return         {} cycles; lower bound {} = {} cycles",
         opt(stats.return_cycles),
         lb,
         opt(stats.return_cycles_lower_bound)
-    );
-    println!("score          {}", stats.score);
-    println!("wall time      {:.1} ms", stats.wall_ms);
+    ))?;
+    out.line(format_args!("score          {}", stats.score))?;
+    out.line(format_args!("wall time      {:.1} ms", stats.wall_ms))?;
     Ok(())
 }

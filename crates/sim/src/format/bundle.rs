@@ -5,11 +5,13 @@ use std::sync::OnceLock;
 
 use rato_types::{Grid, Lab, SimParams};
 
+use super::check::unknown;
 use super::diagnostic::{Diags, FormatError, Parsed};
 use super::grid_xml::parse_grid;
 use super::lab_xml::parse_lab;
 use super::micromouse::{looks_like_micromouse, parse_micromouse, MicromouseOptions};
 use super::params_xml::parse_params_onto;
+use super::xml::nth_element_pos;
 
 /// CiberRato's built-in default lab: the 28 × 14 "Default LAB" row maze with its beacon and
 /// target (radius 1) at (25, 7). Identical to the official `Labs/PathFinder/pathFinderDefault_lab.xml`
@@ -84,7 +86,11 @@ pub fn load_maze_with(
     opts: &LoadOptions,
 ) -> Result<Parsed<Maze>, FormatError> {
     let mut warnings = Vec::new();
-    let mut maze = if looks_like_micromouse(lab_text) {
+    let micromouse = looks_like_micromouse(lab_text);
+    if !micromouse && !lab_text.trim_start().starts_with('<') {
+        return Err(unknown(lab_file, lab_text));
+    }
+    let mut maze = if micromouse {
         let p = parse_micromouse(lab_file, lab_text, &opts.micromouse)?;
         warnings.extend(p.warnings);
         p.value
@@ -107,12 +113,17 @@ pub fn load_maze_with(
         warnings.extend(p.warnings);
         maze.params = p.value;
     }
-    let mut d = Diags::new(grid.map(|g| g.0).unwrap_or(lab_file));
+    let (grid_file, grid_text) = match grid {
+        Some(g) => g,
+        None if micromouse => (lab_file, ""),
+        None => ("default-grid.xml", DEFAULT_GRID_XML),
+    };
+    let mut d = Diags::new(grid_file);
     for (i, p) in maze.grid.positions.iter().enumerate() {
         let (x, y) = (p.position.x, p.position.y);
         if x < 0.0 || y < 0.0 || x > maze.lab.width || y > maze.lab.height {
             d.warn(
-                (0, 0),
+                nth_element_pos(grid_text, "Position", i).unwrap_or((1, 1)),
                 format!(
                     "start position {} at ({x}, {y}) is outside the {}×{} lab",
                     i + 1,

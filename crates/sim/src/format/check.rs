@@ -2,15 +2,15 @@
 //! validation with every diagnostic, and conversions (micromouse → Lab + Grid XML, XML →
 //! normalised XML, lattice labs → micromouse text).
 
-use super::bundle::{default_maze, Maze};
-use super::diagnostic::{Diagnostic, FormatError};
+use super::bundle::{default_maze, LoadOptions, Maze};
+use super::diagnostic::{Diagnostic, Diags, FormatError};
 use super::grid_xml::parse_grid;
 use super::lab_xml::parse_lab;
 use super::micromouse::{looks_like_micromouse, parse_micromouse, MicromouseOptions};
 use super::micromouse_writer::write_micromouse;
 use super::params_xml::parse_params;
 use super::writer::{write_grid, write_lab, write_params};
-use super::xml::decode_text;
+use super::xml::{decode_text, node_pos, parse_document};
 
 /// The kind of an input file, detected from its content.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -36,6 +36,9 @@ pub struct CheckReport {
     pub kind: FileKind,
     /// Every error and warning, in file order.
     pub diagnostics: Vec<Diagnostic>,
+    /// One line on what a valid file holds (`lab 'Default LAB' 28x14, 54 walls, …`); empty
+    /// for an invalid file.
+    pub summary: String,
 }
 
 impl CheckReport {
@@ -91,27 +94,78 @@ pub fn check_file(file: &str, bytes: &[u8]) -> CheckReport {
             file: file.to_string(),
             kind: FileKind::Unknown,
             diagnostics: e.diagnostics,
+            summary: String::new(),
         },
     }
 }
 
-/// Checks one file's text (see [`check_file`]).
+/// Checks one file's text (see [`check_file`]) with the default options.
 pub fn check_text(file: &str, text: &str) -> CheckReport {
+    check_text_with(file, text, &LoadOptions::default())
+}
+
+/// Checks one file's text with the same parsers, detection and options as [`load_maze_with`](super::load_maze_with)
+/// (so a file `ratolab run` refuses is refused here, with the same message).
+pub fn check_text_with(file: &str, text: &str, opts: &LoadOptions) -> CheckReport {
     let kind = detect_kind(text);
     let result = match kind {
-        FileKind::Lab => parse_lab(file, text).map(|p| p.warnings),
-        FileKind::Grid => parse_grid(file, text).map(|p| p.warnings),
-        FileKind::Params => parse_params(file, text).map(|p| p.warnings),
-        FileKind::Micromouse => {
-            parse_micromouse(file, text, &MicromouseOptions::default()).map(|p| p.warnings)
-        }
-        FileKind::Unknown => Err(FormatError::single(file, 1, 1, unknown_reason(text))),
+        FileKind::Lab => parse_lab(file, text).map(|p| {
+            let lab = &p.value;
+            let summary = format!(
+                "lab '{}' {}x{}, {} walls, {} targets, {} beacons",
+                lab.name,
+                lab.width,
+                lab.height,
+                lab.walls.len(),
+                lab.targets.len(),
+                lab.beacons.len()
+            );
+            (summary, p.warnings)
+        }),
+        FileKind::Grid => parse_grid(file, text).map(|p| {
+            let n = p.value.positions.len();
+            (format!("grid, {n} start positions"), p.warnings)
+        }),
+        FileKind::Params => parse_params(file, text).map(|p| {
+            (
+                format!("parameters, SimTime {}", p.value.sim_time),
+                p.warnings,
+            )
+        }),
+        FileKind::Micromouse => parse_micromouse(file, text, &opts.micromouse).map(|p| {
+            let lab = &p.value.lab;
+            let summary = format!("micromouse maze {}x{} units", lab.width, lab.height);
+            (summary, p.warnings)
+        }),
+        FileKind::Unknown => Err(unknown(file, text)),
     };
-    let diagnostics = result.unwrap_or_else(|e| e.diagnostics);
+    let (summary, diagnostics) = result.unwrap_or_else(|e| (String::new(), e.diagnostics));
     CheckReport {
         file: file.to_string(),
         kind,
         diagnostics,
+        summary,
+    }
+}
+
+/// Why a file of no known kind is refused: its XML error if it is broken XML (a DOCTYPE
+/// included), else its root element, else why it is not a micromouse maze either.
+pub(crate) fn unknown(file: &str, text: &str) -> FormatError {
+    if !text.trim_start().starts_with('<') {
+        return FormatError::single(file, 1, 1, unknown_reason(text));
+    }
+    match parse_document(&Diags::new(file), text) {
+        Err(e) => e,
+        Ok(doc) => {
+            let (line, col) = node_pos(&doc, doc.root());
+            let name = doc.root().tag_name().name().to_string();
+            FormatError::single(
+                file,
+                line,
+                col,
+                format!("not a lab, grid or parameters file: the root element is <{name}> (expected <Lab>, <Grid> or <Parameters>)"),
+            )
+        }
     }
 }
 
@@ -204,7 +258,7 @@ pub fn convert(
             1,
             "only a lab or a micromouse maze can be written as micromouse text",
         )),
-        (FileKind::Unknown, _) => Err(FormatError::single(file, 1, 1, unknown_reason(text))),
+        (FileKind::Unknown, _) => Err(unknown(file, text)),
     }
 }
 

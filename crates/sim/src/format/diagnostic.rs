@@ -29,9 +29,9 @@ impl fmt::Display for Severity {
 pub struct Diagnostic {
     /// The file name as given by the caller (only used for messages).
     pub file: String,
-    /// 1-based line (0 when the problem concerns the whole file).
+    /// 1-based line (a problem of the whole file is reported at 1:1, or where it shows).
     pub line: u32,
-    /// 1-based column in characters (0 when the problem concerns the whole file or line).
+    /// 1-based column in characters.
     pub column: u32,
     /// Error or warning.
     pub severity: Severity,
@@ -141,6 +141,8 @@ pub(crate) struct Diags {
     pub file: String,
     pub list: Vec<Diagnostic>,
     suppressed: usize,
+    /// Where the first diagnostic beyond the cap was (the note about them points there).
+    first_suppressed: Option<(u32, u32)>,
     errors: usize,
     warnings: usize,
 }
@@ -151,6 +153,7 @@ impl Diags {
             file: file.to_string(),
             list: Vec::new(),
             suppressed: 0,
+            first_suppressed: None,
             errors: 0,
             warnings: 0,
         }
@@ -168,6 +171,7 @@ impl Diags {
             self.list.push(d);
         } else {
             self.suppressed += 1;
+            self.first_suppressed.get_or_insert((d.line, d.column));
         }
     }
 
@@ -185,8 +189,13 @@ impl Diags {
 
     fn into_list(mut self) -> Vec<Diagnostic> {
         if self.suppressed > 0 {
-            let note = format!("{} more diagnostic(s) not shown", self.suppressed);
-            self.list.push(Diagnostic::warning(&self.file, 0, 0, note));
+            let note = format!(
+                "{} more diagnostic(s) not shown, the first here",
+                self.suppressed
+            );
+            let (line, column) = self.first_suppressed.unwrap_or((1, 1));
+            self.list
+                .push(Diagnostic::warning(&self.file, line, column, note));
         }
         self.list
     }

@@ -13,7 +13,7 @@ use super::xml::{find_attr, node_pos, num_attr, parse_document, MAX_COORD};
 pub fn parse_grid(file: &str, text: &str) -> Result<Parsed<Grid>, FormatError> {
     let mut d = Diags::new(file);
     let doc = parse_document(&d, text)?;
-    let root = doc.root_element();
+    let root = doc.root();
     if root.tag_name().name() != "Grid" {
         d.error(
             node_pos(&doc, root),

@@ -9,12 +9,14 @@
 //! `toDouble`, bad numbers are located errors instead of silent zeros.
 
 use rato_types::{Beacon, Lab, Point, Target, Wall};
-use roxmltree::{Document, Node};
+use roxmltree::Node;
 
 use super::diagnostic::{Diags, FormatError, Parsed};
 use super::row_pattern::{expand_row, RowGrammar, RowSpec};
 use super::winding::{order_counter_clockwise, Winding};
-use super::xml::{find_attr, int_attr, node_pos, num_attr, parse_document, value_pos, MAX_COORD};
+use super::xml::{
+    find_attr, int_attr, node_pos, num_attr, parse_document, value_pos, XmlDoc, MAX_COORD,
+};
 
 /// Official default lab name when `Name` is absent.
 pub const DEFAULT_LAB_NAME: &str = "NO NAMED LAB";
@@ -52,7 +54,7 @@ pub fn parse_lab_with(
 ) -> Result<Parsed<Lab>, FormatError> {
     let mut d = Diags::new(file);
     let doc = parse_document(&d, text)?;
-    let root = doc.root_element();
+    let root = doc.root();
     if root.tag_name().name() != "Lab" {
         d.error(
             node_pos(&doc, root),
@@ -127,7 +129,7 @@ fn uses_iris_rows(root: Node) -> bool {
         })
 }
 
-fn lab_header(d: &mut Diags, doc: &Document, root: Node) -> Lab {
+fn lab_header(d: &mut Diags, doc: &XmlDoc, root: Node) -> Lab {
     let pos = node_pos(doc, root);
     let name = root
         .attribute("Name")
@@ -170,7 +172,7 @@ fn lab_header(d: &mut Diags, doc: &Document, root: Node) -> Lab {
     }
 }
 
-fn point(d: &mut Diags, doc: &Document, node: Node) -> Point {
+fn point(d: &mut Diags, doc: &XmlDoc, node: Node) -> Point {
     let pos = node_pos(doc, node);
     let coord = |name: &str, d: &mut Diags| {
         if find_attr(node, name).is_none() {
@@ -186,13 +188,13 @@ fn point(d: &mut Diags, doc: &Document, node: Node) -> Point {
     Point::new(x, y)
 }
 
-fn beacon(d: &mut Diags, doc: &Document, node: Node) -> Beacon {
+fn beacon(d: &mut Diags, doc: &XmlDoc, node: Node) -> Beacon {
     let position = point(d, doc, node);
     let height = num_attr(d, doc, node, "Height", MAX_COORD).unwrap_or(DEFAULT_BEACON_HEIGHT);
     Beacon { position, height }
 }
 
-fn target(d: &mut Diags, doc: &Document, node: Node) -> Target {
+fn target(d: &mut Diags, doc: &XmlDoc, node: Node) -> Target {
     let center = point(d, doc, node);
     let radius = num_attr(d, doc, node, "Radius", MAX_COORD).unwrap_or(DEFAULT_TARGET_RADIUS);
     if radius < 0.0 {
@@ -206,7 +208,7 @@ fn target(d: &mut Diags, doc: &Document, node: Node) -> Target {
     Target { center, radius }
 }
 
-fn wall(d: &mut Diags, doc: &Document, node: Node) -> Option<Wall> {
+fn wall(d: &mut Diags, doc: &XmlDoc, node: Node) -> Option<Wall> {
     let pos = node_pos(doc, node);
     let height = num_attr(d, doc, node, "Height", MAX_COORD).unwrap_or(DEFAULT_WALL_HEIGHT);
     let mut corners = Vec::new();
@@ -231,7 +233,7 @@ fn wall(d: &mut Diags, doc: &Document, node: Node) -> Option<Wall> {
 
 fn row(
     d: &mut Diags,
-    doc: &Document,
+    doc: &XmlDoc,
     node: Node,
     grammar: RowGrammar,
     cells: usize,
@@ -273,7 +275,7 @@ fn row(
 }
 
 /// Warnings for things the official simulator accepts but that cannot work as intended.
-fn check_placement(d: &mut Diags, doc: &Document, root: Node, lab: &Lab) {
+fn check_placement(d: &mut Diags, doc: &XmlDoc, root: Node, lab: &Lab) {
     let inside = |p: Point| p.x >= 0.0 && p.y >= 0.0 && p.x <= lab.width && p.y <= lab.height;
     let pos = node_pos(doc, root);
     let targets: Vec<Node> = root

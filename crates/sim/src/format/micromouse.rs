@@ -34,6 +34,11 @@ pub const MAX_CELLS: usize = 256;
 /// Target radius of an imported goal, in lab units.
 pub const GOAL_RADIUS: f64 = 1.0;
 
+/// How the messages for a missing `S` / `G` name the default (the CLI flag and this crate's
+/// option).
+const DEFAULT_HINT: &str = "ask for the classic default, start in the bottom-left cell and \
+goal at the maze centre (`ratolab --default-start-goal`, `MicromouseOptions::default_start_goal`)";
+
 /// How to import a micromouse maze.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct MicromouseOptions {
@@ -124,6 +129,17 @@ pub fn parse_micromouse(
         }
         let at = |c: usize| line.get(c).copied().unwrap_or(' ');
         if idx % 2 == 0 {
+            if line.len() < width {
+                // Point at the line's last character, not at a column it does not have.
+                d.error(
+                    (u(*no), u(line.len().max(1))),
+                    format!(
+                        "post line is {} characters long; it needs {width} ('o' posts every 4 columns, as the first line)",
+                        line.len()
+                    ),
+                );
+                continue;
+            }
             post_line(&mut d, *no, idx / 2, &at, &mut w);
         } else {
             cell_line(&mut d, *no, idx / 2, &at, &mut w, &mut starts, &mut goals);
@@ -176,7 +192,7 @@ fn cell_line(
     r: usize,
     at: &dyn Fn(usize) -> char,
     w: &mut Walls,
-    starts: &mut Vec<(usize, usize, usize)>,
+    starts: &mut Vec<(usize, usize, (u32, u32))>,
     goals: &mut Vec<(usize, usize)>,
 ) {
     for k in 0..=w.cols {
@@ -194,7 +210,7 @@ fn cell_line(
         for j in 1..4 {
             match at(4 * k + j) {
                 ' ' => {}
-                'S' => starts.push((r, k, no)),
+                'S' => starts.push((r, k, (u(no), u(4 * k + j + 1)))),
                 'G' => goals.push((r, k)),
                 ch => d.error((u(no), u(4 * k + j + 1)), format!("unknown micromouse character {ch:?} in a cell: expected 'S', 'G' or a space")),
             }
@@ -238,20 +254,23 @@ fn build(
     d: &mut Diags,
     file: &str,
     w: &Walls,
-    starts: &[(usize, usize, usize)],
+    starts: &[(usize, usize, (u32, u32))],
     goals: &[(usize, usize)],
     opts: &MicromouseOptions,
 ) -> Option<Maze> {
     let start = match starts {
         [] if opts.default_start_goal => (w.rows - 1, 0),
         [] => {
-            d.error((0, 0), "no start cell 'S' (ask for the default start, bottom-left, e.g. MicromouseOptions { default_start_goal: true })");
+            d.error(
+                (1, 1),
+                format!("no start cell 'S': mark one, or {DEFAULT_HINT}"),
+            );
             return None;
         }
         [(r, c, _), rest @ ..] => {
-            if let Some((_, _, no)) = rest.first() {
+            if let Some((_, _, at)) = rest.first() {
                 d.warn(
-                    (u(*no), 0),
+                    *at,
                     format!("{} start cells 'S'; the first is used", starts.len()),
                 );
             }
@@ -260,7 +279,10 @@ fn build(
     };
     let centre = if goals.is_empty() {
         if !opts.default_start_goal {
-            d.error((0, 0), "no goal cell 'G' (ask for the default goal, the maze centre, e.g. MicromouseOptions { default_start_goal: true })");
+            d.error(
+                (1, 1),
+                format!("no goal cell 'G': mark the goal cells, or {DEFAULT_HINT}"),
+            );
             return None;
         }
         Point::new(w.cols as f64, w.rows as f64)

@@ -11,7 +11,7 @@ use super::micromouse::{Walls, MAX_CELLS};
 const EPS: f64 = 1e-6;
 
 fn err(msg: String) -> FormatError {
-    FormatError::single("micromouse export", 0, 0, msg)
+    FormatError::single("micromouse export", 1, 1, msg)
 }
 
 fn lattice(v: f64) -> Option<usize> {

@@ -20,6 +20,7 @@ mod check;
 mod diagnostic;
 mod grid_xml;
 mod lab_xml;
+mod line_index;
 mod micromouse;
 mod micromouse_writer;
 mod params_xml;
@@ -32,8 +33,8 @@ pub use bundle::{
     default_maze, load_maze, load_maze_with, LoadOptions, Maze, DEFAULT_GRID_XML, DEFAULT_LAB_XML,
 };
 pub use check::{
-    check_file, check_text, companion_path, convert, detect_kind, CheckReport, Conversion,
-    FileKind, OutputFormat,
+    check_file, check_text, check_text_with, companion_path, convert, detect_kind, CheckReport,
+    Conversion, FileKind, OutputFormat,
 };
 pub use diagnostic::{Diagnostic, FormatError, Parsed, Severity, MAX_DIAGNOSTICS};
 pub use grid_xml::parse_grid;
@@ -50,4 +51,4 @@ pub use params_xml::{parse_params, parse_params_onto, static_defaults, BUILTIN_S
 pub use row_pattern::RowGrammar;
 pub use winding::{order_counter_clockwise, turning_sum, Winding};
 pub use writer::{write_grid, write_lab, write_params};
-pub use xml::{decode_text, MAX_COORD, MAX_TEXT_BYTES};
+pub use xml::{decode_text, MAX_COORD, MAX_TEXT_BYTES, MAX_XML_DEPTH, MAX_XML_NODES};

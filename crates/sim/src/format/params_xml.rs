@@ -8,10 +8,10 @@
 //! (the official loader ignores it) so a file can select the scoring mode.
 
 use rato_types::SimParams;
-use roxmltree::{Attribute, Document, Node};
+use roxmltree::{Attribute, Node};
 
 use super::diagnostic::{Diags, FormatError, Parsed};
-use super::xml::{node_pos, parse_document, value_pos};
+use super::xml::{node_pos, parse_document, value_pos, XmlDoc};
 
 /// Attributes seen in sample files that the official parser ignores, with the reason.
 const IGNORED: &[(&str, &str)] = &[
@@ -58,22 +58,22 @@ pub fn parse_params_onto(
 ) -> Result<Parsed<SimParams>, FormatError> {
     let mut d = Diags::new(file);
     let doc = parse_document(&d, text)?;
-    let root = doc.root_element();
+    let root = doc.root();
     let mut p = base;
-    let nodes: Vec<Node> = root
-        .descendants()
-        .filter(|n| n.has_tag_name("Parameters"))
-        .collect();
-    if nodes.is_empty() {
+    if !root.has_tag_name("Parameters") {
         d.error(
             node_pos(&doc, root),
             format!(
-                "expected a <Parameters> element, found <{}>",
+                "expected a <Parameters> root element, found <{}>",
                 root.tag_name().name()
             ),
         );
         return Err(d.fail());
     }
+    let nodes: Vec<Node> = root
+        .descendants()
+        .filter(|n| n.has_tag_name("Parameters"))
+        .collect();
     for node in nodes {
         for attr in node.attributes() {
             apply(&mut d, &doc, &attr, &mut p);
@@ -82,7 +82,7 @@ pub fn parse_params_onto(
     d.finish(p)
 }
 
-fn apply(d: &mut Diags, doc: &Document, a: &Attribute, p: &mut SimParams) {
+fn apply<'i>(d: &mut Diags, doc: &XmlDoc<'i>, a: &Attribute<'_, 'i>, p: &mut SimParams) {
     let name = a.name();
     let r = Reader { doc, a };
     match name {
@@ -124,7 +124,7 @@ fn apply(d: &mut Diags, doc: &Document, a: &Attribute, p: &mut SimParams) {
     }
 }
 
-fn ignored(d: &mut Diags, doc: &Document, a: &Attribute) {
+fn ignored(d: &mut Diags, doc: &XmlDoc, a: &Attribute) {
     let pos = value_pos(doc, a);
     match IGNORED.iter().find(|(n, _)| *n == a.name()) {
         Some((_, "")) => {}
@@ -147,7 +147,7 @@ fn set<T>(slot: &mut T, v: Option<T>) {
 }
 
 struct Reader<'a, 'd, 'i> {
-    doc: &'a Document<'d>,
+    doc: &'a XmlDoc<'i>,
     a: &'a Attribute<'d, 'i>,
 }
 

@@ -5,9 +5,12 @@
 //! trailing whitespace is ignored, the value must parse as a finite number, and coordinates must
 //! lie within ±[`MAX_COORD`]. Violations are located errors.
 
+use std::cell::OnceCell;
+
 use roxmltree::{Attribute, Document, Node, ParsingOptions};
 
 use super::diagnostic::{Diags, FormatError};
+use super::line_index::LineIndex;
 
 /// Largest accepted input, in bytes (4 MiB; the largest official lab is 6.7 kB).
 pub const MAX_TEXT_BYTES: usize = 4 << 20;
@@ -58,59 +61,126 @@ fn declares_latin1(bytes: &[u8]) -> bool {
 pub(crate) fn too_big(file: &str, len: usize) -> FormatError {
     FormatError::single(
         file,
-        0,
-        0,
+        1,
+        1,
         format!("the file is {len} bytes, more than the {MAX_TEXT_BYTES}-byte limit for labs, grids and parameters"),
     )
 }
 
 /// 1-based (line, column in chars) of the position just after `prefix`.
 pub(crate) fn end_position(prefix: &str) -> (u32, u32) {
-    let line = prefix.matches('\n').count() + 1;
-    let last = prefix.rsplit('\n').next().unwrap_or("");
-    (clamp_u32(line), clamp_u32(last.chars().count() + 1))
+    LineIndex::new(prefix).end()
 }
 
-fn clamp_u32(v: usize) -> u32 {
-    u32::try_from(v).unwrap_or(u32::MAX)
+/// Most XML nodes (elements, text, comments) accepted in one file: ten times the nodes of
+/// a 4 MiB lab of polygon walls, while bounding the parsed tree to a few tens of MB.
+pub const MAX_XML_NODES: u32 = 500_000;
+/// Deepest element nesting accepted (official files nest 3 deep). Bounds every walk up
+/// the tree (`ancestors`) so that no input makes the parsers quadratic.
+pub const MAX_XML_DEPTH: usize = 32;
+
+/// A parsed XML document with a lazily built [`LineIndex`] for its diagnostics.
+pub(crate) struct XmlDoc<'a> {
+    doc: Document<'a>,
+    lines: OnceCell<LineIndex<'a>>,
 }
 
-/// Parses `text` as XML, or fails with one located error.
-pub(crate) fn parse_document<'a>(
-    diags: &Diags,
-    text: &'a str,
-) -> Result<Document<'a>, FormatError> {
+impl<'a> XmlDoc<'a> {
+    /// The root element.
+    pub fn root(&self) -> Node<'_, 'a> {
+        self.doc.root_element()
+    }
+
+    /// (line, column) of a byte offset in the document.
+    pub fn pos(&self, offset: usize) -> (u32, u32) {
+        self.lines
+            .get_or_init(|| LineIndex::new(self.doc.input_text()))
+            .position(offset)
+    }
+}
+
+/// Parses `text` as XML, or fails with one located error. DTDs are refused (no CiberRato
+/// file has one, and entity expansion would let a small file grow to gigabytes before any
+/// limit applies); node count and nesting depth are bounded.
+pub(crate) fn parse_document<'a>(diags: &Diags, text: &'a str) -> Result<XmlDoc<'a>, FormatError> {
+    let file = &diags.file;
     if text.len() > MAX_TEXT_BYTES {
-        return Err(too_big(&diags.file, text.len()));
+        return Err(too_big(file, text.len()));
     }
     if text.trim().is_empty() {
-        return Err(FormatError::single(&diags.file, 1, 1, "the file is empty"));
+        return Err(FormatError::single(file, 1, 1, "the file is empty"));
     }
     let opts = ParsingOptions {
-        allow_dtd: true,
-        nodes_limit: 1_000_000,
+        allow_dtd: false,
+        nodes_limit: MAX_XML_NODES,
         ..ParsingOptions::default()
     };
-    Document::parse_with_options(text, opts).map_err(|e| {
-        let p = e.pos();
-        FormatError::single(&diags.file, p.row, p.col, format!("malformed XML: {e}"))
-    })
+    let doc = Document::parse_with_options(text, opts).map_err(|e| xml_error(file, text, &e))?;
+    let doc = XmlDoc {
+        doc,
+        lines: OnceCell::new(),
+    };
+    check_depth(file, &doc)?;
+    Ok(doc)
 }
 
-/// (line, column) of a byte offset in the document.
-pub(crate) fn pos_at(doc: &Document, offset: usize) -> (u32, u32) {
-    let p = doc.text_pos_at(offset);
-    (p.row, p.col)
+/// A located error for a roxmltree failure (its position-less errors get a real one).
+fn xml_error(file: &str, text: &str, e: &roxmltree::Error) -> FormatError {
+    use roxmltree::Error as E;
+    let (pos, message) = match e {
+        E::DtdDetected => {
+            let at = text.find("<!DOCTYPE").unwrap_or(0);
+            (
+                LineIndex::new(text).position(at),
+                "a <!DOCTYPE> is not accepted: CiberRato files have none, and its entities could \
+                 expand a small file to gigabytes; remove the declaration"
+                    .to_string(),
+            )
+        }
+        E::UnexpectedEndOfStream | E::UnclosedRootNode => (
+            LineIndex::new(text).end(),
+            format!("malformed XML: the file ends before the document is complete ({e})"),
+        ),
+        E::NodesLimitReached => (
+            (1, 1),
+            format!("more than {MAX_XML_NODES} XML nodes (or elements nested too deep): the file is too large to be a lab, grid or parameters file"),
+        ),
+        _ => {
+            let p = e.pos();
+            ((p.row, p.col), format!("malformed XML: {e}"))
+        }
+    };
+    FormatError::single(file, pos.0, pos.1, message)
+}
+
+/// Fails at the first element nested deeper than [`MAX_XML_DEPTH`] (one linear walk: each
+/// node's depth is its parent's plus one, in document order).
+fn check_depth(file: &str, doc: &XmlDoc) -> Result<(), FormatError> {
+    let mut depth = vec![0u8; doc.doc.descendants().len()];
+    for n in doc.doc.descendants().filter(|n| n.is_element()) {
+        let parent = n.parent().map_or(0, |p| depth[p.id().get_usize()]);
+        if usize::from(parent) >= MAX_XML_DEPTH {
+            let (line, col) = node_pos(doc, n);
+            return Err(FormatError::single(
+                file,
+                line,
+                col,
+                format!("elements are nested more than {MAX_XML_DEPTH} deep; lab, grid and parameters files nest at most 3"),
+            ));
+        }
+        depth[n.id().get_usize()] = parent + 1;
+    }
+    Ok(())
 }
 
 /// (line, column) of an element's start tag.
-pub(crate) fn node_pos(doc: &Document, node: Node) -> (u32, u32) {
-    pos_at(doc, node.range().start)
+pub(crate) fn node_pos(doc: &XmlDoc, node: Node) -> (u32, u32) {
+    doc.pos(node.range().start)
 }
 
 /// (line, column) of the first character of an attribute's value.
-pub(crate) fn value_pos(doc: &Document, attr: &Attribute) -> (u32, u32) {
-    pos_at(doc, attr.range_value().start)
+pub(crate) fn value_pos(doc: &XmlDoc, attr: &Attribute) -> (u32, u32) {
+    doc.pos(attr.range_value().start)
 }
 
 pub(crate) fn find_attr<'a, 'i>(node: Node<'a, 'i>, name: &str) -> Option<Attribute<'a, 'i>> {
@@ -121,7 +191,7 @@ pub(crate) fn find_attr<'a, 'i>(node: Node<'a, 'i>, name: &str) -> Option<Attrib
 /// Reads a finite number attribute; `None` when absent or invalid (invalid is reported).
 pub(crate) fn num_attr(
     diags: &mut Diags,
-    doc: &Document,
+    doc: &XmlDoc,
     node: Node,
     name: &str,
     max_abs: f64,
@@ -157,7 +227,7 @@ pub(crate) fn num_attr(
 /// Reads an integer attribute (`i64` range checked against `lo..=hi`).
 pub(crate) fn int_attr(
     diags: &mut Diags,
-    doc: &Document,
+    doc: &XmlDoc,
     node: Node,
     name: &str,
     lo: i64,
@@ -210,4 +280,16 @@ pub(crate) fn fmt_num(v: f64) -> String {
         return "0".to_string();
     }
     format!("{v}")
+}
+
+/// (line, column) of the `n`-th (0-based) `<tag>` element of `text`, for diagnostics about a
+/// value already parsed from it (a second parse, done only when there is something to say).
+pub(crate) fn nth_element_pos(text: &str, tag: &str, n: usize) -> Option<(u32, u32)> {
+    let doc = parse_document(&Diags::new(""), text).ok()?;
+    let node = doc
+        .root()
+        .descendants()
+        .filter(|d| d.has_tag_name(tag))
+        .nth(n)?;
+    Some(node_pos(&doc, node))
 }

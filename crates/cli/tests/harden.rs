@@ -1,0 +1,201 @@
+//! Issue 12's command reproductions as bounded tests of the `ratolab` binary: non-regular
+//! files read through a bounded reader, stdout failures (`/dev/full`, a closed pipe) as exit
+//! 1 instead of a panic, `--default-start-goal`, and one rule for `check` and `run`.
+
+use std::io::Read;
+use std::path::PathBuf;
+use std::process::{Command, Output, Stdio};
+use std::time::{Duration, Instant};
+
+fn ratolab(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_ratolab"))
+        .args(args)
+        .output()
+        .unwrap_or_else(|e| panic!("cannot start ratolab: {e}"))
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn repo(rel: &str) -> String {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .join(rel)
+        .display()
+        .to_string()
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("ratolab-harden-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).ok();
+    dir.join(name)
+}
+
+/// A micromouse maze without S (as the 16 training mazes).
+const NO_START: &str = "o---o---o\n|       |\no   o   o\n|     G |\no---o---o\n";
+
+/// Item 3: `/dev/zero` grew to 4.9 GB; it is refused after reading 4 MiB + 1 byte.
+#[test]
+fn endless_files_are_cut_at_the_limit() {
+    if !std::path::Path::new("/dev/zero").exists() {
+        return;
+    }
+    let started = Instant::now();
+    let o = ratolab(&["check", "/dev/zero"]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("/dev/zero:1:1: error: the file is larger than the 4194304-byte limit"),
+        "{}",
+        stderr(&o)
+    );
+    let o = ratolab(&["run", "--lab", "/dev/zero"]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(started.elapsed() < Duration::from_secs(20));
+}
+
+/// Item 3: a file given on a pipe (what `--lab <(…)` passes) is read, through the same bound.
+#[test]
+fn a_pipe_is_read_like_a_file() {
+    let lab = std::fs::read(repo("mazes/default-lab.xml")).unwrap_or_default();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_ratolab"))
+        .args(["check", "/dev/stdin"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap_or_else(|e| panic!("cannot start ratolab: {e}"));
+    if let Some(mut stdin) = child.stdin.take() {
+        use std::io::Write;
+        stdin.write_all(&lab).ok();
+    }
+    let o = child.wait_with_output().unwrap_or_else(|e| panic!("{e}"));
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(String::from_utf8_lossy(&o.stdout).contains(": ok: lab 'Default LAB'"));
+}
+
+/// Item 6: a full disk on stdout is `error: cannot write to stdout` and exit 1, for every
+/// printing subcommand (was a panic, exit 101).
+#[test]
+fn a_full_stdout_is_an_error_not_a_panic() {
+    let Ok(full) = std::fs::OpenOptions::new().write(true).open("/dev/full") else {
+        return;
+    };
+    let lab = repo("mazes/default-lab.xml");
+    let runs: Vec<Vec<&str>> = vec![
+        vec!["run", "--agent", "reactive", "--json"],
+        vec!["run", "--agent", "reactive"],
+        vec!["run", "--list-agents"],
+        vec!["check", &lab],
+        vec!["convert", &lab, "-"],
+        vec!["check", "--help"],
+    ];
+    for args in runs {
+        let o = Command::new(env!("CARGO_BIN_EXE_ratolab"))
+            .args(&args)
+            .stdout(full.try_clone().unwrap_or_else(|e| panic!("{e}")))
+            .output()
+            .unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(o.status.code(), Some(1), "{args:?}: {}", stderr(&o));
+        assert!(
+            stderr(&o).contains("error: cannot write to stdout"),
+            "{args:?}: {}",
+            stderr(&o)
+        );
+        assert!(!stderr(&o).contains("panicked"), "{args:?}: {}", stderr(&o));
+    }
+}
+
+/// Item 6: a reader that goes away (`| head -1`) ends the subcommand quietly with exit 1:
+/// `drive` writes ~3 MB here, far more than a pipe buffers.
+#[test]
+fn a_closed_pipe_ends_quietly() {
+    let actions = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/default-step.jsonl");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_ratolab"))
+        .args(["drive", "--cycles", "20000", "--actions"])
+        .arg(&actions)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap_or_else(|e| panic!("cannot start ratolab: {e}"));
+    if let Some(mut out) = child.stdout.take() {
+        let mut first = [0u8; 64];
+        out.read_exact(&mut first).ok();
+        // Dropping `out` closes the pipe, as `head` does after its line.
+    }
+    let o = child.wait_with_output().unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert_eq!(stderr(&o), "", "quiet on a broken pipe");
+}
+
+/// Item 4: a training maze without S runs, checks and converts with `--default-start-goal`,
+/// and the error without it names the flag.
+#[test]
+fn default_start_goal_flag() {
+    let maze = tmp("no-start.txt");
+    std::fs::write(&maze, NO_START).ok();
+    let maze = maze.display().to_string();
+    let o = ratolab(&["check", &maze]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        stderr(&o).contains(":1:1: error: no start cell 'S'"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(
+        stderr(&o).contains("--default-start-goal"),
+        "{}",
+        stderr(&o)
+    );
+    let o = ratolab(&["run", "--lab", &maze, "--agent", "reactive", "--json"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(ratolab(&["check", "--default-start-goal", &maze])
+        .status
+        .success());
+    let o = ratolab(&[
+        "run",
+        "--lab",
+        &maze,
+        "--default-start-goal",
+        "--agent",
+        "reactive",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = tmp("no-start_lab.xml").display().to_string();
+    let o = ratolab(&["convert", "--default-start-goal", &maze, &out]);
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
+/// Item 4: `check` and `run` give the same verdict on the two inputs they disagreed on.
+#[test]
+fn check_and_run_agree() {
+    let doctype = tmp("doctype-lab.xml");
+    std::fs::write(
+        &doctype,
+        "<!DOCTYPE Lab [ <!ENTITY x \">\"> ]>\n<Lab Width=\"2\" Height=\"2\"><Target X=\"1\" Y=\"1\"/></Lab>",
+    )
+    .ok();
+    let params = tmp("wrapped-params.xml");
+    std::fs::write(&params, "<Config><Parameters SimTime=\"10\"/></Config>").ok();
+    let (doctype, params) = (doctype.display().to_string(), params.display().to_string());
+    let checked = ratolab(&["check", &doctype]);
+    let ran = ratolab(&["run", "--agent", "reactive", "--lab", &doctype]);
+    assert_eq!(
+        (checked.status.code(), ran.status.code()),
+        (Some(1), Some(1))
+    );
+    let first = |o: &Output| stderr(o).lines().next().unwrap_or("").to_string();
+    assert_eq!(first(&checked), first(&ran));
+    assert!(
+        first(&ran).contains(":1:1: error: a <!DOCTYPE> is not accepted"),
+        "{}",
+        first(&ran)
+    );
+    let checked = ratolab(&["check", &params]);
+    let ran = ratolab(&["run", "--agent", "reactive", "--params", &params]);
+    assert_eq!(
+        (checked.status.code(), ran.status.code()),
+        (Some(1), Some(1))
+    );
+}
