@@ -25,6 +25,12 @@ pub(crate) const LEFT: usize = 0;
 pub(crate) const FRONT: usize = 1;
 pub(crate) const RIGHT: usize = 2;
 
+/// Contact cycles remembered for the intermittent-contact guard.
+pub(crate) const CONTACT_MEMORY: usize = 16;
+
+/// Most simulator cycles one Measures is taken to stand for (see [`crate::pose`]).
+const MAX_MISSED_CYCLES: u32 = 20;
+
 /// An in-place look-around used when an exploration goal lies in the robot's own maze cell.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Probe {
@@ -46,9 +52,13 @@ pub struct PathfinderAgent {
     pub(crate) state: AgentState,
     pub(crate) sim_time: u32,
     pub(crate) time: u32,
+    /// Time of the previous Measures (missed-cycle accounting).
+    pub(crate) last_measures_time: Option<u32>,
     pub(crate) bumped: bool,
     /// Consecutive cycles with the bumper on.
     pub(crate) bump_streak: u32,
+    /// Recent cycles with the bumper on (newest last, at most [`CONTACT_MEMORY`]).
+    pub(crate) contact_times: std::collections::VecDeque<u32>,
     pub(crate) ground: i32,
     pub(crate) objective: Option<usize>,
     pub(crate) objective_point: Option<Point>,
@@ -116,8 +126,10 @@ impl PathfinderAgent {
             state: AgentState::Stopped,
             sim_time: 0,
             time: 0,
+            last_measures_time: None,
             bumped: false,
             bump_streak: 0,
+            contact_times: Default::default(),
             ground: -1,
             objective: None,
             objective_point: None,
@@ -253,9 +265,22 @@ impl Agent for PathfinderAgent {
         self.time = m.time;
         self.bumped = m.collision == Some(true);
         self.bump_streak = if self.bumped { self.bump_streak + 1 } else { 0 };
+        if self.bumped {
+            if self.contact_times.len() == CONTACT_MEMORY {
+                self.contact_times.pop_front();
+            }
+            self.contact_times.push_back(m.time);
+        }
         self.ground = m.ground.unwrap_or(-1);
         self.filters.update(&m.ir);
-        self.pose.update(
+        // Cycles since the previous Measures: more than one when a real-time client missed
+        // some (the simulator kept applying the last command), capped against absurd jumps.
+        let cycles = self
+            .last_measures_time
+            .map_or(1, |t| m.time.saturating_sub(t).clamp(1, MAX_MISSED_CYCLES));
+        self.last_measures_time = Some(m.time);
+        self.pose.update_over(
+            cycles,
             self.bumped,
             m.compass.filter(|c| c.is_finite()).map(f64::to_radians),
         );

@@ -105,7 +105,9 @@ pub struct AgentConfig {
     pub astar_clearance_cells: Vec<usize>,
     /// Waypoint reached within this distance, units. Default 0.2.
     pub waypoint_reached: f64,
-    /// Home reached within this distance of the start, units. Default 0.1.
+    /// Home reached within this distance of the start, units. Default 0.1; `swift` 0.5
+    /// (CiberRato counts a return that ends within 1.0 of the start, spec §9; the margin covers
+    /// the pose error).
     pub home_reached: f64,
     /// Cycles to stand still once the best path is confirmed. Default 10.
     pub settle_cycles: u32,
@@ -210,6 +212,11 @@ pub struct AgentConfig {
     /// pulled taut over the known map with this follower ([`crate::smooth`],
     /// [`crate::pursuit`]); `None` = cell-centre waypoints with the PD follower (paper, tuned).
     pub pursuit: Option<crate::pursuit::PursuitConfig>,
+    /// The return legs' stuck guard also fires on intermittent contacts: `(window, count)` =
+    /// at least `count` bumped cycles among the last `window` (a robot grinding on a wall end
+    /// with a contact every 2–3 cycles never makes 8 in a row). `None` = consecutive contacts
+    /// only (paper, tuned). `swift`: (20, 4).
+    pub contact_guard: Option<(u32, u32)>,
 }
 
 impl Default for AgentConfig {
@@ -317,6 +324,7 @@ impl AgentConfig {
             raw_mapping_turn_deg: None,
             search_margin_cells: None,
             pursuit: None,
+            contact_guard: None,
         }
     }
 
@@ -356,6 +364,7 @@ impl AgentConfig {
             search_margin_cells: Some(24),
             pursuit: Some(crate::pursuit::PursuitConfig::default()),
             home_reached: 0.5,
+            contact_guard: Some((20, 4)),
             ..Self::tuned()
         }
     }

@@ -111,6 +111,7 @@ impl PathfinderAgent {
         }
         self.waypoints = w;
         self.exploration_cells = cells;
+        self.pursuit = None;
         self.replanned("covering ground");
     }
 }

@@ -89,13 +89,23 @@ impl PathfinderAgent {
         if !self.config.blocked_path_guard {
             return false;
         }
-        let wedged = self.bump_streak >= BUMP_STREAK_REPLAN;
+        let wedged = self.bump_streak >= BUMP_STREAK_REPLAN
+            || self
+                .config
+                .contact_guard
+                .is_some_and(|(window, count)| self.contacts_within(window) >= count);
         if !(wedged || self.no_progress()) {
             return false;
         }
         self.bump_streak = 0;
         self.replanned("stuck: replanning");
         true
+    }
+
+    /// Cycles with the bumper on among the last `window` (intermittent contacts count too).
+    fn contacts_within(&self, window: u32) -> u32 {
+        let since = self.time.saturating_sub(window);
+        self.contact_times.iter().filter(|&&t| t > since).count() as u32
     }
 
     fn replan_trigger(&self) -> Option<&'static str> {
@@ -222,6 +232,11 @@ impl PathfinderAgent {
         let robot = self.pose.pose.position();
         self.waypoints = self.path_waypoints(&cells, robot);
         self.exploration_cells = cells;
+        self.pursuit = None;
+        if self.config.pursuit.is_some_and(|p| p.explore) && !self.waypoints.is_empty() {
+            let path = self.pulled(&self.waypoints.clone());
+            self.pursuit = Some(crate::pursuit::Pursuit::new(path));
+        }
         if self.waypoints.is_empty() && self.config.probe_cycles > 0 {
             self.replanned("goal in own cell: probing");
             self.probe = Some(Probe {
@@ -497,9 +512,9 @@ impl PathfinderAgent {
     /// Plans the any-angle path over known cells (else optimistic ones) from the robot to
     /// `goal`, ending at `end` (default: the goal cell's centre), and follows it from now on.
     fn pursue(&mut self, goal: usize, end: Option<Point>) {
-        let Some(pc) = self.config.pursuit else {
+        if self.config.pursuit.is_none() {
             return;
-        };
+        }
         let (cl, relax) = (
             &self.config.astar_clearance_cells,
             self.config.clearance_relax_cells,
@@ -512,20 +527,12 @@ impl PathfinderAgent {
             })
             .unwrap_or_default();
         let robot = self.pose.pose.position();
-        let posts = self.config.wall_lines_only.then_some(crate::smooth::Posts {
-            square: self.config.square_size,
-            clearance: pc.post_clearance,
-        });
-        // In a lattice maze the fallback points are maze-cell centres (safe to drive between,
-        // whatever the evidence grid says about wall ends); otherwise the A* cells themselves.
-        let points = if posts.is_some() {
-            let mut centres = vec![crate::path::snap(robot, self.config.square_size)];
-            centres.extend(self.path_waypoints(&cells, robot));
-            crate::smooth::orthogonal(&self.grid, &centres)
+        let points = if self.config.wall_lines_only {
+            self.path_waypoints(&cells, robot)
         } else {
             crate::path::centres(&self.grid, &cells)
         };
-        let mut path = crate::smooth::pull(&self.grid, &points, robot, pc.clearance, posts);
+        let mut path = self.pulled(&points);
         if let (Some(e), Some(last)) = (end, path.last_mut()) {
             *last = e;
         }
@@ -534,6 +541,27 @@ impl PathfinderAgent {
         }
         self.exploration_cells = cells;
         self.pursuit = Some(crate::pursuit::Pursuit::new(path));
+    }
+
+    /// The any-angle path from the robot through `points` (maze-cell centres in a lattice maze,
+    /// else grid-cell centres), pulled taut ([`crate::smooth::pull`]).
+    fn pulled(&self, points: &[Point]) -> Vec<Point> {
+        let pc = self.config.pursuit.unwrap_or_default();
+        let robot = self.pose.pose.position();
+        let posts = self.config.wall_lines_only.then_some(crate::smooth::Posts {
+            square: self.config.square_size,
+            clearance: pc.post_clearance,
+        });
+        // In a lattice maze the fallback points are maze-cell centres joined by lattice moves
+        // (safe to drive between, whatever the evidence grid says about wall ends).
+        let points = if posts.is_some() {
+            let mut centres = vec![crate::path::snap(robot, self.config.square_size)];
+            centres.extend_from_slice(points);
+            crate::smooth::orthogonal(&self.grid, &centres)
+        } else {
+            points.to_vec()
+        };
+        crate::smooth::pull(&self.grid, &points, robot, pc.clearance, posts)
     }
 
     /// One cycle of a pursuit leg toward `goal` (`end`): replans after a contact (at most every
@@ -573,6 +601,28 @@ impl PathfinderAgent {
             .unwrap_or((0.0, 0.0))
     }
 
+    /// An exploration leg driven by the pursuit (profile `swift`): the waypoints stay the leg's
+    /// record (replan triggers look at them) and are emptied when the pulled path's end is
+    /// reached. `None` when no exploration pursuit is active.
+    fn follow_exploration_pursuit(&mut self) -> Option<(f64, f64)> {
+        let exploring = matches!(
+            self.state,
+            AgentState::ExploringObjective | AgentState::ExploringFinalPath
+        );
+        if !exploring || self.waypoints.is_empty() {
+            return None;
+        }
+        let pc = self.config.pursuit?;
+        let (pose, out) = (self.pose.pose, self.pose.outputs());
+        let p = self.pursuit.as_mut()?;
+        if p.end()?.distance(pose.position()) < self.config.waypoint_reached {
+            self.waypoints.clear();
+            self.pursuit = None;
+            return None;
+        }
+        p.command(pose, out, &pc)
+    }
+
     /// Follows the waypoint list with the PD controller, popping reached waypoints.
     pub(crate) fn follow(&mut self) -> (f64, f64) {
         self.note_collision();
@@ -580,6 +630,9 @@ impl PathfinderAgent {
             return out;
         }
         let pos = self.pose.pose.position();
+        if let Some(cmd) = self.follow_exploration_pursuit() {
+            return cmd;
+        }
         while let Some(&w) = self.waypoints.first() {
             if pos.distance(w) < self.config.waypoint_reached {
                 self.waypoints.remove(0);

@@ -41,13 +41,26 @@ impl PoseEstimator {
     /// commanded last cycle, translates along the previous heading unless `collided` or the
     /// robot was not running, then takes `compass_rad` (if any) as the new heading.
     pub fn update(&mut self, collided: bool, compass_rad: Option<f64>) {
+        self.update_over(1, collided, compass_rad);
+    }
+
+    /// [`Self::update`] for measures that arrive `cycles` simulator cycles after the previous
+    /// ones (a real-time client that missed some): the simulator kept applying the last
+    /// command for each of them, so the motor filter and the translation run `cycles` times
+    /// (along the previous heading; only the new compass reading is known). `cycles` 0 is 1.
+    pub fn update_over(&mut self, cycles: u32, collided: bool, compass_rad: Option<f64>) {
         if let Some((l, r)) = self.commanded.take() {
-            self.out_left = 0.5 * l + 0.5 * self.out_left;
-            self.out_right = 0.5 * r + 0.5 * self.out_right;
-            if self.moving && !collided {
-                let lin = (self.out_left + self.out_right) / 2.0;
-                self.pose.x += lin * libm::cos(self.pose.heading);
-                self.pose.y += lin * libm::sin(self.pose.heading);
+            for k in 0..cycles.max(1) {
+                self.out_left = 0.5 * l + 0.5 * self.out_left;
+                self.out_right = 0.5 * r + 0.5 * self.out_right;
+                // A collision is reported for the cycle just simulated; earlier missed cycles
+                // moved freely.
+                let blocked = collided && k + 1 == cycles.max(1);
+                if self.moving && !blocked {
+                    let lin = (self.out_left + self.out_right) / 2.0;
+                    self.pose.x += lin * libm::cos(self.pose.heading);
+                    self.pose.y += lin * libm::sin(self.pose.heading);
+                }
             }
         }
         if let Some(h) = compass_rad.filter(|h| h.is_finite()) {
@@ -98,6 +111,26 @@ mod tests {
         p.update(false, None);
         assert!((p.pose.x - x).abs() < 1e-12, "moves along the new heading");
         assert!(p.pose.y > 0.09);
+    }
+
+    #[test]
+    fn missed_cycles_keep_applying_the_last_command() {
+        let (mut one, mut three) = (PoseEstimator::new(), PoseEstimator::new());
+        for _ in 0..3 {
+            one.commanded(0.1, 0.1, true);
+            one.update(false, Some(0.0));
+        }
+        // The same three cycles seen as one late Measures: the command was not repeated, the
+        // simulator reused it.
+        three.commanded(0.1, 0.1, true);
+        three.update_over(3, false, Some(0.0));
+        assert!(
+            (one.pose.x - three.pose.x).abs() < 1e-12,
+            "{} {}",
+            one.pose.x,
+            three.pose.x
+        );
+        assert_eq!(one.outputs(), three.outputs());
     }
 
     #[test]

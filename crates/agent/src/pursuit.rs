@@ -39,6 +39,11 @@ pub struct PursuitConfig {
     pub turn_gain: f64,
     /// Invert the motor filter (see the module docs). Default true.
     pub invert_motor_filter: bool,
+    /// Drive exploration legs with the pursuit too (their waypoints pulled taut the same way),
+    /// not only the legs over known cells. Default false: measured worse on the micromouse
+    /// sample (collisions and false walls while replanning every cycle near walls; see
+    /// `crates/agent/BENCH.md`).
+    pub explore: bool,
 }
 
 impl Default for PursuitConfig {
@@ -51,6 +56,7 @@ impl Default for PursuitConfig {
             turn_in_place_deg: 60.0,
             turn_gain: 0.15 / 45.0,
             invert_motor_filter: true,
+            explore: false,
         }
     }
 }

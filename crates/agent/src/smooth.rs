@@ -182,7 +182,9 @@ pub fn orthogonal(grid: &OccupancyGrid, centres: &[Point]) -> Vec<Point> {
             }
             if (q.x - p.x).abs() > 1e-9 && (q.y - p.y).abs() > 1e-9 {
                 let (a, b) = (Point::new(p.x, q.y), Point::new(q.x, p.y));
-                let ok = |m: Point| clear_line(grid, q, m, 0.0, None) && clear_line(grid, m, p, 0.0, None);
+                let ok = |m: Point| {
+                    clear_line(grid, q, m, 0.0, None) && clear_line(grid, m, p, 0.0, None)
+                };
                 out.push(if ok(a) || !ok(b) { a } else { b });
             }
         }
@@ -269,7 +271,11 @@ mod tests {
         let o = Point::new(0.0, 0.0);
         assert!(!clear_of_posts(o, Point::new(2.0, 2.0), posts));
         assert!(clear_of_posts(o, Point::new(4.0, 0.0), posts));
-        assert!(!clear_of_posts(Point::new(0.0, 0.5), Point::new(4.0, 0.5), posts));
+        assert!(!clear_of_posts(
+            Point::new(0.0, 0.5),
+            Point::new(4.0, 0.5),
+            posts
+        ));
         assert!(clear_of_posts(o, Point::new(0.0, -6.0), posts));
     }
 }

@@ -10,7 +10,6 @@
 //! 99.9th percentile, maximum, µs) over every cycle of every run.
 
 use std::sync::{Arc, Mutex};
-use std::time::Instant;
 
 use rato_session::{agents, Session, SessionOptions};
 use rato_sim::format;
@@ -29,7 +28,7 @@ impl Agent for Timed {
         self.inner.start(p)
     }
     fn step(&mut self, m: &Measures) -> Actions {
-        let t = Instant::now();
+        let t = cpu_time::ThreadTime::now();
         let a = self.inner.step(m);
         self.micros
             .lock()
@@ -148,6 +147,9 @@ fn main() {
                     finish.push(f as f64);
                 }
                 let m = times.lock().expect("timings");
+                if std::env::var_os("THINK_FIRST").is_some() {
+                    println!("first cycles µs: {:?}", &m[..m.len().min(6)]);
+                }
                 let (arg, run_max) = m
                     .iter()
                     .copied()
