@@ -52,13 +52,16 @@ fn replay(name: &str) -> usize {
     let config = ServeConfig {
         lockstep: true,
         autostart: Some(1),
+        viewer_pace: Some(Duration::ZERO),
         ..ServeConfig::default()
     };
     let server = Running::start(&maze, 1, config);
 
     let viewer = Raw::new();
     viewer.send(server.addr, "<View/>");
-    viewer.recv_starting("<Reply", T).expect("viewer reply");
+    let (_, vport) = viewer.recv_starting("<Reply", T).expect("viewer reply");
+    // As the official Viewer does (a viewer that never speaks is dropped after 10 s).
+    viewer.send(vport, "<LabReq/>");
     let hv = std::thread::spawn(move || {
         let mut poses = std::collections::BTreeMap::new();
         while let Some((s, _)) = viewer.recv_starting("<Robot ", Duration::from_millis(500)) {

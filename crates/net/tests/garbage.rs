@@ -123,10 +123,17 @@ fn garbage_is_ignored_and_service_continues() {
     }
     assert_eq!(last, 100, "the run went on to SimTime");
     let report = server.join(Duration::from_secs(5));
+    // What went to the reception was ignored or refused; what went to the robot's and the
+    // viewer's sockets never reached the server (they are connected to their peers).
+    eprintln!("{} ignored, {} foreign", report.ignored, report.foreign);
     assert!(
-        report.ignored >= hostile.len() as u64,
+        report.ignored >= hostile.len() as u64 / 2,
         "{} ignored",
         report.ignored
+    );
+    assert_eq!(
+        report.foreign, 0,
+        "the kernel dropped the attacker's datagrams"
     );
     assert_eq!(report.stats.len(), 2);
 }

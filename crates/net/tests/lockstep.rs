@@ -1,6 +1,8 @@
 //! Lock-step serving: RatoLab's agent through `connect` against `serve --lockstep` has the
-//! same outcome and statistics as the in-process session of the same seed; a robot that
-//! vanishes does not stop the others.
+//! same outcome and statistics as the in-process session of the same seed; lock-step waits for
+//! a slow robot however long (exact) unless a deadline is given, and then a robot that answers
+//! only now and then cannot stall the others; a robot that vanishes is removed after the robot
+//! timeout.
 
 mod common;
 
@@ -54,13 +56,16 @@ fn connect_against_lockstep_serve_matches_the_in_process_run() {
         let wall = t0.elapsed();
         let served = server.join(Duration::from_secs(10));
         assert_eq!(served.stats.len(), 1);
-        let got = &served.stats[0];
+        let got = &served.stats[0].run;
         assert_eq!(
             outcome(got),
             outcome(&want),
             "seed {seed}: network run differs from in-process"
         );
         assert_eq!(got.seed, seed);
+        assert_eq!(served.stats[0].robot_name, "pathfinder");
+        assert_eq!(report.stale_dropped, 0, "lock-step: nothing goes stale");
+        assert_eq!(report.cycles_skipped, 0);
         assert_eq!(
             served.lockstep_timeouts, 0,
             "the client answered every cycle"
@@ -82,32 +87,133 @@ fn connect_against_lockstep_serve_matches_the_in_process_run() {
     }
 }
 
+/// Register a raw robot at `id`; returns it and its dedicated port.
+fn robot(server: std::net::SocketAddr, name: &str, id: u32) -> (Raw, std::net::SocketAddr) {
+    let raw = Raw::new();
+    raw.send(server, &format!("<Robot Name=\"{name}\" Id=\"{id}\"/>"));
+    let (_, port) = raw
+        .recv_starting("<Reply", Duration::from_secs(2))
+        .expect("reply");
+    (raw, port)
+}
+
+const STILL: &str = "<Actions LeftMotor=\"0\" RightMotor=\"0\"/>";
+
 #[test]
-fn a_vanished_robot_does_not_stop_the_others() {
+fn lockstep_waits_for_a_slow_robot_however_long() {
+    let mut maze = default_maze();
+    maze.params.sim_time = 12;
+    let config = ServeConfig {
+        lockstep: true,
+        autostart: Some(1),
+        ..ServeConfig::default()
+    };
+    let server = Running::start(&maze, 2, config);
+    let (a, pa) = robot(server.addr, "slow", 1);
+    let mut gap = Duration::ZERO;
+    let mut times = Vec::new();
+    let mut at = Instant::now();
+    while let Some((m, _)) = a.recv_starting("<Measures", Duration::from_secs(4)) {
+        let t = time_of(&m);
+        if times.last() == Some(&t) {
+            continue; // Time 0 re-sent while stopped
+        }
+        if t == 6 {
+            gap = at.elapsed();
+        }
+        times.push(t);
+        if t == 12 {
+            break;
+        }
+        if t == 5 {
+            // Thinks for 1.5 s, past the 1 s deadline lock-step used to have.
+            std::thread::sleep(Duration::from_millis(1500));
+        }
+        at = Instant::now();
+        a.send(pa, STILL);
+    }
+    assert_eq!(times, (0..=12).collect::<Vec<_>>(), "every cycle once");
+    assert!(
+        gap < Duration::from_millis(900),
+        "Time 6 came right after the answer: {gap:?}"
+    );
+    let report = server.join(Duration::from_secs(5));
+    assert_eq!(report.lockstep_timeouts, 0, "no deadline by default");
+}
+
+#[test]
+fn with_a_deadline_a_robot_answering_every_third_measures_cannot_stall_the_other() {
     let mut maze = default_maze();
     maze.params.sim_time = 150;
     let config = ServeConfig {
         lockstep: true,
         autostart: Some(2),
-        lockstep_timeout: Duration::from_millis(300),
+        lockstep_timeout: Some(Duration::from_millis(200)),
         ..ServeConfig::default()
     };
     let server = Running::start(&maze, 4, config);
-    let a = Raw::new();
-    a.send(server.addr, "<Robot Name=\"stays\" Id=\"1\"/>");
-    let (_, pa) = a
-        .recv_starting("<Reply", Duration::from_secs(2))
-        .expect("reply a");
-    let b = Raw::new();
-    b.send(server.addr, "<Robot Name=\"vanishes\" Id=\"2\"/>");
-    let (_, pb) = b
-        .recv_starting("<Reply", Duration::from_secs(2))
-        .expect("reply b");
+    let (a, pa) = robot(server.addr, "prompt", 1);
+    let (b, pb) = robot(server.addr, "lazy", 2);
+    let hb = std::thread::spawn(move || {
+        let mut n = 0;
+        while let Some((m, _)) = b.recv_starting("<Measures", Duration::from_secs(2)) {
+            if m.contains("Start=\"On\"") {
+                n += 1;
+                if n % 3 == 0 {
+                    b.send(pb, STILL);
+                }
+            }
+            if time_of(&m) >= 150 {
+                break;
+            }
+        }
+    });
+    let t0 = Instant::now();
+    let mut last = 0;
+    while let Some((m, _)) = a.recv_starting("<Measures", Duration::from_secs(3)) {
+        last = time_of(&m);
+        if last >= 150 {
+            break;
+        }
+        a.send(pa, STILL);
+    }
+    let wall = t0.elapsed();
+    hb.join().expect("robot b");
+    assert_eq!(last, 150, "robot a ran to SimTime");
+    // Before: 2 of every 3 cycles waited the full 200 ms (20 s). Now the lazy robot's credit
+    // (200 ms, +10 ms a cycle) bounds the total wait for it to about 0.2 + 150 × 0.01 s.
+    assert!(wall < Duration::from_secs(6), "took {wall:?}");
+    let report = server.join(Duration::from_secs(5));
+    assert!(
+        report.lockstep_timeouts >= 50,
+        "{}",
+        report.lockstep_timeouts
+    );
+    assert_ne!(report.stats[0].run.final_state, "Removed");
+    assert_ne!(
+        report.stats[1].run.final_state, "Removed",
+        "slow, not silent"
+    );
+}
+
+#[test]
+fn a_vanished_robot_is_removed_after_the_robot_timeout() {
+    let mut maze = default_maze();
+    maze.params.sim_time = 150;
+    let config = ServeConfig {
+        lockstep: true,
+        autostart: Some(2),
+        robot_timeout: Some(Duration::from_millis(300)),
+        ..ServeConfig::default()
+    };
+    let server = Running::start(&maze, 4, config);
+    let (a, pa) = robot(server.addr, "stays", 1);
+    let (b, pb) = robot(server.addr, "vanishes", 2);
     // Robot b answers 10 cycles in a thread, then its socket is closed.
     let hb = std::thread::spawn(move || {
         while let Some((m, _)) = b.recv_starting("<Measures", Duration::from_secs(2)) {
             if m.contains("Start=\"On\"") {
-                b.send(pb, "<Actions LeftMotor=\"0\" RightMotor=\"0\"/>");
+                b.send(pb, STILL);
                 if time_of(&m) >= 10 {
                     break;
                 }
@@ -127,17 +233,14 @@ fn a_vanished_robot_does_not_stop_the_others() {
     }
     hb.join().expect("robot b");
     assert_eq!(last, 150, "robot a ran to SimTime");
-    // Three 300 ms timeouts, then b is no longer waited for (not 140 of them).
     assert!(
         t0.elapsed() < Duration::from_secs(10),
         "took {:?}",
         t0.elapsed()
     );
     let report = server.join(Duration::from_secs(5));
-    // 3 for robot b; a heavily loaded machine may add a few for a slow robot a.
-    assert!(
-        (3..=8).contains(&report.lockstep_timeouts),
-        "{}",
-        report.lockstep_timeouts
-    );
+    assert_eq!(report.timed_out_robots, 1);
+    assert_eq!(report.stats[1].robot_name, "vanishes");
+    assert_eq!(report.stats[1].run.final_state, "Removed");
+    assert!(report.stats[1].run.cycles_simulated <= 12);
 }

@@ -81,6 +81,6 @@ fn viewer_start_stop_start_with_the_agent_connected() {
         "stopped and paused Measures were skipped"
     );
     assert_eq!(served.stats.len(), 1);
-    assert_eq!(served.stats[0].finish_cycle, Some(report.last_time));
+    assert_eq!(served.stats[0].run.finish_cycle, Some(report.last_time));
     eprintln!("paused run: {:?}", served.stats[0]);
 }

@@ -136,6 +136,6 @@ fn stop_start_remove_and_optional_sensors() {
         .any(|s| attr(s, "Id") == Some("1") && s.contains("State=\"Finished\""));
     assert!(finished, "viewer saw robot 1 Finished");
     assert_eq!(report.stats.len(), 2);
-    assert_eq!(report.stats[1].final_state, "Removed");
-    assert_eq!(report.stats[0].final_state, "Finished");
+    assert_eq!(report.stats[1].run.final_state, "Removed");
+    assert_eq!(report.stats[0].run.final_state, "Finished");
 }

@@ -27,9 +27,18 @@ pub struct Args {
     /// Agent name (see `ratolab run --list-agents`).
     #[arg(long, default_value = agents::DEFAULT_AGENT)]
     pub agent: String,
+    /// Keep re-sending the registration for up to this many seconds (the official simulator
+    /// can take 15 s to answer the first one).
+    #[arg(long, default_value_t = 60)]
+    pub connect_timeout: u64,
     /// Give up when no Measures arrives for this many seconds.
     #[arg(long, default_value_t = 10)]
     pub idle_timeout: u64,
+    /// Print one JSON object with the client's report on stdout (robot and agent names, the
+    /// agent's final state, Measures read, agent steps, stale Measures dropped, cycles the agent
+    /// never saw, …).
+    #[arg(long)]
+    pub json: bool,
     /// Print only errors.
     #[arg(long)]
     pub quiet: bool,
@@ -51,17 +60,39 @@ pub fn run(args: Args) -> CliResult {
         name: args.name.clone(),
         position: args.pos,
         idle_timeout: Duration::from_secs(args.idle_timeout.max(1)),
+        connect_timeout: Duration::from_secs(args.connect_timeout.max(1)),
+        verbose: !args.quiet,
         ..ConnectConfig::default()
     };
+    let robot_name = args.name.clone().unwrap_or_else(|| agent.spec().name);
     let report =
         connect(agent.as_mut(), &config).map_err(|e| CliError::failed(format!("error: {e}")))?;
+    if args.json {
+        let json = serde_json::json!({
+            "robot_name": robot_name,
+            "agent": args.agent,
+            "agent_state": report.agent_state,
+            "finished": report.finished,
+            "timed_out": report.timed_out,
+            "last_time": report.last_time,
+            "measures": report.measures,
+            "agent_steps": report.agent_steps,
+            "stale_dropped": report.stale_dropped,
+            "cycles_skipped": report.cycles_skipped,
+            "ignored": report.ignored,
+        });
+        println!("{json}");
+    }
     if !args.quiet {
         eprintln!(
-            "connect: {} after Time {} ({} Measures, {} agent steps, {} ignored){}",
+            "connect: {} after Time {} ({} Measures, {} agent steps, {} stale Measures dropped, \
+             {} cycles not seen, {} ignored){}",
             if report.finished { "finished" } else { "ended" },
             report.last_time,
             report.measures,
             report.agent_steps,
+            report.stale_dropped,
+            report.cycles_skipped,
             report.ignored,
             if report.timed_out {
                 ", simulator went silent"

@@ -1,53 +1,30 @@
-//! The server's clients: registered robots and viewers, their sockets, what they sent since
-//! the last cycle, and the rate-limited log of ignored datagrams.
+//! The server's clients: registered robots and viewers, what they sent since the last cycle,
+//! registrations, removals (which free the grid position) and timeouts.
 
 use std::net::{IpAddr, SocketAddr, UdpSocket};
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 use rato_session::RunStats;
 use rato_sim::world::Simulator;
-use rato_types::{Actions, Buttons};
+use rato_types::Buttons;
 
+use super::control::ViewerControl;
 use super::inbox::{Inbox, Source};
 pub(super) use super::log::Log;
+use super::robot::{Departed, RobotClient};
+use super::viewers::Viewers;
 use super::world;
 use crate::codec::actions::parse_actions;
 use crate::codec::measures::write_measures;
 use crate::codec::register::{parse_registration, Registration};
 use crate::codec::reply::{write_reply_ok, REPLY_REFUSED};
-use crate::codec::viewer::{parse_viewer_command, write_grid, write_lab, ViewerCommand};
-use crate::codec::{frame, MAX_ROBOT_DATAGRAM, MAX_VIEWER_DATAGRAM};
+use crate::codec::viewer::{parse_viewer_command, write_robot_status, ViewerCommand};
+use crate::codec::{frame, MAX_ROBOT_DATAGRAM};
 
 /// Registrations kept between two cycles (more are dropped: a flood cannot grow memory).
 const MAX_PENDING_REGISTRATIONS: usize = 64;
-/// Actions datagrams kept per robot between two cycles.
-const MAX_PENDING_ACTIONS: usize = 256;
 /// Viewer commands kept per cycle.
 const MAX_PENDING_COMMANDS: usize = 256;
-
-struct RobotClient {
-    id: u32,
-    name: String,
-    socket: UdpSocket,
-    peer: SocketAddr,
-    pending: Vec<Actions>,
-    /// Actions arrived since the Measures of the current Time was first sent (lock-step
-    /// readiness; repeated Time-0 Measures while stopped do not reset it).
-    ready: bool,
-    /// `Time` of the last Measures sent.
-    last_time: Option<u32>,
-    missed: u32,
-    /// Missed too many lock-step deadlines: not waited for until it sends again.
-    skipped: bool,
-    removed: bool,
-    /// Statistics frozen when the robot was removed.
-    final_stats: Option<RunStats>,
-}
-
-struct ViewerClient {
-    socket: UdpSocket,
-    peer: SocketAddr,
-}
 
 /// Viewer commands of one cycle that affect the run state.
 #[derive(Debug, Default, Clone, Copy)]
@@ -56,29 +33,55 @@ pub(super) struct Commands {
     pub stop: bool,
 }
 
+/// Limits the clients are held to.
+pub(super) struct Limits {
+    pub bind: IpAddr,
+    pub max_viewers: usize,
+    pub control: ViewerControl,
+    pub viewer_timeout: Option<Duration>,
+    pub robot_timeout: Option<Duration>,
+    pub lockstep_budget: Option<Duration>,
+}
+
 pub(super) struct Clients {
     bind: IpAddr,
-    max_viewers: usize,
-    robots: Vec<RobotClient>,
-    viewers: Vec<ViewerClient>,
+    robot_timeout: Option<Duration>,
+    lockstep_budget: Option<Duration>,
+    next_key: u64,
+    /// Every robot that registered (active and departed), sorted by (id, key).
+    pub robots: Vec<RobotClient>,
+    pub viewers: Viewers,
     registrations: Vec<(SocketAddr, Registration)>,
-    commands: Vec<(usize, ViewerCommand)>,
+    commands: Vec<(u64, ViewerCommand)>,
+    /// Datagrams on a dedicated socket from another address than the registered peer.
+    pub foreign: u64,
+    /// Robots removed for silence while running.
+    pub timed_out_robots: u64,
 }
 
 impl Clients {
-    pub fn new(bind: IpAddr, max_viewers: usize) -> Self {
+    pub fn new(limits: &Limits) -> Self {
         Self {
-            bind,
-            max_viewers,
+            bind: limits.bind,
+            robot_timeout: limits.robot_timeout,
+            lockstep_budget: limits.lockstep_budget,
+            next_key: 0,
             robots: Vec::new(),
-            viewers: Vec::new(),
+            viewers: Viewers::new(
+                limits.bind,
+                limits.max_viewers,
+                limits.control,
+                limits.viewer_timeout,
+            ),
             registrations: Vec::new(),
             commands: Vec::new(),
+            foreign: 0,
+            timed_out_robots: 0,
         }
     }
 
     pub fn robot_count(&self) -> usize {
-        self.robots.iter().filter(|r| !r.removed).count()
+        self.robots.iter().filter(|r| r.active()).count()
     }
 
     pub fn any_robot(&self) -> bool {
@@ -89,34 +92,35 @@ impl Clients {
     pub fn all_done(&self, sim: &Simulator) -> bool {
         self.robots
             .iter()
-            .all(|r| r.removed || world::finished(sim, r.id))
+            .all(|r| !r.active() || world::finished(sim, r.id))
     }
 
-    /// Lock-step: every robot still expected to answer has sent Actions.
-    pub fn all_ready(&self, sim: &Simulator) -> bool {
-        self.robots
-            .iter()
-            .all(|r| r.ready || r.skipped || !Self::expected(r, sim))
+    /// Still expected to answer each cycle: active and not finished.
+    pub fn expected(r: &RobotClient, sim: &Simulator) -> bool {
+        r.active() && !world::finished(sim, r.id)
     }
 
-    fn expected(r: &RobotClient, sim: &Simulator) -> bool {
-        !r.removed && !world::finished(sim, r.id)
-    }
-
-    /// After a lock-step timeout: count a miss for every robot that did not answer; returns the
-    /// names of those that reached `max_misses` (no longer waited for until they send again).
-    pub fn mark_missed(&mut self, sim: &Simulator, max_misses: u32) -> Vec<String> {
-        let mut late = Vec::new();
-        for r in &mut self.robots {
-            if !r.ready && !r.skipped && Self::expected(r, sim) {
-                r.missed += 1;
-                if r.missed >= max_misses {
-                    r.skipped = true;
-                    late.push(r.name.clone());
-                }
+    /// A datagram on a dedicated socket must come from that client's registered peer (the
+    /// kernel already drops others on a connected socket; this catches the rest).
+    fn check_peer(
+        &mut self,
+        source: Source,
+        peer: Option<SocketAddr>,
+        from: SocketAddr,
+        log: &mut Log,
+    ) -> bool {
+        match peer {
+            Some(p) if p == from => true,
+            Some(p) => {
+                self.foreign += 1;
+                log.ignore(source, from, &format!("not from the registered peer {p}"));
+                false
+            }
+            None => {
+                log.ignore(source, from, "client no longer registered");
+                false
             }
         }
-        late
     }
 
     pub fn queue_registration(&mut self, from: SocketAddr, text: &str, log: &mut Log) {
@@ -129,27 +133,39 @@ impl Clients {
         }
     }
 
-    pub fn queue_actions(&mut self, id: u32, from: SocketAddr, text: &str, log: &mut Log) {
-        let Some(r) = self.robots.iter_mut().find(|r| r.id == id && !r.removed) else {
-            return log.ignore(Source::Robot(id), from, "robot not registered");
+    pub fn queue_actions(&mut self, key: u64, from: SocketAddr, text: &str, log: &mut Log) {
+        let source = Source::Robot(key);
+        let idx = self.robots.iter().position(|r| r.key == key && r.active());
+        let peer = idx.map(|i| self.robots[i].peer);
+        if !self.check_peer(source, peer, from, log) {
+            return;
+        }
+        let Some(r) = idx.map(|i| &mut self.robots[i]) else {
+            return;
         };
         match parse_actions(text) {
-            Ok(a) if r.pending.len() < MAX_PENDING_ACTIONS => {
-                r.pending.push(a);
-                r.ready = true;
-                r.missed = 0;
-                r.skipped = false;
+            Ok(a) => {
+                if !r.push(a) {
+                    log.ignore(source, from, "too many Actions in one cycle");
+                }
             }
-            Ok(_) => log.ignore(Source::Robot(id), from, "too many Actions in one cycle"),
-            Err(e) => log.ignore(Source::Robot(id), from, &e.to_string()),
+            Err(e) => log.ignore(source, from, &e.to_string()),
         }
     }
 
-    pub fn queue_command(&mut self, index: usize, from: SocketAddr, text: &str, log: &mut Log) {
+    pub fn queue_command(&mut self, key: u64, from: SocketAddr, text: &str, log: &mut Log) {
+        let source = Source::Viewer(key);
+        let peer = self.viewers.peer(key);
+        if !self.check_peer(source, peer, from, log) {
+            return;
+        }
         match parse_viewer_command(text) {
-            Ok(c) if self.commands.len() < MAX_PENDING_COMMANDS => self.commands.push((index, c)),
-            Ok(_) => log.ignore(Source::Viewer(index), from, "too many viewer commands"),
-            Err(e) => log.ignore(Source::Viewer(index), from, &e.to_string()),
+            Ok(c) if self.commands.len() < MAX_PENDING_COMMANDS => {
+                self.viewers.heard(key);
+                self.commands.push((key, c));
+            }
+            Ok(_) => log.ignore(source, from, "too many viewer commands"),
+            Err(e) => log.ignore(source, from, &e.to_string()),
         }
     }
 
@@ -157,15 +173,16 @@ impl Clients {
     pub fn apply_actions(&mut self, sim: &mut Simulator) {
         for r in &mut self.robots {
             for a in r.pending.drain(..) {
-                if !r.removed {
+                if r.departed.is_none() {
                     sim.queue_actions(r.id, a);
                 }
             }
         }
     }
 
-    /// Step 3: registrations. Robots get a dedicated socket and the Ok Reply from it; refusals
-    /// are answered from the receptionist (no socket is created for them).
+    /// Step 3: registrations. Robots get a dedicated socket connected to their address and
+    /// the Ok Reply from it; a repeated registration from a registered address gets its Reply
+    /// again (no second robot); refusals are answered from the receptionist.
     pub fn check_in(
         &mut self,
         sim: &mut Simulator,
@@ -173,11 +190,22 @@ impl Clients {
         inbox: &mut Inbox,
         log: &mut Log,
     ) {
-        let n_beacons = sim.lab().beacons.len();
         for (from, reg) in std::mem::take(&mut self.registrations) {
             match reg {
-                Registration::View => self.add_viewer(sim, from, inbox, log, n_beacons),
+                Registration::View => {
+                    self.next_key += 1;
+                    self.viewers.add(self.next_key, sim, from, inbox, log);
+                }
                 Registration::Robot { ref name, id, .. } => {
+                    let reply = frame(&write_reply_ok(sim.params(), sim.lab().beacons.len()));
+                    // The same registration again from the same address: a retry, not a robot.
+                    let again = self.robots.iter().find(|r| {
+                        r.active() && r.peer == from && r.name == *name && r.requested == id
+                    });
+                    if let Some(r) = again {
+                        r.send(&reply);
+                        continue;
+                    }
                     let spec = reg.robot_spec().unwrap_or_default();
                     let result = if id == 0 {
                         sim.register(&spec)
@@ -185,15 +213,17 @@ impl Clients {
                         sim.register_at(&spec, id)
                     };
                     match result {
-                        Ok(rid) => {
-                            if let Err(e) = self.add_robot(sim, rid, name, from, inbox, n_beacons) {
+                        Ok(rid) => match self.add_robot(rid, (name, id), from, inbox, &reply) {
+                            Ok(()) => {
+                                log.info(format!("robot {name:?} registered as {rid} from {from}"))
+                            }
+                            Err(e) => {
                                 log.info(format!("cannot open a socket for {name}: {e}"));
                                 sim.remove(rid);
+                                sim.release(rid);
                                 let _ = reception.send_to(&frame(REPLY_REFUSED), from);
-                            } else {
-                                log.info(format!("robot {name:?} registered as {rid} from {from}"));
                             }
-                        }
+                        },
                         Err(e) => {
                             log.refuse(format!("robot {name:?} (Id {id}) refused: {e}"));
                             let _ = reception.send_to(&frame(REPLY_REFUSED), from);
@@ -212,137 +242,169 @@ impl Clients {
 
     fn add_robot(
         &mut self,
-        sim: &Simulator,
         id: u32,
-        name: &str,
+        (name, requested): (&str, u32),
         peer: SocketAddr,
         inbox: &mut Inbox,
-        n_beacons: usize,
+        reply: &[u8],
     ) -> std::io::Result<()> {
+        self.next_key += 1;
+        let key = self.next_key;
         let socket = UdpSocket::bind(SocketAddr::new(self.bind, 0))?;
-        inbox.watch(&socket, Source::Robot(id), MAX_ROBOT_DATAGRAM)?;
-        socket.send_to(&frame(&write_reply_ok(sim.params(), n_beacons)), peer)?;
-        // A re-used id (after a removal) replaces the old record.
-        self.robots.retain(|r| r.id != id);
-        self.robots.push(RobotClient {
-            id,
-            name: name.to_string(),
-            socket,
-            peer,
-            pending: Vec::new(),
-            ready: false,
-            last_time: None,
-            missed: 0,
-            skipped: false,
-            removed: false,
-            final_stats: None,
-        });
-        self.robots.sort_by_key(|r| r.id);
+        socket.connect(peer)?;
+        inbox.watch(&socket, Source::Robot(key), MAX_ROBOT_DATAGRAM)?;
+        if let Err(e) = socket.send(reply) {
+            inbox.unwatch(Source::Robot(key));
+            return Err(e);
+        }
+        let mut r = RobotClient::new(key, id, name, peer, socket);
+        r.requested = requested;
+        r.credit = self.lockstep_budget.unwrap_or_default();
+        self.robots.push(r);
+        self.robots.sort_by_key(|r| (r.id, r.key));
         Ok(())
     }
 
-    fn add_viewer(
+    /// Step 4: viewer commands. LabReq / GridReq are answered for every viewer; Start, Stop
+    /// and removals only from a viewer with control (others are logged and ignored); Start /
+    /// Stop are returned for the driver (they take effect at the end of the step).
+    pub fn view_commands(
         &mut self,
-        sim: &Simulator,
-        peer: SocketAddr,
+        sim: &mut Simulator,
         inbox: &mut Inbox,
         log: &mut Log,
-        n_beacons: usize,
-    ) {
-        if self.viewers.len() >= self.max_viewers {
-            return log.ignore(Source::Reception, peer, "viewer limit reached");
-        }
-        let index = self.viewers.len();
-        let opened = UdpSocket::bind(SocketAddr::new(self.bind, 0)).and_then(|socket| {
-            inbox.watch(&socket, Source::Viewer(index), MAX_VIEWER_DATAGRAM)?;
-            socket.send_to(&frame(&write_reply_ok(sim.params(), n_beacons)), peer)?;
-            Ok(socket)
-        });
-        match opened {
-            Ok(socket) => {
-                self.viewers.push(ViewerClient { socket, peer });
-                log.info(format!("viewer registered from {peer}"));
-            }
-            Err(e) => log.info(format!(
-                "cannot open a socket for the viewer at {peer}: {e}"
-            )),
-        }
-    }
-
-    /// Step 4: viewer commands. LabReq / GridReq are answered at once; robot removals applied;
-    /// Start / Stop returned for the driver (they take effect at the end of the step).
-    pub fn view_commands(&mut self, sim: &mut Simulator, log: &mut Log) -> Commands {
+    ) -> Commands {
         let mut out = Commands::default();
-        for (index, cmd) in std::mem::take(&mut self.commands) {
-            if let ViewerCommand::RemoveRobot(id) = cmd {
-                self.remove_robot(sim, id, log);
+        for (key, cmd) in std::mem::take(&mut self.commands) {
+            if matches!(cmd, ViewerCommand::LabReq | ViewerCommand::GridReq) {
+                self.viewers.answer(key, &cmd, sim);
                 continue;
             }
-            let Some(v) = self.viewers.get(index) else {
+            if !self.viewers.may_control(key) {
+                self.viewers.refused_commands += 1;
+                let peer = self.viewers.peer(key);
+                let n = self.viewers.refused_commands;
+                if n <= 20 || n.is_multiple_of(1000) {
+                    log.info(format!(
+                        "viewer command #{n} {cmd:?} from {} ignored: no control (--viewer-control)",
+                        peer.map_or("?".to_string(), |p| p.to_string())
+                    ));
+                }
                 continue;
-            };
+            }
             match cmd {
                 ViewerCommand::Start => out.start = true,
                 ViewerCommand::Stop => out.stop = true,
-                ViewerCommand::LabReq => {
-                    let _ = v.socket.send_to(&frame(&write_lab(sim.lab())), v.peer);
+                ViewerCommand::RemoveRobot(id) => {
+                    if let Some(i) = self.robots.iter().position(|r| r.id == id && r.active()) {
+                        self.depart(i, sim, inbox);
+                        log.info(format!(
+                            "robot {id} removed by a viewer (position {id} free)"
+                        ));
+                    }
                 }
-                ViewerCommand::GridReq => {
-                    let _ = v.socket.send_to(&frame(&write_grid(sim.grid())), v.peer);
-                }
-                ViewerCommand::RemoveRobot(_) => {}
                 ViewerCommand::Reset => log.info("viewer Reset ignored (not supported)".into()),
+                ViewerCommand::LabReq | ViewerCommand::GridReq => {}
             }
         }
         out
     }
 
-    fn remove_robot(&mut self, sim: &mut Simulator, id: u32, log: &mut Log) {
-        if let Some(r) = self.robots.iter_mut().find(|r| r.id == id && !r.removed) {
-            sim.remove(id);
-            r.final_stats = Some(world::run_stats(sim, id, &r.name));
-            r.removed = true;
-            r.pending.clear();
-            log.info(format!("robot {id} removed by a viewer"));
+    /// Remove robot number `i`: freeze its statistics and status, free its grid position,
+    /// close its socket.
+    fn depart(&mut self, i: usize, sim: &mut Simulator, inbox: &mut Inbox) {
+        let r = &mut self.robots[i];
+        sim.remove(r.id);
+        let stats = world::run_stats(sim, r.id, &r.name);
+        let status = world::status(sim, r.id, &r.name, true);
+        sim.release(r.id);
+        inbox.unwatch(Source::Robot(r.key));
+        r.socket = None;
+        r.pending.clear();
+        r.departed = Some(Departed { stats, status });
+    }
+
+    /// The run (re)started: silence is counted from now.
+    pub fn reset_silence(&mut self) {
+        let now = Instant::now();
+        for r in &mut self.robots {
+            r.last_heard = now;
         }
     }
 
-    /// Step 6: a Measures to every robot not removed (finished ones included). Returns the
-    /// number sent. A new `Time` resets lock-step readiness: Actions are awaited anew.
+    /// While running: remove the robots that owe an answer and sent nothing for the robot
+    /// timeout (finished robots may stay silent; a robot that answered the current Measures
+    /// is waiting for the server, not silent). Returns how many were removed.
+    pub fn expire_silent(
+        &mut self,
+        sim: &mut Simulator,
+        inbox: &mut Inbox,
+        log: &mut Log,
+    ) -> usize {
+        let Some(limit) = self.robot_timeout else {
+            return 0;
+        };
+        let now = Instant::now();
+        let mut removed = 0;
+        for i in 0..self.robots.len() {
+            let r = &self.robots[i];
+            if Self::expected(r, sim) && !r.ready && now.duration_since(r.last_heard) >= limit {
+                let (name, id) = (r.name.clone(), r.id);
+                self.depart(i, sim, inbox);
+                self.timed_out_robots += 1;
+                removed += 1;
+                log.info(format!(
+                    "robot {name:?} ({id}) sent nothing for {:.1} s while running: removed, \
+                     position {id} free (--robot-timeout)",
+                    limit.as_secs_f64()
+                ));
+            }
+        }
+        removed
+    }
+
+    /// Step 6: a Measures to every robot not removed (finished ones included), with `buttons`.
+    /// Returns the number sent. A new `Time` resets lock-step readiness.
     pub fn send_measures(&mut self, sim: &Simulator, buttons: Buttons) -> u64 {
         let mut sent = 0;
-        for r in &mut self.robots {
-            if r.removed {
-                continue;
-            }
+        for r in self.robots.iter_mut().filter(|r| r.active()) {
             let mut m = sim.measures(r.id);
             m.buttons = buttons;
-            if r.socket
-                .send_to(&frame(&write_measures(&m)), r.peer)
-                .is_ok()
-            {
+            if r.send(&frame(&write_measures(&m))) {
                 sent += 1;
             }
             if r.last_time != Some(m.time) {
                 r.last_time = Some(m.time);
+                if r.ready {
+                    r.last_heard = Instant::now(); // it owes an answer from now on
+                }
                 r.ready = false;
+                r.ready_at = None;
             }
         }
         sent
     }
 
-    /// Step 7: one status message per robot to every viewer.
+    /// Step 7: one status message per robot to every viewer (a departed robot's last status
+    /// while its position is not taken again).
     pub fn update_views(&self, sim: &Simulator) {
         if self.viewers.is_empty() {
             return;
         }
-        for r in &self.robots {
-            let msg = frame(&crate::codec::viewer::write_robot_status(&world::status(
-                sim, r.id, &r.name, r.removed,
-            )));
-            for v in &self.viewers {
-                let _ = v.socket.send_to(&msg, v.peer);
-            }
+        for (i, r) in self.robots.iter().enumerate() {
+            let status = match &r.departed {
+                None => world::status(sim, r.id, &r.name, false),
+                Some(d) => {
+                    let newer = self.robots[i + 1..].iter().any(|o| o.id == r.id);
+                    if newer {
+                        continue;
+                    }
+                    let mut s = d.status.clone();
+                    s.time = sim.time();
+                    s
+                }
+            };
+            self.viewers.broadcast(&frame(&write_robot_status(&status)));
         }
     }
 
@@ -357,10 +419,10 @@ impl Clients {
         self.robots
             .iter()
             .map(|r| {
-                let mut s = r
-                    .final_stats
-                    .clone()
-                    .unwrap_or_else(|| world::run_stats(sim, r.id, &r.name));
+                let mut s = match &r.departed {
+                    Some(d) => d.stats.clone(),
+                    None => world::run_stats(sim, r.id, &r.name),
+                };
                 s.seed = seed;
                 if !lab.is_empty() {
                     s.lab = lab.to_string();

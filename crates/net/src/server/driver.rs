@@ -1,4 +1,5 @@
-//! The cycle driver: waits (real time or lock-step), then runs one official step.
+//! The cycle driver: waits (real time, or lock-step paced for viewers), then runs one
+//! official step; ends at SimTime, when every robot is done, or at the cycle cap.
 
 use std::net::{SocketAddr, UdpSocket};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -6,21 +7,22 @@ use std::sync::mpsc::RecvTimeoutError;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-use rato_session::RunStats;
 use rato_sim::format::Maze;
 use rato_sim::world::{SimState, Simulator};
 
-use super::clients::{Clients, Log};
+use super::clients::{Clients, Limits, Log};
 use super::inbox::{Inbox, Packet, Source};
 use super::world;
 use super::ServeConfig;
 use crate::codec::{self, MAX_ROBOT_DATAGRAM};
+use crate::stats::ServedStats;
 
 /// What a served run produced.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ServeReport {
-    /// One statistics object per robot that registered, in id order (`ratolab run --json`).
-    pub stats: Vec<RunStats>,
+    /// One statistics object per robot that registered, in id order (`ratolab run --json`
+    /// plus the robot's name).
+    pub stats: Vec<ServedStats>,
     /// Simulator cycles run (the final `Time`).
     pub cycles: u32,
     /// Steps executed by the driver (running and stopped).
@@ -29,26 +31,38 @@ pub struct ServeReport {
     pub measures_sent: u64,
     /// Datagrams ignored as garbage, oversized, malformed or unexpected.
     pub ignored: u64,
-    /// Lock-step waits that ended by timeout.
+    /// Lock-step (with a deadline only): times a cycle started without a robot's Actions
+    /// because its waiting credit was spent.
     pub lockstep_timeouts: u64,
+    /// Datagrams on a robot's or viewer's socket from another address than its registered
+    /// peer (the kernel drops most of them already: the sockets are connected).
+    pub foreign: u64,
+    /// Robots removed because they sent nothing for the robot timeout while running.
+    pub timed_out_robots: u64,
+    /// Viewers dropped because they never sent a command within the viewer timeout.
+    pub timed_out_viewers: u64,
+    /// Viewer Start / Stop / removal commands ignored for lack of control.
+    pub refused_commands: u64,
+    /// The run ended at [`ServeConfig::max_cycles`].
+    pub capped: bool,
     /// Wall-clock time from the first running cycle to the end.
     pub running_wall: Duration,
 }
 
 pub(super) struct Driver {
-    sim: Simulator,
+    pub(super) sim: Simulator,
     seed: u64,
-    config: ServeConfig,
+    pub(super) config: ServeConfig,
     reception: UdpSocket,
-    inbox: Inbox,
-    clients: Clients,
-    log: Log,
+    pub(super) inbox: Inbox,
+    pub(super) clients: Clients,
+    pub(super) log: Log,
     start_requested: bool,
     stop_requested: bool,
     autostarted: bool,
     steps: u64,
     measures_sent: u64,
-    lockstep_timeouts: u64,
+    pub(super) lockstep_timeouts: u64,
 }
 
 impl Driver {
@@ -61,10 +75,18 @@ impl Driver {
         let mut inbox = Inbox::new();
         inbox.watch(&reception, Source::Reception, MAX_ROBOT_DATAGRAM)?;
         let log = Log::new(config.verbose);
+        let limits = Limits {
+            bind: config.bind,
+            max_viewers: config.max_viewers,
+            control: config.control(),
+            viewer_timeout: config.viewer_timeout,
+            robot_timeout: config.robot_timeout,
+            lockstep_budget: config.lockstep_timeout.filter(|_| config.lockstep),
+        };
         Ok(Driver {
             sim: Simulator::new(maze, seed),
             seed,
-            clients: Clients::new(config.bind, config.max_viewers),
+            clients: Clients::new(&limits),
             config,
             reception,
             inbox,
@@ -86,9 +108,49 @@ impl Driver {
         Duration::from_millis(u64::from(self.sim.params().cycle_time_ms.max(1)))
     }
 
+    /// Lock-step pacing while a viewer is registered.
+    fn viewer_pace(&self) -> Duration {
+        self.config.viewer_pace.unwrap_or_else(|| self.cycle_time())
+    }
+
+    /// Announce the limits in effect on stderr.
+    fn announce(&self) {
+        let secs = |d: Option<Duration>| {
+            d.map_or("never".to_string(), |d| format!("{:.1} s", d.as_secs_f64()))
+        };
+        let mut line = format!(
+            "limits: robots silent while running removed after {}, silent viewers dropped after {}, \
+             viewer control: {}",
+            secs(self.config.robot_timeout),
+            secs(self.config.viewer_timeout),
+            self.config.control().name()
+        );
+        if self.config.lockstep {
+            match self.config.lockstep_timeout {
+                None => line.push_str("; lock-step exact (waits for every robot)"),
+                Some(b) => line.push_str(&format!(
+                    "; lock-step waiting credit {} ms per robot (+{} ms per cycle)",
+                    b.as_millis(),
+                    (b / super::lockstep::REFILL_DIVISOR).as_millis()
+                )),
+            }
+            let pace = self.viewer_pace();
+            if !pace.is_zero() {
+                line.push_str(&format!(
+                    "; with a viewer at most one cycle per {} ms",
+                    pace.as_millis()
+                ));
+            }
+        }
+        self.log.info(line);
+    }
+
     pub fn run(mut self, stop: Option<Arc<AtomicBool>>) -> ServeReport {
+        self.announce();
         let mut next_tick = Instant::now() + self.cycle_time();
+        let mut last_step = Instant::now();
         let mut running_since: Option<Instant> = None;
+        let mut capped = false;
         loop {
             if stop.as_ref().is_some_and(|s| s.load(Ordering::SeqCst)) {
                 break;
@@ -96,6 +158,9 @@ impl Driver {
             let running = self.sim.state() == SimState::Running;
             if self.config.lockstep && running {
                 self.wait_lockstep();
+                if !self.clients.viewers.is_empty() {
+                    self.pump_until(last_step + self.viewer_pace());
+                }
                 next_tick = Instant::now() + self.cycle_time();
             } else {
                 self.pump_until(next_tick);
@@ -105,9 +170,17 @@ impl Driver {
                     next_tick = now; // fell behind: no burst of catch-up cycles
                 }
             }
+            last_step = Instant::now();
             self.step();
             if running_since.is_none() && self.sim.state() == SimState::Running {
                 running_since = Some(Instant::now());
+            }
+            if self.config.max_cycles.is_some_and(|m| self.sim.time() >= m)
+                && self.sim.state() != SimState::Finished
+            {
+                capped = true;
+                self.end_capped();
+                break;
             }
             if self.is_over() {
                 break;
@@ -115,9 +188,14 @@ impl Driver {
         }
         let running_wall = running_since.map(|t| t.elapsed()).unwrap_or_default();
         self.inbox.shutdown();
-        let stats =
-            self.clients
-                .run_stats(&self.sim, self.seed, &self.config.lab_label, running_wall);
+        let names = self.clients.robots.iter().map(|r| r.name.clone());
+        let stats = self
+            .clients
+            .run_stats(&self.sim, self.seed, &self.config.lab_label, running_wall)
+            .into_iter()
+            .zip(names)
+            .map(|(run, robot_name)| ServedStats::new(run, robot_name))
+            .collect();
         ServeReport {
             stats,
             cycles: self.sim.time(),
@@ -125,18 +203,38 @@ impl Driver {
             measures_sent: self.measures_sent,
             ignored: self.log.ignored,
             lockstep_timeouts: self.lockstep_timeouts,
+            foreign: self.clients.foreign,
+            timed_out_robots: self.clients.timed_out_robots,
+            timed_out_viewers: self.clients.viewers.timed_out,
+            refused_commands: self.clients.viewers.refused_commands,
+            capped,
             running_wall,
         }
+    }
+
+    /// The cycle cap was reached: tell every robot the run is over as at SimTime (a Measures
+    /// with both buttons off; the official clients and `connect` end on it).
+    fn end_capped(&mut self) {
+        self.log.info(format!(
+            "cycle cap {} reached: run over (--max-cycles)",
+            self.sim.time()
+        ));
+        self.measures_sent += self
+            .clients
+            .send_measures(&self.sim, world::buttons(SimState::Finished));
     }
 
     fn is_over(&self) -> bool {
         if self.sim.state() == SimState::Finished {
             return true;
         }
-        if self.config.max_cycles.is_some_and(|m| self.sim.time() >= m) {
-            return true;
-        }
         self.clients.any_robot() && self.clients.all_done(&self.sim)
+    }
+
+    pub(super) fn drain_inbox(&mut self) {
+        while let Ok(p) = self.inbox.rx.try_recv() {
+            self.dispatch(p);
+        }
     }
 
     /// Receive and sort packets until `deadline`.
@@ -145,10 +243,7 @@ impl Driver {
             let now = Instant::now();
             if now >= deadline {
                 // Take what is already queued without waiting.
-                while let Ok(p) = self.inbox.rx.try_recv() {
-                    self.dispatch(p);
-                }
-                return;
+                return self.drain_inbox();
             }
             match self.inbox.rx.recv_timeout(deadline - now) {
                 Ok(p) => self.dispatch(p),
@@ -158,36 +253,7 @@ impl Driver {
         }
     }
 
-    /// Lock-step wait: until every active robot has sent Actions since its last Measures.
-    fn wait_lockstep(&mut self) {
-        let deadline = Instant::now() + self.config.lockstep_timeout;
-        while let Ok(p) = self.inbox.rx.try_recv() {
-            self.dispatch(p);
-        }
-        while !self.clients.all_ready(&self.sim) {
-            let now = Instant::now();
-            if now >= deadline {
-                self.lockstep_timeouts += 1;
-                let late = self
-                    .clients
-                    .mark_missed(&self.sim, self.config.lockstep_max_misses);
-                for name in late {
-                    self.log.info(format!(
-                        "robot {name:?} missed {} lock-step deadlines: no longer waited for",
-                        self.config.lockstep_max_misses
-                    ));
-                }
-                return;
-            }
-            match self.inbox.rx.recv_timeout(deadline - now) {
-                Ok(p) => self.dispatch(p),
-                Err(RecvTimeoutError::Timeout) => {}
-                Err(RecvTimeoutError::Disconnected) => return,
-            }
-        }
-    }
-
-    fn dispatch(&mut self, p: Packet) {
+    pub(super) fn dispatch(&mut self, p: Packet) {
         let text = match p.payload {
             super::inbox::Payload::Bytes(b) => match codec::unframe(&b, usize::MAX) {
                 Ok(t) => t,
@@ -202,8 +268,12 @@ impl Driver {
             Source::Reception => self
                 .clients
                 .queue_registration(p.from, &text, &mut self.log),
-            Source::Robot(id) => self.clients.queue_actions(id, p.from, &text, &mut self.log),
-            Source::Viewer(i) => self.clients.queue_command(i, p.from, &text, &mut self.log),
+            Source::Robot(key) => self
+                .clients
+                .queue_actions(key, p.from, &text, &mut self.log),
+            Source::Viewer(key) => self
+                .clients
+                .queue_command(key, p.from, &text, &mut self.log),
         }
     }
 
@@ -226,7 +296,14 @@ impl Driver {
         let reception = &self.reception;
         self.clients
             .check_in(&mut self.sim, reception, &mut self.inbox, &mut self.log);
-        let cmds = self.clients.view_commands(&mut self.sim, &mut self.log);
+        let cmds = self
+            .clients
+            .view_commands(&mut self.sim, &mut self.inbox, &mut self.log);
+        self.clients.viewers.expire(&mut self.inbox, &mut self.log);
+        if self.sim.state() == SimState::Running && !self.config.lockstep {
+            self.clients
+                .expire_silent(&mut self.sim, &mut self.inbox, &mut self.log);
+        }
         self.start_requested |= cmds.start;
         self.stop_requested |= cmds.stop;
         let state = self.sim.state();
@@ -236,6 +313,7 @@ impl Driver {
         // Start / Stop take effect at the end of the step (the official `nextState`).
         if self.start_requested && self.sim.state() == SimState::Stopped {
             self.sim.start();
+            self.clients.reset_silence();
             self.log.info("started".into());
         }
         if self.stop_requested && self.sim.state() == SimState::Running {

@@ -22,10 +22,11 @@ const POLL: Duration = Duration::from_millis(50);
 pub enum Source {
     /// The well-known registration port.
     Reception,
-    /// The dedicated socket of robot `id`.
-    Robot(u32),
-    /// The dedicated socket of viewer number `index`.
-    Viewer(usize),
+    /// The dedicated socket of the robot client with this key (unique per registration, so
+    /// a late datagram to a removed robot's socket never reaches a newcomer at its position).
+    Robot(u64),
+    /// The dedicated socket of the viewer client with this key.
+    Viewer(u64),
 }
 
 /// What a datagram held.
@@ -54,7 +55,14 @@ pub struct Inbox {
     /// Packets from every socket, in arrival order per socket.
     pub rx: Receiver<Packet>,
     stop: Arc<AtomicBool>,
-    threads: Vec<JoinHandle<()>>,
+    threads: Vec<Reader>,
+}
+
+/// One reader thread and its own stop flag.
+struct Reader {
+    source: Source,
+    stop: Arc<AtomicBool>,
+    handle: JoinHandle<()>,
 }
 
 impl Inbox {
@@ -77,15 +85,41 @@ impl Inbox {
         source: Source,
         limit: usize,
     ) -> std::io::Result<()> {
+        self.reap();
         let sock = socket.try_clone()?;
         sock.set_read_timeout(Some(POLL))?;
         let tx = self.tx.clone();
-        let stop = Arc::clone(&self.stop);
+        let all = Arc::clone(&self.stop);
+        let stop = Arc::new(AtomicBool::new(false));
+        let mine = Arc::clone(&stop);
         let handle = std::thread::Builder::new()
             .name(format!("rato-net-{source:?}"))
-            .spawn(move || read_loop(&sock, source, limit, &tx, &stop))?;
-        self.threads.push(handle);
+            .spawn(move || read_loop(&sock, source, limit, &tx, &all, &mine))?;
+        self.threads.push(Reader {
+            source,
+            stop,
+            handle,
+        });
         Ok(())
+    }
+
+    /// Stop reading `source` (its thread ends within 50 ms and drops its socket clone).
+    pub fn unwatch(&mut self, source: Source) {
+        for r in self.threads.iter().filter(|r| r.source == source) {
+            r.stop.store(true, Ordering::SeqCst);
+        }
+        self.reap();
+    }
+
+    /// Join the reader threads that have ended.
+    fn reap(&mut self) {
+        let (done, live): (Vec<Reader>, Vec<Reader>) = std::mem::take(&mut self.threads)
+            .into_iter()
+            .partition(|r| r.handle.is_finished());
+        self.threads = live;
+        for r in done {
+            let _ = r.handle.join();
+        }
     }
 
     /// Stop and join every reader thread.
@@ -94,11 +128,11 @@ impl Inbox {
         // Drain so blocked senders can observe the flag.
         while self.rx.try_recv().is_ok() {}
         for t in self.threads.drain(..) {
-            while !t.is_finished() {
+            while !t.handle.is_finished() {
                 while self.rx.try_recv().is_ok() {}
                 std::thread::sleep(Duration::from_millis(5));
             }
-            let _ = t.join();
+            let _ = t.handle.join();
         }
     }
 }
@@ -120,10 +154,12 @@ fn read_loop(
     source: Source,
     limit: usize,
     tx: &SyncSender<Packet>,
-    stop: &AtomicBool,
+    all: &AtomicBool,
+    mine: &AtomicBool,
 ) {
+    let stopped = || all.load(Ordering::SeqCst) || mine.load(Ordering::SeqCst);
     let mut buf = vec![0u8; crate::codec::RECV_BUFFER];
-    while !stop.load(Ordering::SeqCst) {
+    while !stopped() {
         match sock.recv_from(&mut buf) {
             Ok((n, from)) => {
                 let payload = if n > limit {
@@ -141,7 +177,7 @@ fn read_loop(
                     match tx.try_send(packet) {
                         Ok(()) => break,
                         Err(std::sync::mpsc::TrySendError::Full(p)) => {
-                            if stop.load(Ordering::SeqCst) {
+                            if stopped() {
                                 return;
                             }
                             packet = p;

@@ -7,16 +7,27 @@
 //! `<Robot>` status per robot to every viewer.
 //!
 //! Timing: real time (one cycle every `CycleTime` ms, as the official Qt timer), or
-//! [`ServeConfig::lockstep`]: while running, a cycle starts as soon as every active robot has
-//! sent Actions since its last Measures (or after [`ServeConfig::lockstep_timeout`]). In
-//! lock-step mode a stopped simulator is not stepped (the Time-0 Measures is re-sent every
-//! CycleTime), so no noise is drawn before the start and a run is bit-identical to the
-//! in-process session of the same seed.
+//! [`ServeConfig::lockstep`]: while running, a cycle starts once every active robot has sent
+//! Actions since its last Measures, however long that takes (exact: a run is bit-identical to
+//! the in-process session of the same seed); [`ServeConfig::lockstep_timeout`] gives each robot
+//! a waiting credit instead, so a slow robot cannot stall the others. In lock-step mode a
+//! stopped simulator is not stepped (the Time-0 Measures is re-sent every CycleTime), so no
+//! noise is drawn before the start; with a viewer registered, cycles are paced to at most one
+//! per [`ServeConfig::viewer_pace`].
+//!
+//! Abuse: robot and viewer sockets are `connect`ed to their registered peer (the kernel drops
+//! datagrams from anyone else); robots silent while running and viewers that never speak are
+//! dropped after a timeout and a removed robot's grid position is freed; only the viewers
+//! [`ViewerControl`] allows may Start, Stop or remove robots.
 
 mod clients;
+mod control;
 mod driver;
 mod inbox;
+mod lockstep;
 mod log;
+mod robot;
+mod viewers;
 mod world;
 
 use std::net::{IpAddr, Ipv4Addr, SocketAddr, UdpSocket};
@@ -26,9 +37,11 @@ use std::time::Duration;
 
 use rato_sim::format::Maze;
 
+pub use control::ViewerControl;
 pub use driver::ServeReport;
 
-/// Server options. `Default` is the official simulator's behaviour on loopback.
+/// Server options. `Default` is the official simulator's behaviour on loopback, plus the
+/// abuse limits (timeouts, viewer control) described on each field.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ServeConfig {
     /// Address to bind. Default 127.0.0.1 (loopback only).
@@ -39,19 +52,44 @@ pub struct ServeConfig {
     pub autostart: Option<usize>,
     /// Lock-step cycles instead of real time.
     pub lockstep: bool,
-    /// Longest wait for a robot's Actions in lock-step mode. Default 1 s.
-    pub lockstep_timeout: Duration,
-    /// After this many consecutive lock-step timeouts a robot is no longer waited for (until
-    /// it sends again). Default 3.
-    pub lockstep_max_misses: u32,
+    /// Lock-step deadline. `None` (default): wait for every active robot however long (exact).
+    /// `Some(budget)`: each robot has a waiting credit of `budget`; a cycle waits for a robot
+    /// only while its credit lasts, the time waited is charged to it and it earns back
+    /// `budget / 20` per cycle, so on average no robot holds a cycle longer than `budget / 20`.
+    pub lockstep_timeout: Option<Duration>,
+    /// With a viewer registered, lock-step runs at most one cycle per this interval, so the
+    /// viewer can follow. `None` (default): the parameters' CycleTime; zero: no pacing.
+    pub viewer_pace: Option<Duration>,
+    /// A robot that sends nothing for this long while the simulation runs (and has not
+    /// finished) is removed and its grid position freed. Before the start robots may wait
+    /// silently, as the official clients do. Default 30 s; `None`: never.
+    pub robot_timeout: Option<Duration>,
+    /// A viewer that sends nothing (not even LabReq) this long after registering is dropped.
+    /// Default 10 s; `None`: never.
+    pub viewer_timeout: Option<Duration>,
+    /// Which viewers may Start, Stop and remove robots. `None` (default): the first viewer
+    /// ([`ViewerControl::First`]), or none ([`ViewerControl::None`]) with `autostart`.
+    pub viewer_control: Option<ViewerControl>,
     /// Most viewers accepted at once (later `View` registrations are ignored). Default 8.
     pub max_viewers: usize,
     /// Print a line per registration and start/stop on stderr. Default true.
     pub verbose: bool,
-    /// Stop serving after this many cycles (a safety cap for tests). Default none.
+    /// End the run after this many cycles, telling the clients as at SimTime (a last
+    /// Measures with both buttons off). Default none.
     pub max_cycles: Option<u32>,
     /// The `lab` field of the statistics (e.g. the lab file path); empty = the lab's Name.
     pub lab_label: String,
+}
+
+impl ServeConfig {
+    /// The viewer control in effect ([`ServeConfig::viewer_control`] with its default).
+    pub fn control(&self) -> ViewerControl {
+        self.viewer_control.unwrap_or(if self.autostart.is_some() {
+            ViewerControl::None
+        } else {
+            ViewerControl::First
+        })
+    }
 }
 
 impl Default for ServeConfig {
@@ -61,8 +99,11 @@ impl Default for ServeConfig {
             port: 6000,
             autostart: None,
             lockstep: false,
-            lockstep_timeout: Duration::from_secs(1),
-            lockstep_max_misses: 3,
+            lockstep_timeout: None,
+            viewer_pace: None,
+            robot_timeout: Some(Duration::from_secs(30)),
+            viewer_timeout: Some(Duration::from_secs(10)),
+            viewer_control: None,
             max_viewers: 8,
             verbose: true,
             max_cycles: None,

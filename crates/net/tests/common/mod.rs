@@ -26,7 +26,7 @@ impl Running {
             seed,
             ServeConfig {
                 port: 0,
-                verbose: false,
+                verbose: std::env::var_os("NET_VERBOSE").is_some(),
                 ..config
             },
         )

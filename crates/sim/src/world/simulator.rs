@@ -152,6 +152,24 @@ impl Simulator {
         }
     }
 
+    /// Free the grid position of a [`remove`](Self::remove)d robot so that a later registration
+    /// can take it (the official simulator never frees it; `ratolab serve` does). Afterwards
+    /// `id` is unregistered: read its truth and statistics before. No-op unless it was removed.
+    pub fn release(&mut self, id: RobotId) {
+        let Some(i) = id.checked_sub(1).map(|i| i as usize) else {
+            return;
+        };
+        if self
+            .robots
+            .get(i)
+            .is_some_and(|r| r.as_ref().is_some_and(|r| r.removed))
+        {
+            self.robots[i] = None;
+            self.queued[i].clear();
+            self.measures[i] = Measures::default();
+        }
+    }
+
     /// Start (or resume) the run: the next [`step`](Self::step) is a running cycle. Only from
     /// Stopped. (The official simulator handles Start inside a step and runs from the next
     /// one; the stopped step in between only refreshes the sensors.)
