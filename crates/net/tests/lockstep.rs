@@ -8,7 +8,7 @@ mod common;
 
 use std::time::{Duration, Instant};
 
-use common::{time_of, Raw, Running};
+use common::{robot, time_of, Running, STILL};
 use rato_net::client::{connect, ConnectConfig};
 use rato_net::server::ServeConfig;
 use rato_session::{agents, RunStats, Session, SessionOptions};
@@ -86,18 +86,6 @@ fn connect_against_lockstep_serve_matches_the_in_process_run() {
         );
     }
 }
-
-/// Register a raw robot at `id`; returns it and its dedicated port.
-fn robot(server: std::net::SocketAddr, name: &str, id: u32) -> (Raw, std::net::SocketAddr) {
-    let raw = Raw::new();
-    raw.send(server, &format!("<Robot Name=\"{name}\" Id=\"{id}\"/>"));
-    let (_, port) = raw
-        .recv_starting("<Reply", Duration::from_secs(2))
-        .expect("reply");
-    (raw, port)
-}
-
-const STILL: &str = "<Actions LeftMotor=\"0\" RightMotor=\"0\"/>";
 
 #[test]
 fn lockstep_waits_for_a_slow_robot_however_long() {

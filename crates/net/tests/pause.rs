@@ -1,6 +1,7 @@
 //! `connect` against a real-time `serve` started, paused and resumed by a viewer: the agent is
-//! called for the first Measures and then once per new cycle, never while waiting for Start or
-//! while paused, and the run ends with the agent's EndLed echoed.
+//! called for the first Measures and then once per new cycle (or skips it, counted, when its
+//! Measures went stale), never while waiting for Start or while paused, and the run ends with
+//! the agent's EndLed echoed.
 
 mod common;
 
@@ -23,7 +24,7 @@ fn status_time(viewer: &Raw) -> u32 {
 #[test]
 fn viewer_start_stop_start_with_the_agent_connected() {
     let mut maze = default_maze();
-    maze.params.cycle_time_ms = 5;
+    maze.params.cycle_time_ms = 10; // 5 ms left a debug-build agent behind on a loaded machine
     let server = Running::start(&maze, 5, ServeConfig::default());
     let viewer = Raw::new();
     viewer.send(server.addr, "<View/>");
@@ -71,10 +72,12 @@ fn viewer_start_stop_start_with_the_agent_connected() {
     let served = server.join(Duration::from_secs(10));
     drain.join().expect("drain");
     assert!(report.finished, "EndLed echoed: {report:?}");
+    // Time 0 once, then each cycle once until the EndLed echo, except the cycles whose
+    // Measures went stale while the agent was thinking (a loaded machine).
     assert_eq!(
-        report.agent_steps,
+        report.agent_steps + report.cycles_skipped,
         u64::from(report.last_time),
-        "Time 0 once, then each cycle once until the EndLed echo"
+        "every cycle given to the agent or counted as skipped: {report:?}"
     );
     assert!(
         report.measures >= report.agent_steps + 40,

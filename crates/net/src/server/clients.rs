@@ -84,15 +84,11 @@ impl Clients {
         self.robots.iter().filter(|r| r.active()).count()
     }
 
-    pub fn any_robot(&self) -> bool {
-        !self.robots.is_empty()
-    }
-
-    /// Every registered robot finished or was removed.
+    /// Every registered robot finished or was removed, and at least one finished (when all
+    /// were removed, by a viewer or for silence, the simulator waits for new robots).
     pub fn all_done(&self, sim: &Simulator) -> bool {
-        self.robots
-            .iter()
-            .all(|r| !r.active() || world::finished(sim, r.id))
+        let done = |r: &RobotClient| r.active() && world::finished(sim, r.id);
+        self.robots.iter().any(done) && self.robots.iter().all(|r| !r.active() || done(r))
     }
 
     /// Still expected to answer each cycle: active and not finished.

@@ -228,7 +228,7 @@ impl Driver {
         if self.sim.state() == SimState::Finished {
             return true;
         }
-        self.clients.any_robot() && self.clients.all_done(&self.sim)
+        self.clients.all_done(&self.sim)
     }
 
     pub(super) fn drain_inbox(&mut self) {

@@ -20,17 +20,23 @@ pub struct Running {
 }
 
 impl Running {
+    /// A server on a free loopback port (`NET_VERBOSE=1` shows its log).
     pub fn start(maze: &Maze, seed: u64, config: ServeConfig) -> Running {
+        Self::start_on(0, maze, seed, config)
+    }
+
+    /// A server on loopback port `port`.
+    pub fn start_on(port: u16, maze: &Maze, seed: u64, config: ServeConfig) -> Running {
         let server = Server::bind(
             maze,
             seed,
             ServeConfig {
-                port: 0,
+                port,
                 verbose: std::env::var_os("NET_VERBOSE").is_some(),
                 ..config
             },
         )
-        .expect("bind a free loopback port");
+        .expect("bind a loopback port");
         let addr = server.local_addr().expect("local addr");
         let stop = Arc::new(AtomicBool::new(false));
         let flag = Arc::clone(&stop);
@@ -122,6 +128,30 @@ impl Raw {
         None
     }
 }
+
+/// Register a raw robot named `name` at grid position `id`; returns it and its port.
+pub fn robot(server: SocketAddr, name: &str, id: u32) -> (Raw, SocketAddr) {
+    let raw = Raw::new();
+    raw.send(server, &format!("<Robot Name=\"{name}\" Id=\"{id}\"/>"));
+    let (reply, port) = raw
+        .recv_starting("<Reply", Duration::from_secs(2))
+        .expect("reply");
+    assert!(reply.starts_with("<Reply Status=\"Ok\""), "{reply}");
+    (raw, port)
+}
+
+/// Register a raw viewer; returns it and its port.
+pub fn viewer(server: SocketAddr) -> (Raw, SocketAddr) {
+    let raw = Raw::new();
+    raw.send(server, "<View/>");
+    let (_, port) = raw
+        .recv_starting("<Reply", Duration::from_secs(2))
+        .expect("viewer reply");
+    (raw, port)
+}
+
+/// Actions that keep a robot still.
+pub const STILL: &str = "<Actions LeftMotor=\"0\" RightMotor=\"0\"/>";
 
 /// Value of attribute `name` in the first element of `text` that has it.
 pub fn attr<'a>(text: &'a str, name: &str) -> Option<&'a str> {
