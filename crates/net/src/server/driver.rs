@@ -63,6 +63,8 @@ pub(super) struct Driver {
     steps: u64,
     measures_sent: u64,
     pub(super) lockstep_timeouts: u64,
+    /// Set from outside to end the run (checked between cycles and while waiting).
+    stop: Option<Arc<AtomicBool>>,
 }
 
 impl Driver {
@@ -97,6 +99,7 @@ impl Driver {
             steps: 0,
             measures_sent: 0,
             lockstep_timeouts: 0,
+            stop: None,
         })
     }
 
@@ -145,14 +148,20 @@ impl Driver {
         self.log.info(line);
     }
 
+    /// The stop flag was set.
+    pub(super) fn stopped(&self) -> bool {
+        self.stop.as_ref().is_some_and(|s| s.load(Ordering::SeqCst))
+    }
+
     pub fn run(mut self, stop: Option<Arc<AtomicBool>>) -> ServeReport {
+        self.stop = stop;
         self.announce();
         let mut next_tick = Instant::now() + self.cycle_time();
         let mut last_step = Instant::now();
         let mut running_since: Option<Instant> = None;
         let mut capped = false;
         loop {
-            if stop.as_ref().is_some_and(|s| s.load(Ordering::SeqCst)) {
+            if self.stopped() {
                 break;
             }
             let running = self.sim.state() == SimState::Running;

@@ -15,7 +15,7 @@ use super::driver::Driver;
 
 /// Credit earned back per cycle: the budget divided by this.
 pub const REFILL_DIVISOR: u32 = 20;
-/// Longest single wait on the inbox (silence is re-checked this often).
+/// Longest single wait on the inbox (silence and the stop flag are re-checked this often).
 const SLICE: Duration = Duration::from_millis(100);
 
 impl Driver {
@@ -60,7 +60,7 @@ impl Driver {
                 }
                 waiting = true;
             }
-            if !waiting {
+            if !waiting || self.stopped() {
                 break;
             }
             let until = next_deadline.map_or(now + SLICE, |d| d.min(now + SLICE));
