@@ -36,12 +36,7 @@ impl Noise {
             Noise::Default => SimParams::default(),
             Noise::None => SimParams::noiseless(),
         };
-        params.compass_noise_deg = reference.compass_noise_deg;
-        params.beacon_noise_deg = reference.beacon_noise_deg;
-        params.obstacle_noise = reference.obstacle_noise;
-        params.motors_noise_percent = reference.motors_noise_percent;
-        params.gps_lin_noise = reference.gps_lin_noise;
-        params.gps_dir_noise_deg = reference.gps_dir_noise_deg;
+        *params = params.clone().with_noise_of(&reference);
     }
 }
 
@@ -118,6 +113,7 @@ impl MazeArgs {
         let settings = LoadSettings {
             quiet,
             default_start_goal: self.default_start_goal,
+            validate: true,
         };
         let mut maze = load_maze_with(&files, &settings)?;
         self.noise.apply(&mut maze.params);
@@ -133,6 +129,9 @@ pub struct LoadSettings {
     /// A micromouse maze without `S` or `G` takes the classic default
     /// (`--default-start-goal`).
     pub default_start_goal: bool,
+    /// Warn about starts and targets the robot cannot use (inside a wall, unreachable):
+    /// `run`, `drive`, `serve` and `check` do.
+    pub validate: bool,
 }
 
 impl LoadSettings {
@@ -142,6 +141,7 @@ impl LoadSettings {
             micromouse: MicromouseOptions {
                 default_start_goal: self.default_start_goal,
             },
+            validate: self.validate,
         }
     }
 }

@@ -199,3 +199,144 @@ fn check_and_run_agree() {
         (Some(1), Some(1))
     );
 }
+
+/// Item 5: meaningless parameters are located errors for `run` and `check` alike, and a
+/// start inside a wall is a located warning before the run.
+#[test]
+fn meaningless_values_and_bad_starts_are_reported() {
+    let params = tmp("bad-params.xml");
+    std::fs::write(
+        &params,
+        "<Parameters MotorsNoise=\"1e9\" ObstacleNoise=\"-1\"/>",
+    )
+    .ok();
+    let params = params.display().to_string();
+    let o = ratolab(&["run", "--agent", "reactive", "--params", &params, "--json"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        stderr(&o).contains("MotorsNoise=\"1e9\": at most 100"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(
+        stderr(&o).contains("ObstacleNoise=\"-1\": a noise level"),
+        "{}",
+        stderr(&o)
+    );
+    assert_eq!(ratolab(&["check", &params]).status.code(), Some(1));
+    let grid = tmp("in-wall-grid.xml");
+    // (6, 6) is inside a wall of the default lab (the wall line below the start row).
+    std::fs::write(
+        &grid,
+        "<Grid>\n<Position X=\"6\" Y=\"6\" Dir=\"0\"/></Grid>",
+    )
+    .ok();
+    let grid = grid.display().to_string();
+    let o = ratolab(&[
+        "run",
+        "--agent",
+        "reactive",
+        "--grid",
+        &grid,
+        "--max-cycles",
+        "5",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o)
+            .contains("in-wall-grid.xml:2:1: warning: start 1 at (6.00, 6.00) lies inside wall"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+/// Item 8: `check` warns about a walled-off goal (the issue's `001-anomaly-test`).
+#[test]
+fn check_warns_about_a_walled_off_goal() {
+    let maze = repo("../shared/micromouse/classic/001-anomaly-test.txt");
+    let maze = if std::path::Path::new(&maze).is_file() {
+        maze
+    } else {
+        let local = tmp("walled-off.txt");
+        std::fs::write(
+            &local,
+            "o---o---o---o\n| S |     G |\no   o   o   o\n|   |       |\no---o---o---o\n",
+        )
+        .ok();
+        local.display().to_string()
+    };
+    let o = ratolab(&["check", &maze]);
+    assert!(
+        o.status.success(),
+        "a warning, not an error: {}",
+        stderr(&o)
+    );
+    assert!(
+        stderr(&o).contains("warning: target 1 at"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(
+        stderr(&o).contains("cannot be reached from start 1"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+/// Item 9: `--max-cycles` caps a run, `--events` streams the trace to its file, and SimTime
+/// beyond 10 000 000 cycles is refused.
+#[test]
+fn long_runs_are_capped_and_stream_their_events() {
+    let untimed = tmp("untimed-params.xml");
+    std::fs::write(&untimed, "<Parameters SimTime=\"0\"/>").ok();
+    let untimed = untimed.display().to_string();
+    let events = tmp("events.jsonl");
+    let o = ratolab(&[
+        "run",
+        "--agent",
+        "reactive",
+        "--params",
+        &untimed,
+        "--max-cycles",
+        "1500",
+        "--json",
+        "--events",
+        &events.display().to_string(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value =
+        serde_json::from_str(String::from_utf8_lossy(&o.stdout).trim()).unwrap_or_default();
+    assert_eq!(v["cycles_simulated"], 1500);
+    let text = std::fs::read_to_string(&events).unwrap_or_default();
+    assert!(text.lines().count() > 2, "{text}");
+    for line in text.lines() {
+        let e: serde_json::Value = serde_json::from_str(line).unwrap_or_default();
+        assert!(e["cycle"].as_u64().is_some_and(|c| c <= 1500), "{line}");
+    }
+    let huge = tmp("huge-params.xml");
+    std::fs::write(&huge, "<Parameters SimTime=\"4294967295\"/>").ok();
+    let o = ratolab(&["run", "--params", &huge.display().to_string()]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        stderr(&o).contains("at most 10000000 cycles"),
+        "{}",
+        stderr(&o)
+    );
+    assert_eq!(
+        ratolab(&["run", "--max-cycles", "0"]).status.code(),
+        Some(2)
+    );
+    let o = ratolab(&[
+        "run",
+        "--agent",
+        "reactive",
+        "--events",
+        "/nonexistent/dir/e.jsonl",
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(1),
+        "an unwritable --events path fails before the run"
+    );
+}

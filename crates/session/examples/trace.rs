@@ -3,60 +3,111 @@
 //! trail (`*` where it differs), start `S` and target `T` — plus a state / pose line every
 //! `EVERY` cycles.
 //!
-//! `cargo run --release -p rato-session --example trace -- LAB [GRID] [--agent NAME] [--seed N]
-//! [--every N] [--until CYCLE]` (default noise).
+//! `cargo run --release -p rato-session --example trace -- LAB [GRID] [--params P]
+//! [--agent NAME] [--seed N] [--every N] [--until CYCLE] [--noise maze|default|none]`; the noise
+//! presets are `ratolab run`'s (default `maze`: the parameters as loaded).
+
+use std::process::ExitCode;
 
 use rato_session::{Session, SessionOptions};
 use rato_sim::format;
 use rato_types::{CellState, SimParams};
 
-fn main() {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let mut files = Vec::new();
-    let mut params: Option<String> = None;
-    let (mut agent, mut seed, mut every, mut until) = ("tuned".to_string(), 1u64, 100u32, u32::MAX);
-    let mut it = args.iter();
+/// The options, as `ratolab run` takes them.
+struct Options {
+    files: Vec<String>,
+    params: Option<String>,
+    agent: String,
+    seed: u64,
+    every: u32,
+    until: u32,
+    noise: String,
+}
+
+fn parse_args() -> Result<Options, String> {
+    let mut o = Options {
+        files: Vec::new(),
+        params: None,
+        agent: "tuned".to_string(),
+        seed: 1,
+        every: 100,
+        until: u32::MAX,
+        noise: "maze".to_string(),
+    };
+    let mut it = std::env::args().skip(1);
     while let Some(a) = it.next() {
-        let mut value = || it.next().expect("option value").clone();
+        let mut value = || it.next().ok_or(format!("{a} needs a value"));
+        let number = |v: String| v.parse::<u64>().map_err(|e| format!("{a} {v}: {e}"));
         match a.as_str() {
-            "--agent" => agent = value(),
-            "--seed" => seed = value().parse().expect("seed"),
-            "--every" => every = value().parse().expect("every"),
-            "--until" => until = value().parse().expect("until"),
-            "--params" => params = Some(value()),
-            f => files.push(f.to_string()),
+            "--agent" => o.agent = value()?,
+            "--seed" => o.seed = number(value()?)?,
+            "--every" => o.every = u32::try_from(number(value()?)?.max(1)).unwrap_or(u32::MAX),
+            "--until" => o.until = u32::try_from(number(value()?)?).unwrap_or(u32::MAX),
+            "--params" => o.params = Some(value()?),
+            "--noise" => o.noise = value()?,
+            f if f.starts_with("--") => return Err(format!("unknown option {f}")),
+            f => o.files.push(f.to_string()),
         }
     }
-    let read = |p: &String| {
-        (
-            p.clone(),
-            std::fs::read_to_string(p).expect("readable file"),
-        )
+    if o.files.is_empty() {
+        return Err("usage: trace LAB [GRID] [--params P] [--agent NAME] [--seed N] [--every N] [--until CYCLE] [--noise maze|default|none]".into());
+    }
+    Ok(o)
+}
+
+/// `ratolab run --noise`: `maze` keeps the loaded parameters, `default` / `none` set every
+/// noise source to CiberRato's defaults / to zero.
+fn apply_noise(preset: &str, params: &mut SimParams) -> Result<(), String> {
+    let reference = match preset {
+        "maze" => return Ok(()),
+        "default" => SimParams::default(),
+        "none" => SimParams::noiseless(),
+        other => return Err(format!("--noise {other}: expected maze, default or none")),
     };
-    let lab = read(&files[0]);
-    let grid = files.get(1).map(read);
-    let params = params.as_ref().map(read);
+    *params = params.clone().with_noise_of(&reference);
+    Ok(())
+}
+
+fn main() -> ExitCode {
+    match trace() {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+fn trace() -> Result<(), String> {
+    let o = parse_args()?;
+    let (seed, every, until, agent) = (o.seed, o.every, o.until, o.agent.clone());
+    let read = |p: &String| {
+        std::fs::read_to_string(p)
+            .map(|t| (p.clone(), t))
+            .map_err(|e| format!("{p}: {e}"))
+    };
+    let lab = read(&o.files[0])?;
+    let grid = o.files.get(1).map(read).transpose()?;
+    let params = o.params.as_ref().map(read).transpose()?;
     let mut maze = format::load_maze(
         &lab.0,
         &lab.1,
         grid.as_ref().map(|(a, b)| (a.as_str(), b.as_str())),
         params.as_ref().map(|(a, b)| (a.as_str(), b.as_str())),
     )
-    .expect("maze")
+    .map_err(|e| e.to_string())?
     .value;
-    let d = SimParams::default();
-    maze.params.compass_noise_deg = d.compass_noise_deg;
-    maze.params.obstacle_noise = d.obstacle_noise;
-    maze.params.motors_noise_percent = d.motors_noise_percent;
+    apply_noise(&o.noise, &mut maze.params)?;
     let mut s = Session::from_names(maze, seed, &[agent.as_str()], SessionOptions::default())
-        .expect("session");
+        .map_err(|e| e.to_string())?;
     let mut trail = Vec::new();
     let mut est = Vec::new();
     let mut watched: Option<CellState> = None;
     // WATCH="x,y": report every change of the agent's cell state at lab point (x, y).
     let watch: Option<Vec<f64>> = std::env::var("WATCH")
         .ok()
-        .map(|w| w.split(',').map(|t| t.parse().expect("x,y")).collect());
+        .map(|w| w.split(',').filter_map(|t| t.trim().parse().ok()).collect())
+        .filter(|v: &Vec<f64>| v.len() == 2);
     while !s.is_over() && s.time() < until {
         s.step();
         // The cheap per-cycle view; the full frame (map included) only for WATCH.
@@ -135,7 +186,11 @@ fn main() {
         hist[((v / 0.15 * 4.0) as usize).min(4)] += 1;
     }
     println!("speed histogram (quarters of 0.15/cycle): {hist:?}");
-    let stats = s.run_stats().remove(0);
+    let stats = s
+        .run_stats()
+        .into_iter()
+        .next()
+        .ok_or("the session has no robot")?;
     println!(
         "end at {}: success {} state {} collisions {}",
         s.time(),
@@ -185,4 +240,5 @@ fn main() {
     for row in pic {
         println!("|{}|", String::from_utf8_lossy(&row));
     }
+    Ok(())
 }

@@ -30,6 +30,10 @@ pub struct SessionOptions {
     /// Stop after this many cycles even if SimTime is later (or 0). Default: SimTime, or
     /// [`UNTIMED_MAX_CYCLES`] when SimTime is 0.
     pub max_cycles: Option<u32>,
+    /// Keep the event trace ([`Session::events`]). Default on; off, the memory of a run does
+    /// not grow with its length (the CLI keeps it only for `run --events`, and then drains it
+    /// to the file every cycle with [`Session::take_events`]).
+    pub record_events: bool,
 }
 
 impl Default for SessionOptions {
@@ -39,6 +43,7 @@ impl Default for SessionOptions {
             history_len: 400,
             record_io: false,
             max_cycles: None,
+            record_events: true,
         }
     }
 }
@@ -230,9 +235,16 @@ impl Session {
         self.slots.get(index).map(|s| s.agent.as_ref())
     }
 
-    /// The event trace so far.
+    /// The event trace so far (empty unless [`SessionOptions::record_events`]; without what
+    /// [`Session::take_events`] took).
     pub fn events(&self) -> &[Event] {
         &self.events
+    }
+
+    /// Takes the events recorded since the last call (all of them the first time), leaving
+    /// the trace empty: a long run streams its events instead of keeping them.
+    pub fn take_events(&mut self) -> Vec<Event> {
+        std::mem::take(&mut self.events)
     }
 
     /// The last [`SessionOptions::history_len`] cycles of robot `index` (0-based), oldest
@@ -273,6 +285,9 @@ impl Session {
                 pose_error: slot.pose_error(truth.pose),
             };
             slot.push_history(sample, self.options.history_len);
+        }
+        if !self.options.record_events {
+            self.events.clear();
         }
     }
 }

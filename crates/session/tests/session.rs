@@ -57,6 +57,36 @@ fn max_cycles_caps_a_run() {
     assert_eq!(s.time(), 30);
 }
 
+/// Issue 12 item 9: the event trace is kept only when asked, and can be streamed.
+#[test]
+fn events_are_kept_only_when_asked_and_can_be_streamed() {
+    let run = |options: SessionOptions, drain: bool| {
+        let maze = common::default_maze(short(600));
+        let mut s =
+            Session::from_names(maze, 2, &["reactive"], options).unwrap_or_else(|e| panic!("{e}"));
+        let mut streamed = Vec::new();
+        while !s.is_over() {
+            s.step();
+            if drain {
+                streamed.extend(s.take_events());
+            }
+        }
+        streamed.extend(s.take_events());
+        (streamed, s.digest())
+    };
+    let (all, digest) = run(SessionOptions::default(), false);
+    assert!(
+        !all.is_empty(),
+        "the reactive robot collides and its LEDs change"
+    );
+    assert_eq!(run(SessionOptions::default(), true), (all, digest));
+    let off = SessionOptions {
+        record_events: false,
+        ..SessionOptions::default()
+    };
+    assert_eq!(run(off, false), (Vec::new(), digest), "same run, no trace");
+}
+
 #[test]
 fn the_first_command_moves_the_robot_in_cycle_one() {
     // The agent answers Measures Time 0 in `new`; cycle 1 consumes that answer, so the robot

@@ -82,3 +82,33 @@ fn motor_gain_noise_is_one_and_a_half_percent() {
     let want = 0.025 * 0.015 * 2f64.sqrt();
     assert!((sd / want - 1.0).abs() < 0.06, "v sd {sd} vs {want}");
 }
+
+/// Issue 12 item 5: `MotorsNoise="1e9"` (now refused by the parser, but reachable through
+/// `SimParams`) turned the pose into NaN by cycle 30; it stays finite, whatever the gains.
+#[test]
+fn absurd_motor_noise_never_makes_the_pose_nan() {
+    for sigma in [1e9, 1e300, f64::MAX] {
+        let params = SimParams {
+            motors_noise_percent: sigma,
+            ..SimParams::default()
+        };
+        let (mut s, id) = corridor_sim(3, params);
+        s.start();
+        for t in 0..300 {
+            s.queue_actions(
+                id,
+                Actions {
+                    left_motor: Some(0.15),
+                    right_motor: Some(0.1),
+                    ..Actions::default()
+                },
+            );
+            s.step();
+            let p = s.robot(id).pose;
+            assert!(
+                p.x.is_finite() && p.y.is_finite() && p.heading.is_finite(),
+                "σ {sigma}: cycle {t}: {p:?}"
+            );
+        }
+    }
+}

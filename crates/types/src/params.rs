@@ -138,6 +138,21 @@ impl SimParams {
         }
     }
 
+    /// These parameters with every noise σ (compass, beacon, IR, motors, GPS) taken from
+    /// `reference`: what `ratolab run --noise default|none` does with [`SimParams::default`]
+    /// and [`SimParams::noiseless`] (and the `trace` example's `--noise`).
+    pub fn with_noise_of(self, reference: &SimParams) -> Self {
+        Self {
+            compass_noise_deg: reference.compass_noise_deg,
+            beacon_noise_deg: reference.beacon_noise_deg,
+            obstacle_noise: reference.obstacle_noise,
+            motors_noise_percent: reference.motors_noise_percent,
+            gps_lin_noise: reference.gps_lin_noise,
+            gps_dir_noise_deg: reference.gps_dir_noise_deg,
+            ..self
+        }
+    }
+
     /// The defaults with every noise source set to zero (exact, repeatable readings).
     pub fn noiseless() -> Self {
         Self {
@@ -155,6 +170,30 @@ impl SimParams {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn noise_of_copies_only_the_noise() {
+        let loud = SimParams {
+            sim_time: 7,
+            motors_noise_percent: 9.0,
+            gps_dir_noise_deg: 3.0,
+            ..SimParams::default()
+        };
+        let quiet = loud.clone().with_noise_of(&SimParams::noiseless());
+        assert_eq!(quiet.sim_time, 7);
+        assert_eq!(
+            quiet.with_noise_scale(1.0),
+            SimParams {
+                sim_time: 7,
+                ..SimParams::noiseless()
+            }
+        );
+        let back = SimParams::noiseless().with_noise_of(&loud);
+        assert_eq!(
+            (back.motors_noise_percent, back.gps_dir_noise_deg),
+            (9.0, 3.0)
+        );
+    }
 
     #[test]
     fn noise_scale_zero_is_noiseless_and_two_doubles() {

@@ -10,6 +10,8 @@ use crate::load::{read_text, LoadSettings};
 use crate::output::{eprint_line, Stdout};
 
 /// Validate files; print located errors and warnings; exit status 1 if any file is invalid.
+/// Micromouse mazes, and labs with their grid (`X-grid.xml` beside `X-lab.xml`), also get
+/// warnings for starts and targets the robot cannot use (inside a wall, unreachable).
 #[derive(Debug, clap::Args)]
 pub struct Args {
     /// Lab, grid or parameters XML, or micromouse text files.
@@ -24,6 +26,22 @@ pub struct Args {
     pub default_start_goal: bool,
 }
 
+/// The grid a lab is run with, for its placement warnings: `X-grid.xml` or `X_grid.xml` next
+/// to `X-lab.xml` / `X_lab.xml` / `X.xml`, when it exists and is readable.
+fn companion_grid(lab: &Path) -> Option<(String, String)> {
+    let name = lab.file_name()?.to_str()?;
+    let stem = name.strip_suffix(".xml")?;
+    let stem = stem
+        .strip_suffix("-lab")
+        .or_else(|| stem.strip_suffix("_lab"))
+        .unwrap_or(stem);
+    ["-grid.xml", "_grid.xml"]
+        .iter()
+        .map(|suffix| lab.with_file_name(format!("{stem}{suffix}")))
+        .find(|p| p.is_file())
+        .and_then(|p| read_text(&p).ok().map(|t| (p.display().to_string(), t)))
+}
+
 /// Check one file: `Ok(summary line)` with its warnings, or every diagnostic.
 fn check_one(
     path: &Path,
@@ -31,7 +49,9 @@ fn check_one(
 ) -> Result<(String, Vec<Diagnostic>), Vec<String>> {
     let name = path.display().to_string();
     let text = read_text(path).map_err(|e| e.lines)?;
-    let report = format::check_text_with(&name, &text, &settings.options());
+    let grid = companion_grid(path);
+    let grid_ref = grid.as_ref().map(|(n, t)| (n.as_str(), t.as_str()));
+    let report = format::check_text_with(&name, &text, grid_ref, &settings.options());
     if report.is_valid() {
         Ok((report.summary, report.diagnostics))
     } else {
@@ -44,6 +64,7 @@ pub fn run(args: Args) -> CliResult {
     let settings = LoadSettings {
         quiet: args.quiet,
         default_start_goal: args.default_start_goal,
+        validate: true,
     };
     let mut out = Stdout::new();
     let mut invalid = 0usize;

@@ -1,9 +1,11 @@
 //! `ratolab run`: one headless run of one agent on one lab.
 
-use std::path::PathBuf;
+use std::fs::File;
+use std::io::{BufWriter, Write};
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use rato_session::{agents, Session, SessionError, SessionOptions};
+use rato_session::{agents, Event, Session, SessionError, SessionOptions};
 
 use crate::error::{CliError, CliResult};
 use crate::load::MazeArgs;
@@ -22,12 +24,45 @@ pub struct Args {
     #[arg(long)]
     pub json: bool,
     /// Write the run's event trace (state changes, targets, collisions, LEDs, replans) to FILE
-    /// as JSON lines.
+    /// as JSON lines, as the run goes (without it no trace is kept).
     #[arg(long, value_name = "FILE")]
     pub events: Option<PathBuf>,
+    /// Stop after N cycles even if SimTime is later (default: SimTime; 100 000 when SimTime
+    /// is 0, untimed). SimTime itself is at most 10 000 000.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+    pub max_cycles: Option<u32>,
     /// Print the agent names and exit.
     #[arg(long)]
     pub list_agents: bool,
+}
+
+/// The `--events` file, written as the run goes (one JSON line per event).
+struct EventFile<'a> {
+    path: &'a Path,
+    out: BufWriter<File>,
+}
+
+impl<'a> EventFile<'a> {
+    fn create(path: &'a Path) -> Result<Self, CliError> {
+        let file = File::create(path).map_err(|e| CliError::io(path, &e))?;
+        Ok(Self {
+            path,
+            out: BufWriter::new(file),
+        })
+    }
+
+    fn write(&mut self, events: &[Event]) -> CliResult {
+        for e in events {
+            serde_json::to_writer(&mut self.out, e)
+                .map_err(|e| CliError::failed(format!("{}: error: {e}", self.path.display())))?;
+            writeln!(self.out).map_err(|e| CliError::io(self.path, &e))?;
+        }
+        Ok(())
+    }
+
+    fn finish(mut self) -> CliResult {
+        self.out.flush().map_err(|e| CliError::io(self.path, &e))
+    }
 }
 
 /// Run the subcommand.
@@ -40,19 +75,32 @@ pub fn run(args: Args) -> CliResult {
         return out.finish();
     }
     let maze = args.maze.load(false)?;
+    // Created before the run, so an unwritable path fails before any cycle is spent.
+    let mut events = match &args.events {
+        Some(path) => Some(EventFile::create(path)?),
+        None => None,
+    };
+    let options = SessionOptions {
+        max_cycles: args.max_cycles,
+        record_events: events.is_some(),
+        ..SessionOptions::default()
+    };
     let started = Instant::now();
-    let mut session = Session::from_names(
-        maze,
-        args.maze.seed,
-        &[args.agent.as_str()],
-        SessionOptions::default(),
-    )
-    .map_err(|e| match e {
-        SessionError::UnknownAgent(_) => CliError::usage(format!("error: {e}")),
-        _ => CliError::failed(format!("error: {e}")),
-    })?;
-    session.run_to_end();
+    let mut session = Session::from_names(maze, args.maze.seed, &[args.agent.as_str()], options)
+        .map_err(|e| match e {
+            SessionError::UnknownAgent(_) => CliError::usage(format!("error: {e}")),
+            _ => CliError::failed(format!("error: {e}")),
+        })?;
+    while !session.is_over() {
+        session.step();
+        if let Some(file) = &mut events {
+            file.write(&session.take_events())?;
+        }
+    }
     let wall_ms = started.elapsed().as_secs_f64() * 1e3;
+    if let Some(file) = events {
+        file.finish()?;
+    }
     let mut stats = session
         .run_stats()
         .into_iter()
@@ -61,16 +109,6 @@ pub fn run(args: Args) -> CliResult {
     stats.wall_ms = wall_ms;
     if let Some(lab) = &args.maze.lab {
         stats.lab = lab.display().to_string();
-    }
-    if let Some(path) = &args.events {
-        let mut text = String::new();
-        for e in session.events() {
-            let line =
-                serde_json::to_string(e).map_err(|e| CliError::failed(format!("error: {e}")))?;
-            text.push_str(&line);
-            text.push('\n');
-        }
-        std::fs::write(path, text).map_err(|e| CliError::io(path, &e))?;
     }
     if args.json {
         let text =

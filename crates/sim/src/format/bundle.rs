@@ -11,7 +11,8 @@ use super::grid_xml::parse_grid;
 use super::lab_xml::parse_lab;
 use super::micromouse::{looks_like_micromouse, parse_micromouse, MicromouseOptions};
 use super::params_xml::parse_params_onto;
-use super::xml::nth_element_pos;
+use super::placement::{placement_warnings, Sources};
+use super::xml::element_positions;
 
 /// CiberRato's built-in default lab: the 28 × 14 "Default LAB" row maze with its beacon and
 /// target (radius 1) at (25, 7). Identical to the official `Labs/PathFinder/pathFinderDefault_lab.xml`
@@ -58,6 +59,10 @@ pub fn default_maze() -> Maze {
 pub struct LoadOptions {
     /// How micromouse text is imported.
     pub micromouse: MicromouseOptions,
+    /// Also warn about starts and targets the robot cannot use (inside or too close to a wall,
+    /// a target the robot disc cannot reach: [`crate::validate`]'s checks, located in the
+    /// files). Default false: it costs a path search (the editor runs its own validation).
+    pub validate: bool,
 }
 
 /// Loads a maze from a lab file (CiberRato Lab XML or micromouse text, detected from the
@@ -119,11 +124,13 @@ pub fn load_maze_with(
         None => ("default-grid.xml", DEFAULT_GRID_XML),
     };
     let mut d = Diags::new(grid_file);
+    let mut located: Option<Vec<(u32, u32)>> = None;
     for (i, p) in maze.grid.positions.iter().enumerate() {
         let (x, y) = (p.position.x, p.position.y);
         if x < 0.0 || y < 0.0 || x > maze.lab.width || y > maze.lab.height {
+            let list = located.get_or_insert_with(|| element_positions(grid_text, "Position"));
             d.warn(
-                nth_element_pos(grid_text, "Position", i).unwrap_or((1, 1)),
+                list.get(i).copied().unwrap_or((1, 1)),
                 format!(
                     "start position {} at ({x}, {y}) is outside the {}×{} lab",
                     i + 1,
@@ -132,6 +139,15 @@ pub fn load_maze_with(
                 ),
             );
         }
+    }
+    if opts.validate {
+        let src = Sources {
+            lab: (lab_file, lab_text),
+            micromouse,
+            grid,
+            starts: true,
+        };
+        warnings.extend(placement_warnings(&maze.lab, &maze.grid, &src));
     }
     warnings.extend(d.list);
     Ok(Parsed {

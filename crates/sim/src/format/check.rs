@@ -2,6 +2,8 @@
 //! validation with every diagnostic, and conversions (micromouse → Lab + Grid XML, XML →
 //! normalised XML, lattice labs → micromouse text).
 
+use rato_types::{Grid, Lab};
+
 use super::bundle::{default_maze, LoadOptions, Maze};
 use super::diagnostic::{Diagnostic, Diags, FormatError};
 use super::grid_xml::parse_grid;
@@ -9,6 +11,7 @@ use super::lab_xml::parse_lab;
 use super::micromouse::{looks_like_micromouse, parse_micromouse, MicromouseOptions};
 use super::micromouse_writer::write_micromouse;
 use super::params_xml::parse_params;
+use super::placement::{placement_warnings, Sources};
 use super::writer::{write_grid, write_lab, write_params};
 use super::xml::{decode_text, node_pos, parse_document};
 
@@ -101,15 +104,39 @@ pub fn check_file(file: &str, bytes: &[u8]) -> CheckReport {
 
 /// Checks one file's text (see [`check_file`]) with the default options.
 pub fn check_text(file: &str, text: &str) -> CheckReport {
-    check_text_with(file, text, &LoadOptions::default())
+    check_text_with(file, text, None, &LoadOptions::default())
 }
 
-/// Checks one file's text with the same parsers, detection and options as [`load_maze_with`](super::load_maze_with)
-/// (so a file `ratolab run` refuses is refused here, with the same message).
-pub fn check_text_with(file: &str, text: &str, opts: &LoadOptions) -> CheckReport {
+/// Checks one file's text with the same parsers, detection and options as
+/// [`load_maze_with`](super::load_maze_with) (so a file `ratolab run` refuses is refused here,
+/// with the same message). With [`LoadOptions::validate`], a micromouse maze and a lab also get
+/// the placement warnings (starts and targets inside walls, unreachable targets); a lab's
+/// starts are those of `grid` (the grid it is run with, `(name, text)`), or none.
+pub fn check_text_with(
+    file: &str,
+    text: &str,
+    grid: Option<(&str, &str)>,
+    opts: &LoadOptions,
+) -> CheckReport {
     let kind = detect_kind(text);
+    let placement = |lab: &Lab, starts: &Grid, grid, micromouse| {
+        if !opts.validate {
+            return Vec::new();
+        }
+        let src = Sources {
+            lab: (file, text),
+            micromouse,
+            grid,
+            starts: micromouse || grid.is_some(),
+        };
+        placement_warnings(lab, starts, &src)
+    };
     let result = match kind {
-        FileKind::Lab => parse_lab(file, text).map(|p| {
+        FileKind::Lab => parse_lab(file, text).map(|mut p| {
+            let starts = grid.and_then(|(n, t)| parse_grid(n, t).ok().map(|g| g.value));
+            let grid = grid.filter(|_| starts.is_some());
+            let extra = placement(&p.value, &starts.unwrap_or_default(), grid, false);
+            p.warnings.extend(extra);
             let lab = &p.value;
             let summary = format!(
                 "lab '{}' {}x{}, {} walls, {} targets, {} beacons",
@@ -132,7 +159,9 @@ pub fn check_text_with(file: &str, text: &str, opts: &LoadOptions) -> CheckRepor
                 p.warnings,
             )
         }),
-        FileKind::Micromouse => parse_micromouse(file, text, &opts.micromouse).map(|p| {
+        FileKind::Micromouse => parse_micromouse(file, text, &opts.micromouse).map(|mut p| {
+            let extra = placement(&p.value.lab, &p.value.grid, None, true);
+            p.warnings.extend(extra);
             let lab = &p.value.lab;
             let summary = format!("micromouse maze {}x{} units", lab.width, lab.height);
             (summary, p.warnings)

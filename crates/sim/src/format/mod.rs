@@ -24,6 +24,7 @@ mod line_index;
 mod micromouse;
 mod micromouse_writer;
 mod params_xml;
+mod placement;
 pub mod row_pattern;
 mod winding;
 mod writer;
@@ -47,7 +48,11 @@ pub use micromouse::{
     MAX_CELLS,
 };
 pub use micromouse_writer::write_micromouse;
-pub use params_xml::{parse_params, parse_params_onto, static_defaults, BUILTIN_SIMPARAM_XML};
+pub use params_xml::{
+    parse_params, parse_params_onto, static_defaults, BUILTIN_SIMPARAM_XML, MAX_MOTORS_NOISE,
+    MAX_SIM_TIME,
+};
+pub use placement::MAX_VALIDATED;
 pub use row_pattern::RowGrammar;
 pub use winding::{order_counter_clockwise, turning_sum, Winding};
 pub use writer::{write_grid, write_lab, write_params};

@@ -86,16 +86,16 @@ fn apply<'i>(d: &mut Diags, doc: &XmlDoc<'i>, a: &Attribute<'_, 'i>, p: &mut Sim
     let name = a.name();
     let r = Reader { doc, a };
     match name {
-        "SimTime" => set(&mut p.sim_time, r.uint(d)),
+        "SimTime" => set(&mut p.sim_time, r.sim_time(d)),
         "CycleTime" => set(&mut p.cycle_time_ms, r.uint(d)),
         "KeyTime" => set(&mut p.key_time, r.uint(d)),
-        "CompassNoise" => set(&mut p.compass_noise_deg, r.real(d)),
-        "BeaconNoise" => set(&mut p.beacon_noise_deg, r.real(d)),
-        "ObstacleNoise" => set(&mut p.obstacle_noise, r.real(d)),
-        "MotorsNoise" => set(&mut p.motors_noise_percent, r.real(d)),
+        "CompassNoise" => set(&mut p.compass_noise_deg, r.noise(d, Noise::Angle)),
+        "BeaconNoise" => set(&mut p.beacon_noise_deg, r.noise(d, Noise::Angle)),
+        "ObstacleNoise" => set(&mut p.obstacle_noise, r.noise(d, Noise::Ir)),
+        "MotorsNoise" => set(&mut p.motors_noise_percent, r.noise(d, Noise::Motor)),
         "GPS" => p.gps = r.flag(d),
-        "GPSLinNoise" => set(&mut p.gps_lin_noise, r.real(d)),
-        "GPSDirNoise" => set(&mut p.gps_dir_noise_deg, r.real(d)),
+        "GPSLinNoise" => set(&mut p.gps_lin_noise, r.noise(d, Noise::Length)),
+        "GPSDirNoise" => set(&mut p.gps_dir_noise_deg, r.noise(d, Noise::Angle)),
         "BeaconSensor" => p.beacon_sensor = r.flag(d),
         "CompassSensor" => p.compass_sensor = r.flag(d),
         "ScoreSensor" => p.score_sensor = r.flag(d),
@@ -138,6 +138,26 @@ fn ignored(d: &mut Diags, doc: &XmlDoc, a: &Attribute) {
             format!("unknown parameter {}=\"{}\" ignored", a.name(), a.value()),
         ),
     }
+}
+
+/// Longest accepted `SimTime`, in cycles: 10 million (about 5.8 days of 50 ms cycles; a
+/// 256 × 256 micromouse maze gets 3 072 000). 0 still means untimed.
+pub const MAX_SIM_TIME: u32 = 10_000_000;
+/// Largest accepted `MotorsNoise` (σ of the motor gain, percent): beyond 100 the gain is
+/// negative a sixth of the time and its products overflow within tens of cycles.
+pub const MAX_MOTORS_NOISE: f64 = 100.0;
+
+/// What a noise attribute's σ measures, for its sanity limits.
+#[derive(Debug, Clone, Copy)]
+enum Noise {
+    /// Degrees: above a full turn the reading carries no information (warning).
+    Angle,
+    /// IR units (readings are 0..100): above 100 likewise (warning).
+    Ir,
+    /// Percent of the motor gain: above [`MAX_MOTORS_NOISE`] an error.
+    Motor,
+    /// Lab units (GPS): no upper limit.
+    Length,
 }
 
 fn set<T>(slot: &mut T, v: Option<T>) {
@@ -189,6 +209,50 @@ impl Reader<'_, '_, '_> {
             self.bad(d, "a finite number");
         }
         v
+    }
+
+    fn sim_time(&self, d: &mut Diags) -> Option<u32> {
+        let v = self.uint(d)?;
+        if v > MAX_SIM_TIME {
+            d.error(
+                value_pos(self.doc, self.a),
+                format!(
+                    "SimTime=\"{v}\": at most {MAX_SIM_TIME} cycles are accepted (0 means untimed)"
+                ),
+            );
+            return None;
+        }
+        Some(v)
+    }
+
+    /// A noise σ: never negative; limits by what it measures (see [`Noise`]).
+    fn noise(&self, d: &mut Diags, kind: Noise) -> Option<f64> {
+        let v = self.real(d)?;
+        let (name, raw) = (self.a.name(), self.a.value());
+        let pos = value_pos(self.doc, self.a);
+        if v < 0.0 {
+            d.error(
+                pos,
+                format!("{name}=\"{raw}\": a noise level is a standard deviation and cannot be negative"),
+            );
+            return None;
+        }
+        match kind {
+            Noise::Motor if v > MAX_MOTORS_NOISE => {
+                d.error(pos, format!("{name}=\"{raw}\": at most {MAX_MOTORS_NOISE} (% of the motor gain; CiberRato's default is 1.5)"));
+                return None;
+            }
+            Noise::Angle if v > 360.0 => d.warn(
+                pos,
+                format!("{name}=\"{raw}\": a σ of more than a full turn (360°) makes the reading meaningless"),
+            ),
+            Noise::Ir if v > 100.0 => d.warn(
+                pos,
+                format!("{name}=\"{raw}\": a σ above the IR range (0 to 100) makes the readings meaningless"),
+            ),
+            _ => {}
+        }
+        Some(v)
     }
 
     fn flag(&self, d: &mut Diags) -> bool {

@@ -282,14 +282,16 @@ pub(crate) fn fmt_num(v: f64) -> String {
     format!("{v}")
 }
 
-/// (line, column) of the `n`-th (0-based) `<tag>` element of `text`, for diagnostics about a
-/// value already parsed from it (a second parse, done only when there is something to say).
-pub(crate) fn nth_element_pos(text: &str, tag: &str, n: usize) -> Option<(u32, u32)> {
-    let doc = parse_document(&Diags::new(""), text).ok()?;
-    let node = doc
-        .root()
+/// (line, column) of every `<tag>` element of `text`, in document order, for diagnostics
+/// about values already parsed from it (a second parse, done only when there is something
+/// to say; empty if the text does not parse).
+pub(crate) fn element_positions(text: &str, tag: &str) -> Vec<(u32, u32)> {
+    let Ok(doc) = parse_document(&Diags::new(""), text) else {
+        return Vec::new();
+    };
+    doc.root()
         .descendants()
         .filter(|d| d.has_tag_name(tag))
-        .nth(n)?;
-    Some(node_pos(&doc, node))
+        .map(|n| node_pos(&doc, n))
+        .collect()
 }

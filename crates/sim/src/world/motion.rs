@@ -2,7 +2,8 @@
 //! next pose through its motor filters (with noise); collisions are detected on the proposed
 //! centres (walls: strictly closer than 0.5 to an edge; robots: next centres closer than 1.0
 //! and "moving towards" the other's current centre); non-blocked robots then commit, a
-//! colliding one keeping its position but taking its new heading.
+//! colliding one keeping its position but taking its new heading. A proposed pose that is not
+//! finite (only absurd motor noise gets there) is not taken: the pose is never NaN.
 
 use super::kinematics::next_pose;
 use super::robot::Robot;
@@ -18,8 +19,9 @@ impl Simulator {
             let out_r = r.motors[1].step(gr);
             let out_l = r.motors[0].step(gl);
             let (next, vel) = next_pose(r.pose, out_l, out_r);
-            r.next = next;
-            r.vel = vel;
+            // Finite outputs can still overflow a coordinate: such a move is not taken.
+            let finite = next.x.is_finite() && next.y.is_finite() && next.heading.is_finite();
+            (r.next, r.vel) = if finite { (next, vel) } else { (r.pose, 0.0) };
         }
     }
 

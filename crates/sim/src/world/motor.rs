@@ -32,8 +32,11 @@ impl Motor {
     }
 
     /// Advance one cycle with noise gain `gain` (1.0 without noise); returns the new output.
+    /// An output that is no longer finite (an absurd gain compounding over cycles) stalls the
+    /// motor at 0 rather than turn the pose into NaN.
     pub fn step(&mut self, gain: f64) -> f64 {
-        self.output = (0.5 * self.input + 0.5 * self.output) * gain;
+        let out = (0.5 * self.input + 0.5 * self.output) * gain;
+        self.output = if out.is_finite() { out } else { 0.0 };
         self.output
     }
 }
@@ -54,5 +57,14 @@ mod tests {
         }
         m.set_input(f64::NAN);
         assert_eq!(m.input(), 0.0);
+    }
+
+    #[test]
+    fn a_non_finite_output_stalls_the_motor() {
+        let mut m = Motor::default();
+        m.set_input(0.15);
+        assert_eq!(m.step(f64::INFINITY), 0.0);
+        assert_eq!(m.step(f64::NAN), 0.0);
+        assert!(m.step(1.0) > 0.0);
     }
 }
