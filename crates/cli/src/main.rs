@@ -39,7 +39,8 @@ macro_rules! subcommands {
 // line above it) and `pub mod module;` in `cmd/mod.rs`. The module must provide
 // `#[derive(clap::Args)] pub struct Args` and `pub fn run(args: Args) -> crate::error::CliResult`
 // (errors: `crate::error::CliError::{failed, usage, diagnostics}`; exit 1 for bad files, 2 for
-// bad usage). Reserved: `serve`/`connect` (network helper), `generate` (editor helper).
+// bad usage; print through `crate::output::Stdout` and `eprint_line`, never `println!`).
+// Reserved: `serve`/`connect` (network helper), `generate` (editor helper).
 subcommands! {
     /// One headless run of an agent on a lab; prints its statistics (JSON with --json).
     Run => run,

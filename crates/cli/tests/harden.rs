@@ -82,12 +82,28 @@ fn a_full_stdout_is_an_error_not_a_panic() {
         return;
     };
     let lab = repo("mazes/default-lab.xml");
+    let manifest = tmp("full-manifest.json");
+    std::fs::write(&manifest, format!(r#"[{{"name":"d","lab":"{lab}"}}]"#)).ok();
+    let manifest = manifest.display().to_string();
+    let actions = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/default-step.jsonl");
+    let actions = actions.display().to_string();
     let runs: Vec<Vec<&str>> = vec![
         vec!["run", "--agent", "reactive", "--json"],
         vec!["run", "--agent", "reactive"],
         vec!["run", "--list-agents"],
         vec!["check", &lab],
         vec!["convert", &lab, "-"],
+        vec!["drive", "--actions", &actions],
+        vec![
+            "bench",
+            "--manifest",
+            &manifest,
+            "--seeds",
+            "1",
+            "--agent",
+            "reactive",
+        ],
+        vec!["serve", "--port", "0"],
         vec!["check", "--help"],
     ];
     for args in runs {
