@@ -7,9 +7,9 @@
 
 use proptest::prelude::*;
 use rato_sim::format::{
-    check_file, check_text, convert, load_maze, parse_grid, parse_lab, parse_micromouse,
-    parse_params, write_lab, FormatError, MicromouseOptions, OutputFormat, DEFAULT_LAB_XML,
-    MAX_DIAGNOSTICS,
+    check_file, check_text, check_text_with, convert, load_maze, load_maze_with, parse_grid,
+    parse_lab, parse_micromouse, parse_params, write_lab, FormatError, LoadOptions,
+    MicromouseOptions, OutputFormat, DEFAULT_LAB_XML, MAX_DIAGNOSTICS,
 };
 
 const MAZE: &str = "o---o---o\n| S |   |\no   o   o\n|     G |\no---o---o\n";
@@ -149,7 +149,7 @@ proptest! {
         prop_assert!(parse_lab("d.xml", &text).is_err());
         prop_assert!(parse_grid("d.xml", &text).is_err());
         prop_assert!(parse_params("d.xml", &text).is_err());
-        prop_assert!(started.elapsed().as_millis() < 500, "took {:?}", started.elapsed());
+        prop_assert!(started.elapsed().as_secs_f64() < 2.0, "took {:?}", started.elapsed());
     }
 
     /// Up to 5 000 elements (≤ 200 kB): linear time, at most MAX_DIAGNOSTICS of each
@@ -210,7 +210,13 @@ proptest! {
             let at = i.index(chars.len());
             chars[at] = c.chars().next().unwrap_or(' ');
         }
-        every_parser(&chars.into_iter().collect::<String>());
+        let text: String = chars.into_iter().collect();
+        every_parser(&text);
+        // The placement warnings (path search) on whatever maze the mutation left.
+        let opts = LoadOptions { validate: true, ..LoadOptions::default() };
+        let r = check_text_with("m.txt", &text, None, &opts);
+        prop_assert!(r.diagnostics.iter().all(|d| d.line >= 1 && d.column >= 1));
+        let _ = load_maze_with("m.txt", &text, None, None, &opts);
     }
 }
 

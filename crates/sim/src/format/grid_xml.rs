@@ -26,17 +26,18 @@ pub fn parse_grid(file: &str, text: &str) -> Result<Parsed<Grid>, FormatError> {
     }
     let mut grid = Grid::default();
     for node in root.descendants().skip(1).filter(|n| n.is_element()) {
-        let pos = node_pos(&doc, node);
+        // Located only when there is something to say (positions cost a lookup each).
+        let pos = || node_pos(&doc, node);
         if !node.has_tag_name("Position") {
             d.warn(
-                pos,
+                pos(),
                 format!("unknown element <{}> ignored", node.tag_name().name()),
             );
             continue;
         }
         let get = |name: &str, d: &mut Diags| {
             if find_attr(node, name).is_none() {
-                d.warn(pos, format!("<Position> has no {name}; 0 is used"));
+                d.warn(pos(), format!("<Position> has no {name}; 0 is used"));
             }
             num_attr(d, &doc, node, name, MAX_COORD).unwrap_or(0.0)
         };

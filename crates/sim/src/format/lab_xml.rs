@@ -173,11 +173,10 @@ fn lab_header(d: &mut Diags, doc: &XmlDoc, root: Node) -> Lab {
 }
 
 fn point(d: &mut Diags, doc: &XmlDoc, node: Node) -> Point {
-    let pos = node_pos(doc, node);
     let coord = |name: &str, d: &mut Diags| {
         if find_attr(node, name).is_none() {
             d.warn(
-                pos,
+                node_pos(doc, node),
                 format!("<{}> has no {name}; 0 is used", node.tag_name().name()),
             );
         }
@@ -209,7 +208,7 @@ fn target(d: &mut Diags, doc: &XmlDoc, node: Node) -> Target {
 }
 
 fn wall(d: &mut Diags, doc: &XmlDoc, node: Node) -> Option<Wall> {
-    let pos = node_pos(doc, node);
+    let pos = || node_pos(doc, node);
     let height = num_attr(d, doc, node, "Height", MAX_COORD).unwrap_or(DEFAULT_WALL_HEIGHT);
     let mut corners = Vec::new();
     for c in node.descendants().filter(|n| n.has_tag_name("Corner")) {
@@ -221,11 +220,11 @@ fn wall(d: &mut Diags, doc: &XmlDoc, node: Node) -> Option<Wall> {
     match order_counter_clockwise(&mut corners) {
         Winding::CounterClockwise | Winding::Reversed => Some(Wall { height, corners }),
         Winding::TooFewCorners => {
-            d.warn(pos, format!("wall with {} corner(s) dropped: a wall needs at least 3 (the official loader drops it too)", corners.len()));
+            d.warn(pos(), format!("wall with {} corner(s) dropped: a wall needs at least 3 (the official loader drops it too)", corners.len()));
             None
         }
         Winding::NotSimple(sum) => {
-            d.warn(pos, format!("wall dropped: its corners do not form a simple polygon (turning angles sum to {sum:.4} rad, not ±2π); the official loader drops it with \"Verify lab file\""));
+            d.warn(pos(), format!("wall dropped: its corners do not form a simple polygon (turning angles sum to {sum:.4} rad, not ±2π); the official loader drops it with \"Verify lab file\""));
             None
         }
     }
@@ -239,17 +238,17 @@ fn row(
     cells: usize,
     walls: &mut Vec<Wall>,
 ) {
-    let pos_at = node_pos(doc, node);
+    let pos_at = || node_pos(doc, node);
     if find_attr(node, "Pos").is_none() {
         d.warn(
-            pos_at,
+            pos_at(),
             "<Row> has no Pos; 0 is used as the official loader does",
         );
     }
     let pos = int_attr(d, doc, node, "Pos", -100_000, 100_000).unwrap_or(0);
     let height = num_attr(d, doc, node, "Height", MAX_COORD);
     let Some(pattern_attr) = find_attr(node, "Pattern") else {
-        d.warn(pos_at, "<Row> has no Pattern; it adds no walls");
+        d.warn(pos_at(), "<Row> has no Pattern; it adds no walls");
         return;
     };
     let start = value_pos(doc, &pattern_attr);

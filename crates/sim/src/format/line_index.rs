@@ -64,7 +64,13 @@ impl<'a> LineIndex<'a> {
         let offset = offset.min(self.text.len());
         let line = self.line_starts.partition_point(|&s| s <= offset).max(1);
         let start = self.line_starts[line - 1];
-        let column = self.chars_before(offset) - self.chars_before(start) + 1;
+        let column = if offset - start <= BLOCK {
+            // Short distance (most lines): count the characters in between directly.
+            let between = self.text.as_bytes().get(start..offset).unwrap_or(&[]);
+            between.iter().filter(|&&b| starts_char(b)).count() + 1
+        } else {
+            self.chars_before(offset) - self.chars_before(start) + 1
+        };
         (clamp_u32(line), clamp_u32(column))
     }
 
