@@ -17,7 +17,7 @@ use crate::output::eprint_line;
 pub const MAX_FILE_BYTES: usize = format::MAX_TEXT_BYTES;
 
 /// Which noise the run uses.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Noise {
     /// The maze's parameters as loaded (CiberRato's defaults unless a params file says otherwise).

@@ -1,5 +1,5 @@
 //! Integration tests of the `ratolab` binary: run --json fields, drive's trace format, check's
-//! exit status, convert, bench.
+//! exit status, convert (bench: `tests/bench.rs`).
 
 use std::path::PathBuf;
 use std::process::{Command, Output};
@@ -198,43 +198,6 @@ fn check_valid_and_invalid_files() {
     assert_eq!(o.status.code(), Some(1));
     let o = ratolab(&["check", "/nonexistent/file.xml"]);
     assert_eq!(o.status.code(), Some(1));
-}
-
-#[test]
-fn bench_prints_a_table_and_writes_json_and_markdown() {
-    let manifest = tmp("manifest.json");
-    let lab = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../session/tests/data/japan2000.txt");
-    std::fs::write(
-        &manifest,
-        format!(r#"[{{"name":"mouse","lab":"{}"}}]"#, lab.display()),
-    )
-    .ok();
-    let (json, md) = (tmp("bench.json"), tmp("bench.md"));
-    let o = ratolab(&[
-        "bench",
-        "--manifest",
-        &manifest.display().to_string(),
-        "--seeds",
-        "2",
-        "--agent",
-        "reactive",
-        "--json",
-        &json.display().to_string(),
-        "--markdown",
-        &md.display().to_string(),
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    let out = stdout(&o);
-    assert!(
-        out.contains("mouse") && out.contains("total") && out.contains("success"),
-        "{out}"
-    );
-    let v: Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap_or_default())
-        .unwrap_or(Value::Null);
-    assert_eq!(v["runs"].as_array().map(Vec::len), Some(2));
-    assert_eq!(v["total"]["runs"], 2);
-    let md = std::fs::read_to_string(&md).unwrap_or_default();
-    assert!(md.starts_with("| maze |"), "{md}");
 }
 
 fn repo(rel: &str) -> String {

@@ -242,6 +242,31 @@ impl<'a> FreeGrid<'a> {
         Ok(DiscPath { length, points })
     }
 
+    /// Centres (lab units) of every free sample cell the disc can reach from `from`, moving as
+    /// the path search does (8-connected, no corner cutting), in cell order; empty when `from`
+    /// has no free cell within three samples. Each stands for an `h` × `h` square
+    /// ([`FreeGrid::step`]).
+    pub fn reachable_from(&self, from: Point) -> Vec<Point> {
+        let Some(s) = self.snap(from) else {
+            return Vec::new();
+        };
+        let mut seen = vec![false; self.free.len()];
+        let mut stack = vec![s];
+        seen[s] = true;
+        while let Some(k) = stack.pop() {
+            for (n, _) in self.neighbours(k) {
+                if !seen[n] {
+                    seen[n] = true;
+                    stack.push(n);
+                }
+            }
+        }
+        (0..seen.len())
+            .filter(|&k| seen[k])
+            .map(|k| self.center(k))
+            .collect()
+    }
+
     /// Flood from `start` and report the reachable sample nearest to `goal`.
     fn blocked(&self, start: Point, goal: Point) -> Blocked {
         let mut closest = start;

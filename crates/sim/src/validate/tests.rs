@@ -284,3 +284,25 @@ fn the_report_serialises_for_the_web() {
         "{json}"
     );
 }
+
+#[test]
+fn the_reachable_samples_stop_at_a_closed_wall() {
+    // A 10 × 2 corridor closed at x = 5: from (1, 1) the disc centre reaches x ∈ [0.5, 4.4] ×
+    // y ∈ [0.5, 1.5] (about 3.9 × 1.0 units²), nothing beyond the wall.
+    let (lab, _) = maze(
+        10.0,
+        2.0,
+        vec![rect(4.9, 0.0, 5.1, 2.0)],
+        Point::new(9.0, 1.0),
+        &[Point::new(1.0, 1.0)],
+    );
+    let free = disc_path::FreeGrid::new(&lab, 0.5, 0.1);
+    let reached = free.reachable_from(Point::new(1.0, 1.0));
+    let area = reached.len() as f64 * free.step() * free.step();
+    assert!((area - 3.9).abs() < 0.5, "area {area}");
+    assert!(reached.iter().all(|p| p.x < 4.9), "nothing past the wall");
+    assert!(
+        free.reachable_from(Point::new(5.0, 1.0)).is_empty(),
+        "inside the wall"
+    );
+}

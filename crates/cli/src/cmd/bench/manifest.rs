@@ -2,7 +2,8 @@
 //! the manifest's folder, else to the current directory) or from PATH arguments (a lab or
 //! micromouse file, or a folder of them; a lab `X_lab.xml` / `Xlab.xml` / `X.xml` is paired with
 //! a grid `X_grid.xml` / `Xgrid.xml` and parameters `X_params.xml` / `Xparams.xml` /
-//! `X_config.xml` next to it when they exist).
+//! `X_config.xml` next to it when they exist). Names must be unique ([`check_unique`]): a run
+//! is known by its maze name and seed.
 
 use std::path::{Path, PathBuf};
 
@@ -18,6 +19,8 @@ pub struct Entry {
     pub name: String,
     /// Its files.
     pub files: MazeFiles,
+    /// Where it was named: `MANIFEST item N` or the PATH argument (for error messages).
+    pub source: String,
 }
 
 /// One manifest item as written.
@@ -62,7 +65,9 @@ pub fn from_manifest(path: &Path) -> Result<Vec<Entry>, CliError> {
     let base = path.parent().unwrap_or(Path::new("."));
     Ok(items
         .into_iter()
-        .map(|it| Entry {
+        .enumerate()
+        .map(|(k, it)| Entry {
+            source: format!("{} item {}", path.display(), k + 1),
             name: it.name,
             files: MazeFiles {
                 lab: Some(resolve(base, &it.lab)),
@@ -164,7 +169,28 @@ fn entry_for(file: &Path, root: Option<&Path>) -> Entry {
     } else {
         companions(file)
     };
-    Entry { name, files }
+    Entry {
+        name,
+        files,
+        source: file.display().to_string(),
+    }
+}
+
+/// Rejects a name used by two entries, naming both (a run is known by maze name and seed).
+pub fn check_unique(entries: &[Entry]) -> Result<(), CliError> {
+    let mut order: Vec<usize> = (0..entries.len()).collect();
+    order.sort_by(|&a, &b| entries[a].name.cmp(&entries[b].name).then(a.cmp(&b)));
+    for w in order.windows(2) {
+        let (a, b) = (&entries[w[0]], &entries[w[1]]);
+        if a.name == b.name {
+            return Err(CliError::failed(format!(
+                "error: maze name '{}' is used twice: {} and {} (names identify runs; rename \
+                 one in its manifest, or bench the folders through a manifest)",
+                a.name, a.source, b.source
+            )));
+        }
+    }
+    Ok(())
 }
 
 fn walk(dir: &Path, out: &mut Vec<PathBuf>) -> Result<(), CliError> {
@@ -224,6 +250,16 @@ mod tests {
         let e = e.unwrap_or_default();
         assert_eq!(e[0].files.lab, Some(dir.join("a_lab.xml")));
         assert_eq!(e[0].files.grid, Some(dir.join("a_grid.xml")));
+        let twice = [e[0].clone(), e[0].clone()];
+        let err = check_unique(&twice)
+            .err()
+            .map(|e| e.to_string())
+            .unwrap_or_default();
+        assert!(
+            err.contains("'a' is used twice") && err.contains("m.json item 1"),
+            "{err}"
+        );
+        assert!(check_unique(&e).is_ok());
         std::fs::write(&m, r#"[{"name":"a"}]"#).ok();
         let err = from_manifest(&m)
             .err()

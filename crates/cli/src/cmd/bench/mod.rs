@@ -1,98 +1,113 @@
-//! `ratolab bench`: one agent over many mazes × seeds, in parallel across cores (rayon), with a
-//! progress bar on a terminal (indicatif), printing the per-maze table and the totals.
+//! `ratolab bench`: one agent over many mazes × seeds, in parallel across cores (rayon), with
+//! progress on stderr (indicatif), every finished run streamed to the bench file, then the
+//! per-maze table and the totals. `ratolab bench merge` joins shard files.
+//!
+//! Modules: [`manifest`] (which mazes), [`plan`] (the run list and its shards), [`runner`] (one
+//! run, with [`timing`] and [`area`] for the step times and the exploration share), [`record`]
+//! (the JSON Lines bench file), [`execute`] (the parallel runs), [`row`] / [`table`] / [`report`] (aggregation and output),
+//! [`merge`], [`output`] (paths checked before the first run), [`progress`].
 
+mod area;
+mod execute;
+mod histogram;
 mod manifest;
+mod merge;
+mod output;
+mod plan;
+mod progress;
+mod record;
+mod report;
+mod row;
+mod runner;
 mod table;
+mod timing;
 
-use std::io::IsTerminal;
-use std::path::PathBuf;
-use std::time::Instant;
+use std::path::{Path, PathBuf};
 
-use indicatif::{ProgressBar, ProgressStyle};
-use rato_session::{agents, RunStats, Session, SessionOptions};
-use rayon::prelude::*;
-use serde::Serialize;
+use rato_session::agents;
 
 use crate::error::{CliError, CliResult};
-use crate::load::{load_maze, Noise};
+use crate::load::Noise;
 use manifest::Entry;
-use table::Row;
+use plan::{Plan, Shard, MAX_SEEDS};
+use record::{Header, MazeRef, Settings, Writer};
+
+/// The exit rule, shown by `--help`.
+const EXIT_HELP: &str = "\
+Exit status: 0 when every run was done, whatever its outcome (a failed run is a result);
+1 when a maze file could not be loaded or run, an output could not be written, or, with
+--fail-on-unsuccessful, a run did not succeed; 2 for bad arguments.";
 
 /// Benchmark an agent: every maze × seed, then a table per maze (success rate, collisions,
-/// median exploration and return cycles, return lower bound, return / lower bound, score) and
-/// the totals.
+/// median exploration and return cycles, return lower bound, return / lower bound and its 90th
+/// percentile, cycles to FINISHED, share of the reachable floor mapped, the agent's step time,
+/// score) and the totals.
 #[derive(Debug, clap::Args)]
+#[command(
+    args_conflicts_with_subcommands = true,
+    subcommand_negates_reqs = true,
+    after_help = EXIT_HELP
+)]
 pub struct Args {
+    /// `merge`: join bench files.
+    #[command(subcommand)]
+    pub command: Option<Command>,
     /// Lab or micromouse files, or folders of them (scanned recursively).
     #[arg(value_name = "PATH", required_unless_present = "manifest")]
     pub paths: Vec<PathBuf>,
     /// A JSON manifest `[{"name", "lab", "grid"?, "params"?}]` (repeatable); paths are relative
-    /// to the manifest's folder.
+    /// to the manifest's folder. Maze names must be unique.
     #[arg(long, value_name = "FILE")]
     pub manifest: Vec<PathBuf>,
-    /// Seeds per maze (seeds FIRST..FIRST+N−1).
-    #[arg(long, default_value_t = 20)]
+    /// Seeds per maze (seeds FIRST..FIRST+N−1), at most 1 000 000.
+    #[arg(long, default_value_t = 20, value_parser = clap::value_parser!(u64).range(1..=MAX_SEEDS))]
     pub seeds: u64,
-    /// First seed.
+    /// First seed (FIRST+N−1 must not pass 18446744073709551615).
     #[arg(long, default_value_t = 1)]
     pub first_seed: u64,
-    /// Agent name.
+    /// Agent name (one of `ratolab run --list-agents`).
     #[arg(long, default_value = agents::DEFAULT_AGENT)]
     pub agent: String,
     /// Noise preset applied over each maze's parameters.
     #[arg(long, value_enum, default_value_t = Noise::Maze)]
     pub noise: Noise,
-    /// Write every run and the table as JSON.
+    /// Stop each run after this many cycles (default: the maze's SimTime).
+    #[arg(long, value_name = "CYCLES", value_parser = clap::value_parser!(u32).range(1..))]
+    pub max_cycles: Option<u32>,
+    /// Run only shard K of N (1 ≤ K ≤ N): the runs whose index in the maze-major run list is
+    /// K−1 modulo N. Join the shards' --json files with `ratolab bench merge`.
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<Shard>,
+    /// Write the bench file: JSON Lines, a `bench` line, one line per run as it finishes
+    /// (an interrupted bench keeps them), then a `summary` line.
     #[arg(long, value_name = "FILE")]
     pub json: Option<PathBuf>,
     /// Write the table as Markdown.
     #[arg(long, value_name = "FILE")]
     pub markdown: Option<PathBuf>,
-    /// Worker threads (default: one per core).
+    /// Worker threads (default: one per core). More jobs than idle cores inflate the step-time
+    /// tails (p99.9, max); use 1 on an idle machine for the cleanest step times.
+    #[arg(long, value_parser = clap::value_parser!(u16).range(1..))]
+    pub jobs: Option<u16>,
+    /// Exit 1 when any run did not succeed (for CI).
     #[arg(long)]
-    pub jobs: Option<usize>,
+    pub fail_on_unsuccessful: bool,
 }
 
-/// One run's record in the JSON output.
-#[derive(Debug, Serialize)]
-struct RunRecord<'a> {
-    maze: &'a str,
-    #[serde(flatten)]
-    stats: &'a RunStats,
-}
-
-/// The JSON output.
-#[derive(Debug, Serialize)]
-struct Report<'a> {
-    agent: &'a str,
-    seeds: u64,
-    first_seed: u64,
-    noise: Noise,
-    mazes: &'a [Row],
-    total: &'a Row,
-    failed_mazes: &'a [String],
-    runs: Vec<RunRecord<'a>>,
-}
-
-fn progress(total: u64) -> ProgressBar {
-    if !std::io::stderr().is_terminal() {
-        return ProgressBar::hidden();
-    }
-    let bar = ProgressBar::new(total);
-    if let Ok(style) =
-        ProgressStyle::with_template("{bar:40} {pos}/{len} runs  {elapsed} (eta {eta}) {msg}")
-    {
-        bar.set_style(style);
-    }
-    bar
+/// Subcommands of `bench`.
+#[derive(Debug, clap::Subcommand)]
+pub enum Command {
+    /// Merge bench files (shards of one benchmark) into one table.
+    #[command(after_help = EXIT_HELP)]
+    Merge(merge::Args),
 }
 
 /// Run the subcommand.
 pub fn run(args: Args) -> CliResult {
-    agents::by_name(&args.agent).map_err(|e| CliError::usage(format!("error: {e}")))?;
-    if args.seeds == 0 {
-        return Err(CliError::usage("error: --seeds must be at least 1"));
+    if let Some(Command::Merge(m)) = args.command {
+        return merge::run(m);
     }
+    agents::by_name(&args.agent).map_err(|e| CliError::usage(format!("error: {e}")))?;
     let mut entries: Vec<Entry> = Vec::new();
     for m in &args.manifest {
         entries.extend(manifest::from_manifest(m)?);
@@ -101,125 +116,76 @@ pub fn run(args: Args) -> CliResult {
     if entries.is_empty() {
         return Err(CliError::failed("error: no maze to benchmark"));
     }
-    // Load every maze once; a maze that does not load is reported and left out.
-    let mut mazes = Vec::new();
-    let mut failed = Vec::new();
-    for e in &entries {
-        match load_maze(&e.files, true) {
-            Ok(mut maze) => {
-                args.noise.apply(&mut maze.params);
-                mazes.push((e.name.clone(), maze));
-            }
-            Err(err) => {
-                eprintln!("{}: skipped:\n{err}", e.name);
-                failed.push(e.name.clone());
-            }
-        }
-    }
-    let jobs: Vec<(usize, u64)> = (0..mazes.len())
-        .flat_map(|m| (0..args.seeds).map(move |k| (m, args.first_seed + k)))
+    manifest::check_unique(&entries)?;
+    let plan = Plan::new(entries.len(), args.seeds, args.first_seed)
+        .map_err(|e| CliError::usage(format!("error: {e}")))?;
+    // Outputs before any maze is loaded or run: a bench that cannot write its results does not start.
+    let outputs: Vec<&Path> = args
+        .json
+        .iter()
+        .chain(&args.markdown)
+        .map(PathBuf::as_path)
         .collect();
-    let bar = progress(jobs.len() as u64);
+    let mut inputs: Vec<&Path> = args.manifest.iter().map(PathBuf::as_path).collect();
+    inputs.extend(args.paths.iter().map(PathBuf::as_path));
+    output::check(&outputs, &inputs)?;
+    let settings = Settings {
+        format: record::FORMAT,
+        ratolab: env!("CARGO_PKG_VERSION").to_string(),
+        agent: args.agent.clone(),
+        noise: args.noise,
+        seeds: args.seeds,
+        first_seed: args.first_seed,
+        max_cycles: args.max_cycles,
+        mazes: entries.iter().map(maze_ref).collect(),
+    };
+    let indices = plan.indices(args.shard);
+    let jobs = args.jobs.map_or_else(
+        || std::thread::available_parallelism().map_or(1, usize::from),
+        usize::from,
+    );
+    let header = Header {
+        settings: settings.clone(),
+        shard: args.shard,
+        jobs: Some(jobs),
+        runs_planned: plan.total(),
+        runs_in_file: indices.len() as u64,
+    };
+    let mut writer = args.json.as_deref().map(Writer::create).transpose()?;
+    if let Some(w) = &mut writer {
+        w.write("bench", &header)?;
+    }
     let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(args.jobs.unwrap_or(0))
+        .num_threads(jobs)
         .build()
         .map_err(|e| CliError::failed(format!("error: thread pool: {e}")))?;
-    let agent = args.agent.as_str();
-    let results: Vec<Result<RunStats, String>> = pool.install(|| {
-        jobs.par_iter()
-            .map(|&(m, seed)| {
-                let (name, maze) = &mazes[m];
-                let started = Instant::now();
-                let mut session = Session::from_names(
-                    maze.clone(),
-                    seed,
-                    &[agent],
-                    SessionOptions {
-                        trail_len: 0,
-                        ..SessionOptions::default()
-                    },
-                )
-                .map_err(|e| format!("{name} seed {seed}: {e}"))?;
-                session.run_to_end();
-                let mut stats = session
-                    .run_stats()
-                    .into_iter()
-                    .next()
-                    .ok_or_else(|| format!("{name}: no robot"))?;
-                stats.wall_ms = started.elapsed().as_secs_f64() * 1e3;
-                stats.lab = name.clone();
-                bar.inc(1);
-                Ok(stats)
-            })
-            .collect()
-    });
-    bar.finish_and_clear();
-    let mut runs: Vec<(usize, RunStats)> = Vec::new();
-    for (r, &(m, _)) in results.into_iter().zip(&jobs) {
-        match r {
-            Ok(s) => runs.push((m, s)),
-            Err(e) => {
-                eprintln!("error: {e}");
-                if !failed.contains(&mazes[m].0) {
-                    failed.push(mazes[m].0.clone());
-                }
-            }
-        }
-    }
-    let rows: Vec<Row> = mazes
-        .iter()
-        .enumerate()
-        .map(|(i, (name, _))| {
-            let of: Vec<&RunStats> = runs
-                .iter()
-                .filter(|(m, _)| *m == i)
-                .map(|(_, s)| s)
-                .collect();
-            table::row(name, &of)
-        })
-        .collect();
-    let all: Vec<&RunStats> = runs.iter().map(|(_, s)| s).collect();
-    let total = table::row("total", &all);
-    print!("{}", table::text(&rows, &total));
-    println!("{}", table::final_states_line(&total));
-    let wall: Vec<f64> = all.iter().map(|s| s.wall_ms).collect();
-    if let Some(med) = table::median(wall) {
-        println!(
-            "agent {agent}, {} runs, median wall time {med:.1} ms per run",
-            all.len()
-        );
-    }
+    let mazes = execute::prepare(&entries, &plan, &indices, args.noise, &pool);
+    let execute::Outcome {
+        runs,
+        failed,
+        write_error,
+    } = execute::execute(&mazes, &plan, &indices, &settings, &pool, &mut writer)?;
+    let summary = report::summarise(&settings, &runs, &failed, header.runs_in_file)?;
+    report::print(&settings, &summary, &runs, Some(jobs));
     if let Some(path) = &args.markdown {
-        std::fs::write(path, table::markdown(&rows, &total)).map_err(|e| CliError::io(path, &e))?;
+        report::write_markdown(path, &summary)?;
     }
-    if let Some(path) = &args.json {
-        let report = Report {
-            agent,
-            seeds: args.seeds,
-            first_seed: args.first_seed,
-            noise: args.noise,
-            mazes: &rows,
-            total: &total,
-            failed_mazes: &failed,
-            runs: runs
-                .iter()
-                .map(|(m, s)| RunRecord {
-                    maze: &mazes[*m].0,
-                    stats: s,
-                })
-                .collect(),
-        };
-        let text = serde_json::to_string_pretty(&report)
-            .map_err(|e| CliError::failed(format!("error: {e}")))?;
-        std::fs::write(path, text).map_err(|e| CliError::io(path, &e))?;
+    if let Some(e) = write_error {
+        return Err(e);
     }
-    if failed.is_empty() {
-        Ok(())
-    } else {
-        Err(CliError::failed(format!(
-            "error: {} maze(s) could not be run: {}",
-            failed.len(),
-            failed.join(", ")
-        )))
+    if let Some(w) = &mut writer {
+        w.write("summary", &summary)?;
+    }
+    report::exit_status(&summary, args.fail_on_unsuccessful)
+}
+
+/// How the bench file names a maze.
+pub(crate) fn maze_ref(e: &Entry) -> MazeRef {
+    let shown = |p: &Option<PathBuf>| p.as_ref().map(|p| p.display().to_string());
+    MazeRef {
+        name: e.name.clone(),
+        lab: shown(&e.files.lab).unwrap_or_default(),
+        grid: shown(&e.files.grid),
+        params: shown(&e.files.params),
     }
 }

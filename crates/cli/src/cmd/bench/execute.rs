@@ -1,0 +1,162 @@
+//! Doing the runs of a bench: load the mazes the shard needs, run them in parallel, stream
+//! every record to the bench file as it arrives.
+
+use std::sync::mpsc;
+
+use rayon::prelude::*;
+
+use super::area::ReachableArea;
+use super::manifest::Entry;
+use super::plan::Plan;
+use super::progress::Progress;
+use super::record::{FailedRun, RunRecord, Settings, Writer};
+use super::runner::{self, Prepared, RunSettings};
+use crate::error::CliError;
+use crate::load::{load_maze, Noise};
+
+/// What the runs gave: records and failures in run-list order, and the first write error (the
+/// runs went on without the file, so the table can still be printed).
+pub struct Outcome {
+    /// Runs done.
+    pub runs: Vec<RunRecord>,
+    /// Runs that could not be done.
+    pub failed: Vec<FailedRun>,
+    /// The first error writing the bench file.
+    pub write_error: Option<CliError>,
+}
+
+/// Loads the mazes the shard runs (each once, with its reachable area) in parallel; a maze
+/// that does not load is its located error. Indexed like `entries`.
+pub fn prepare(
+    entries: &[Entry],
+    plan: &Plan,
+    indices: &[u64],
+    noise: Noise,
+    pool: &rayon::ThreadPool,
+) -> Vec<Option<Result<Prepared, String>>> {
+    let mut wanted = vec![false; entries.len()];
+    for &i in indices {
+        wanted[plan.run(i).maze] = true;
+    }
+    pool.install(|| {
+        entries
+            .par_iter()
+            .zip(wanted)
+            .map(|(e, wanted)| {
+                wanted.then(|| {
+                    let mut maze = load_maze(&e.files, true).map_err(|err| err.to_string())?;
+                    noise.apply(&mut maze.params);
+                    Ok(Prepared {
+                        name: e.name.clone(),
+                        lab: super::maze_ref(e).lab,
+                        area: ReachableArea::of(&maze),
+                        maze,
+                    })
+                })
+            })
+            .collect()
+    })
+}
+
+/// Runs the shard in parallel; every record goes to the bench file as it arrives.
+pub fn execute(
+    mazes: &[Option<Result<Prepared, String>>],
+    plan: &Plan,
+    indices: &[u64],
+    settings: &Settings,
+    pool: &rayon::ThreadPool,
+    writer: &mut Option<Writer>,
+) -> Result<Outcome, CliError> {
+    let mut failed = Vec::new();
+    let mut todo = Vec::new();
+    for &index in indices {
+        let run = plan.run(index);
+        match &mazes[run.maze] {
+            Some(Ok(_)) => todo.push(index),
+            Some(Err(e)) => {
+                if !failed
+                    .iter()
+                    .any(|f: &FailedRun| f.maze == settings.mazes[run.maze].name)
+                {
+                    eprintln!("{}: skipped:\n{e}", settings.mazes[run.maze].name);
+                }
+                failed.push(failed_run(settings, index, run.seed, run.maze, e.clone()));
+            }
+            None => {}
+        }
+    }
+    if let Some(w) = writer.as_mut() {
+        for f in &failed {
+            w.write("failed", f)?;
+        }
+    }
+    let run_settings = RunSettings {
+        agent: &settings.agent,
+        max_cycles: settings.max_cycles,
+    };
+    let mut bar = Progress::new(indices.len() as u64);
+    for _ in &failed {
+        bar.inc(false);
+    }
+    let (tx, rx) = mpsc::channel::<(u64, Result<RunRecord, String>)>();
+    let mut runs = Vec::with_capacity(todo.len());
+    let mut write_error = None;
+    std::thread::scope(|scope| {
+        scope.spawn(|| {
+            pool.install(|| {
+                todo.par_iter().for_each_with(tx, |tx, &index| {
+                    let run = plan.run(index);
+                    if let Some(Ok(maze)) = &mazes[run.maze] {
+                        let result = runner::run_one(index, maze, run.seed, run_settings);
+                        // The receiver lives until every sender is gone.
+                        tx.send((index, result)).ok();
+                    }
+                });
+            });
+        });
+        for (index, result) in rx {
+            let run = plan.run(index);
+            let (kind, ok) = match result {
+                Ok(r) => {
+                    let w = writer.as_mut().map(|w| w.write("run", &r));
+                    runs.push(r);
+                    (w, true)
+                }
+                Err(e) => {
+                    eprintln!("error: {e}");
+                    let f = failed_run(settings, index, run.seed, run.maze, e);
+                    let w = writer.as_mut().map(|w| w.write("failed", &f));
+                    failed.push(f);
+                    (w, false)
+                }
+            };
+            if let Some(Err(e)) = kind {
+                if write_error.is_none() {
+                    eprintln!("{e}");
+                    *writer = None;
+                    write_error = Some(e);
+                }
+            }
+            bar.inc(ok);
+        }
+    });
+    bar.finish();
+    runs.sort_by_key(|r| r.index);
+    failed.sort_by_key(|f| f.index);
+    Ok(Outcome {
+        runs,
+        failed,
+        write_error,
+    })
+}
+
+fn failed_run(settings: &Settings, index: u64, seed: u64, maze: usize, error: String) -> FailedRun {
+    let m = &settings.mazes[maze];
+    FailedRun {
+        index,
+        maze: m.name.clone(),
+        lab: m.lab.clone(),
+        seed,
+        error,
+    }
+}
