@@ -13,6 +13,7 @@ use super::record::{FailedRun, RunRecord, Settings, Writer};
 use super::runner::{self, Prepared, RunSettings};
 use crate::error::CliError;
 use crate::load::{load_maze, Noise};
+use crate::output::eprint_line;
 
 /// What the runs gave: records and failures in run-list order, and the first write error (the
 /// runs went on without the file, so the table can still be printed).
@@ -78,7 +79,7 @@ pub fn execute(
                     .iter()
                     .any(|f: &FailedRun| f.maze == settings.mazes[run.maze].name)
                 {
-                    eprintln!("{}: skipped:\n{e}", settings.mazes[run.maze].name);
+                    eprint_line(format!("{}: skipped:\n{e}", settings.mazes[run.maze].name));
                 }
                 failed.push(failed_run(settings, index, run.seed, run.maze, e.clone()));
             }
@@ -123,7 +124,7 @@ pub fn execute(
                     (w, true)
                 }
                 Err(e) => {
-                    eprintln!("error: {e}");
+                    eprint_line(format!("error: {e}"));
                     let f = failed_run(settings, index, run.seed, run.maze, e);
                     let w = writer.as_mut().map(|w| w.write("failed", &f));
                     failed.push(f);
@@ -132,7 +133,7 @@ pub fn execute(
             };
             if let Some(Err(e)) = kind {
                 if write_error.is_none() {
-                    eprintln!("{e}");
+                    eprint_line(&e);
                     *writer = None;
                     write_error = Some(e);
                 }

@@ -5,11 +5,12 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use super::output;
+use super::out_paths;
 use super::plan::Plan;
 use super::record::{self, BenchFile, FailedRun, Header, RunRecord, Settings, Writer};
 use super::report;
 use crate::error::{CliError, CliResult};
+use crate::output::eprint_line;
 
 /// Merge bench files (`--json` outputs of `ratolab bench`, e.g. one per `--shard`) into one
 /// table; the same exit rule as `bench`.
@@ -129,12 +130,15 @@ pub fn run(args: Args) -> CliResult {
         .map(PathBuf::as_path)
         .collect();
     let inputs: Vec<&Path> = args.files.iter().map(PathBuf::as_path).collect();
-    output::check(&outputs, &inputs)?;
+    out_paths::check(&outputs, &inputs)?;
     let mut files: Vec<(PathBuf, BenchFile)> = Vec::new();
     for path in &args.files {
         let file = record::read(path)?;
         if file.truncated {
-            eprintln!("{}: warning: skipped a truncated last line", path.display());
+            eprint_line(format!(
+                "{}: warning: skipped a truncated last line",
+                path.display()
+            ));
         }
         if let Some((first, f0)) = files.first() {
             let (a, b): (&Settings, &Settings) = (&f0.header.settings, &file.header.settings);
@@ -156,7 +160,6 @@ pub fn run(args: Args) -> CliResult {
     let (settings, planned) = (first.settings, first.runs_planned);
     let (runs, failed) = collect(&files, &settings)?;
     let summary = report::summarise(&settings, &runs, &failed, planned)?;
-    report::print(&settings, &summary, &runs, None);
     if let Some(path) = &args.markdown {
         report::write_markdown(path, &summary)?;
     }
@@ -178,5 +181,6 @@ pub fn run(args: Args) -> CliResult {
         }
         w.write("summary", &summary)?;
     }
+    report::print(&settings, &summary, &runs, None)?;
     report::exit_status(&summary, args.fail_on_unsuccessful)
 }

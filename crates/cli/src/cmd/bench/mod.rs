@@ -5,14 +5,14 @@
 //! Modules: [`manifest`] (which mazes), [`plan`] (the run list and its shards), [`runner`] (one
 //! run, with [`timing`] and [`area`] for the step times and the exploration share), [`record`]
 //! (the JSON Lines bench file), [`execute`] (the parallel runs), [`row`] / [`table`] / [`report`] (aggregation and output),
-//! [`merge`], [`output`] (paths checked before the first run), [`progress`].
+//! [`merge`], [`out_paths`] (checked before the first run), [`progress`].
 
 mod area;
 mod execute;
 mod histogram;
 mod manifest;
 mod merge;
-mod output;
+mod out_paths;
 mod plan;
 mod progress;
 mod record;
@@ -128,7 +128,7 @@ pub fn run(args: Args) -> CliResult {
         .collect();
     let mut inputs: Vec<&Path> = args.manifest.iter().map(PathBuf::as_path).collect();
     inputs.extend(args.paths.iter().map(PathBuf::as_path));
-    output::check(&outputs, &inputs)?;
+    out_paths::check(&outputs, &inputs)?;
     let settings = Settings {
         format: record::FORMAT,
         ratolab: env!("CARGO_PKG_VERSION").to_string(),
@@ -166,15 +166,16 @@ pub fn run(args: Args) -> CliResult {
         write_error,
     } = execute::execute(&mazes, &plan, &indices, &settings, &pool, &mut writer)?;
     let summary = report::summarise(&settings, &runs, &failed, header.runs_in_file)?;
-    report::print(&settings, &summary, &runs, Some(jobs));
+    // Files first, then the table: a closed stdout loses nothing.
+    if let Some(w) = &mut writer {
+        w.write("summary", &summary)?;
+    }
     if let Some(path) = &args.markdown {
         report::write_markdown(path, &summary)?;
     }
+    report::print(&settings, &summary, &runs, Some(jobs))?;
     if let Some(e) = write_error {
         return Err(e);
-    }
-    if let Some(w) = &mut writer {
-        w.write("summary", &summary)?;
     }
     report::exit_status(&summary, args.fail_on_unsuccessful)
 }

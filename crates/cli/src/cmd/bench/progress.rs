@@ -6,6 +6,8 @@ use std::time::{Duration, Instant};
 
 use indicatif::{ProgressBar, ProgressStyle};
 
+use crate::output::eprint_line;
+
 /// How often a plain progress line is printed at the least.
 const LOG_EVERY: Duration = Duration::from_secs(60);
 
@@ -69,12 +71,12 @@ impl Progress {
                 self.next_tenth += 1;
             }
             self.logged = Instant::now();
-            eprintln!(
+            eprint_line(format!(
                 "bench: {}/{} runs{failed}, {:.0} s",
                 self.done,
                 self.total,
                 self.started.elapsed().as_secs_f64()
-            );
+            ));
         }
     }
 

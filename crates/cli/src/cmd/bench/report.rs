@@ -8,6 +8,7 @@ use super::record::{FailedRun, RunRecord, Settings};
 use super::row::{self, median, Summary};
 use super::table;
 use crate::error::{CliError, CliResult};
+use crate::output::{eprint_line, Stdout};
 
 /// Aggregates `runs` (and counts `failed`) per maze, in the order of `settings.mazes`;
 /// `runs_in_file` is how many runs the file is meant to hold. An error names a run whose
@@ -59,34 +60,43 @@ pub fn summarise(
 }
 
 /// Prints the table, the final states, and a line on run times; `jobs` is the worker count
-/// (`None` for a merge, whose runs may come from different machines).
-pub fn print(settings: &Settings, summary: &Summary, runs: &[RunRecord], jobs: Option<usize>) {
-    print!("{}", table::text(&summary.mazes, &summary.total));
-    println!("{}", table::final_states_line(&summary.total));
+/// (`None` for a merge, whose runs may come from different machines). A missing-runs warning
+/// goes to stderr.
+pub fn print(
+    settings: &Settings,
+    summary: &Summary,
+    runs: &[RunRecord],
+    jobs: Option<usize>,
+) -> CliResult {
+    let mut out = Stdout::new();
+    out.text(&table::text(&summary.mazes, &summary.total))?;
+    out.line(table::final_states_line(&summary.total))?;
     let wall = median(runs.iter().map(|r| r.stats.wall_ms).collect());
     let mut line = format!("agent {}, {} runs", settings.agent, runs.len());
     if let Some(med) = wall {
         line.push_str(&format!(", median wall time {med:.1} ms per run"));
     }
-    println!("{line}");
+    out.line(line)?;
     let cores = std::thread::available_parallelism().map_or(1, usize::from);
-    match jobs {
-        Some(j) => println!(
+    out.line(match jobs {
+        Some(j) => format!(
             "step µs: wall-clock time of the agent's step per cycle, {j} jobs on {cores} cores \
              (more jobs than idle cores inflate p99.9 and max; --jobs 1 on an idle machine \
              gives the cleanest figures)"
         ),
-        None => println!("step µs: wall-clock time of the agent's step per cycle (merged files)"),
-    }
+        None => "step µs: wall-clock time of the agent's step per cycle (merged files)".into(),
+    })?;
+    out.finish()?;
     if !summary.complete {
         let missing = summary
             .runs_in_file
             .saturating_sub(summary.runs_done + summary.runs_failed);
-        eprintln!(
+        eprint_line(format!(
             "warning: {missing} of {} runs are missing (interrupted bench or absent shard)",
             summary.runs_in_file
-        );
+        ));
     }
+    Ok(())
 }
 
 /// Writes the Markdown table to `path`.

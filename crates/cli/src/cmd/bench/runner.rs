@@ -14,6 +14,9 @@ use super::timing::TimedAgent;
 /// The agent state whose entry `finished_cycle` records.
 pub const FINISHED_STATE: &str = "FINISHED";
 
+/// Cycles between two drains of the session's event trace.
+const EVENT_DRAIN_CYCLES: u32 = 1024;
+
 /// A loaded maze, ready to be run with any seed.
 pub struct Prepared {
     /// Display name.
@@ -49,24 +52,36 @@ pub fn run_one(
     let options = SessionOptions {
         trail_len: 0,
         history_len: 0,
-        record_io: false,
         max_cycles: settings.max_cycles,
+        ..SessionOptions::default()
     };
     let named: Vec<(String, Box<dyn rato_types::Agent>)> =
         vec![(settings.agent.to_string(), Box::new(agent))];
     let mut session = Session::with_options(maze.maze.clone(), seed, named, options)
         .map_err(|e| format!("{}: seed {seed}: {e}", maze.lab))?;
-    session.run_to_end();
+    // The trace is drained as the run goes (its memory stays small); only the entry into
+    // FINISHED is kept.
+    let mut finished_cycle = None;
+    loop {
+        session.step_n(EVENT_DRAIN_CYCLES);
+        if finished_cycle.is_none() {
+            finished_cycle = session.take_events().iter().find_map(|e| match &e.kind {
+                EventKind::State { to, .. } if to == FINISHED_STATE => Some(e.cycle),
+                _ => None,
+            });
+        } else {
+            session.take_events();
+        }
+        if session.is_over() {
+            break;
+        }
+    }
     let mut stats = session
         .run_stats()
         .into_iter()
         .next()
         .ok_or_else(|| format!("{}: no robot", maze.lab))?;
     stats.lab = maze.lab.clone();
-    let finished_cycle = session.events().iter().find_map(|e| match &e.kind {
-        EventKind::State { to, .. } if to == FINISHED_STATE => Some(e.cycle),
-        _ => None,
-    });
     let map = session
         .agent(0)
         .and_then(|a| a.debug())
