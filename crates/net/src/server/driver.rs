@@ -45,6 +45,8 @@ pub struct ServeReport {
     pub refused_commands: u64,
     /// The run ended at [`ServeConfig::max_cycles`].
     pub capped: bool,
+    /// [`truth_digest`](super::truth_digest) of the simulator at the end.
+    pub truth_digest: u64,
     /// Wall-clock time from the first running cycle to the end.
     pub running_wall: Duration,
 }
@@ -217,6 +219,7 @@ impl Driver {
             timed_out_viewers: self.clients.viewers.timed_out,
             refused_commands: self.clients.viewers.refused_commands,
             capped,
+            truth_digest: world::truth_digest(&self.sim),
             running_wall,
         }
     }

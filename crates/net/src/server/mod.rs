@@ -39,6 +39,7 @@ use rato_sim::format::Maze;
 
 pub use control::ViewerControl;
 pub use driver::ServeReport;
+pub use world::truth_digest;
 
 /// Server options. `Default` is the official simulator's behaviour on loopback, plus the
 /// abuse limits (timeouts, viewer control) described on each field.
