@@ -126,11 +126,21 @@ fn connect_against_serve_lockstep_matches_run() {
         "--json",
         json.to_str().expect("path"),
     ]);
-    let status = Command::new(env!("CARGO_BIN_EXE_ratolab"))
-        .args(["connect", "--quiet", "--port", &addr.port().to_string()])
-        .status()
+    let out = Command::new(env!("CARGO_BIN_EXE_ratolab"))
+        .args([
+            "connect",
+            "--quiet",
+            "--json",
+            "--port",
+            &addr.port().to_string(),
+        ])
+        .output()
         .expect("run connect");
-    assert!(status.success());
+    assert!(out.status.success());
+    let client: Value = serde_json::from_slice(&out.stdout).expect("connect json");
+    assert_eq!(client["finished"], Value::Bool(true));
+    assert_eq!(client["stale_dropped"], Value::from(0));
+    assert_eq!(client["cycles_skipped"], Value::from(0));
     assert!(
         wait(child, Duration::from_secs(10)),
         "serve exits when the robot finished"
@@ -142,6 +152,22 @@ fn connect_against_serve_lockstep_matches_run() {
         .output()
         .expect("run");
     let local: Value = serde_json::from_slice(&run.stdout).expect("run json");
+    // The same fields as `run --json`, plus the robot's name.
+    let (Some(served_keys), Some(local_keys)) = (served.as_object(), local.as_object()) else {
+        panic!("objects: {served} {local}");
+    };
+    let mut want: Vec<&str> = local_keys.keys().map(String::as_str).collect();
+    want.push("robot_name");
+    let mut got: Vec<&str> = served_keys.keys().map(String::as_str).collect();
+    want.sort();
+    got.sort();
+    assert_eq!(got, want);
+    assert_eq!(served["robot_name"], Value::from("pathfinder"));
+    assert_eq!(served["final_state"], Value::from("Finished"));
+    assert_eq!(
+        client["agent_state"], local["final_state"],
+        "the agent's own final state"
+    );
     for key in [
         "lab",
         "seed",

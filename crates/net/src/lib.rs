@@ -4,8 +4,10 @@
 //!   with `roxmltree`, written by hand in the official simulator's exact layout ([`gfmt`] is C's
 //!   `%g`).
 //! - [`server`]: `ratolab serve`, a drop-in CiberRato simulator (receptionist socket, one socket
-//!   per client, real-time or lock-step cycles, viewers).
-//! - [`client`]: `ratolab connect`, RatoLab's agent as a CiberRato client.
+//!   per client connected to its peer, real-time or exact lock-step cycles, viewers with
+//!   controlled rights, timeouts for clients that never answer).
+//! - [`client`]: `ratolab connect`, RatoLab's agent as a CiberRato client (retried
+//!   registration, newest Measures only).
 //! - [`stats`]: the run statistics written at the end of a served run.
 //!
 //! Only `std::net::UdpSocket` (no async runtime); loopback by default. Never panics on network

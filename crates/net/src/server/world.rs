@@ -56,8 +56,9 @@ pub fn status(sim: &Simulator, id: RobotId, name: &str, removed: bool) -> RobotS
 }
 
 /// The statistics of robot `id` as `ratolab run --json` reports them (the agent's own state
-/// name is not known over the network, so `final_state` is the simulator's robot state and
-/// `agent` the registered name; the driver fills in seed, lab label and wall time).
+/// name is not known over the network, so `final_state` is the simulator's robot state;
+/// `agent` is the registered name here, cleared by [`crate::stats::ServedStats::new`]; the
+/// driver fills in seed, lab label and wall time).
 pub fn run_stats(sim: &Simulator, id: RobotId, name: &str) -> RunStats {
     RunStats::from_sim(sim, id, 0, name, None)
 }
