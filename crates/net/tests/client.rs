@@ -171,3 +171,34 @@ fn a_slow_client_in_real_time_drops_stale_measures_and_still_finishes() {
     assert!(report.finished, "EndLed echoed: {report:?}");
     assert!(served.stats[0].run.success, "{:?}", served.stats[0].run);
 }
+
+#[test]
+fn a_run_that_ends_before_simtime_tells_the_robots() {
+    let mut maze = default_maze();
+    maze.params.cycle_time_ms = 10;
+    let config = ServeConfig {
+        autostart: Some(1),
+        ..ServeConfig::default()
+    };
+    let server = Running::start(&maze, 1, config);
+    let (r, port) = common::robot(server.addr, "ender", 1);
+    let mut echoed = false;
+    let mut told = false;
+    while let Some((m, _)) = r.recv_starting("<Measures", Duration::from_secs(2)) {
+        if m.contains("<Buttons Start=\"Off\" Stop=\"Off\"/>") {
+            told = true;
+            break;
+        }
+        echoed |= m.contains("EndLed=\"On\"");
+        if common::time_of(&m) >= 5 {
+            r.send(
+                port,
+                "<Actions LeftMotor=\"0\" RightMotor=\"0\" EndLed=\"On\"/>",
+            );
+        }
+    }
+    assert!(echoed, "EndLed echoed first");
+    assert!(told, "then a last Measures with both buttons off");
+    let served = server.join(Duration::from_secs(5));
+    assert!(served.cycles < 100, "ended early at {}", served.cycles);
+}

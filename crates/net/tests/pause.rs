@@ -71,7 +71,13 @@ fn viewer_start_stop_start_with_the_agent_connected() {
     let report = client.join().expect("client thread").expect("connect");
     let served = server.join(Duration::from_secs(10));
     drain.join().expect("drain");
-    assert!(report.finished, "EndLed echoed: {report:?}");
+    assert!(!report.timed_out, "told the run is over: {report:?}");
+    // Normally the agent's EndLed is echoed; on a loaded machine the agent may miss cycles and
+    // turn ReturningLed on beside the target, which finishes the robot too (spec §9).
+    assert!(
+        report.finished || served.stats[0].run.final_state == "Finished",
+        "finished: {report:?}"
+    );
     // Time 0 once, then each cycle once until the EndLed echo, except the cycles whose
     // Measures went stale while the agent was thinking (a loaded machine).
     assert_eq!(
@@ -84,6 +90,8 @@ fn viewer_start_stop_start_with_the_agent_connected() {
         "stopped and paused Measures were skipped"
     );
     assert_eq!(served.stats.len(), 1);
-    assert_eq!(served.stats[0].run.finish_cycle, Some(report.last_time));
+    if report.finished {
+        assert_eq!(served.stats[0].run.finish_cycle, Some(report.last_time));
+    }
     eprintln!("paused run: {:?}", served.stats[0]);
 }

@@ -186,14 +186,16 @@ impl Driver {
             if running_since.is_none() && self.sim.state() == SimState::Running {
                 running_since = Some(Instant::now());
             }
-            if self.config.max_cycles.is_some_and(|m| self.sim.time() >= m)
-                && self.sim.state() != SimState::Finished
-            {
+            if self.sim.state() == SimState::Finished {
+                break; // SimTime: this step's Measures already had both buttons off
+            }
+            if self.config.max_cycles.is_some_and(|m| self.sim.time() >= m) {
                 capped = true;
-                self.end_capped();
+                self.end_early("cycle cap reached (--max-cycles)");
                 break;
             }
-            if self.is_over() {
+            if self.clients.all_done(&self.sim) {
+                self.end_early("every robot finished or was removed");
                 break;
             }
         }
@@ -224,23 +226,16 @@ impl Driver {
         }
     }
 
-    /// The cycle cap was reached: tell every robot the run is over as at SimTime (a Measures
-    /// with both buttons off; the official clients and `connect` end on it).
-    fn end_capped(&mut self) {
-        self.log.info(format!(
-            "cycle cap {} reached: run over (--max-cycles)",
-            self.sim.time()
-        ));
+    /// The run ends before SimTime: tell every robot as at SimTime (a Measures with both
+    /// buttons off; the official clients and `connect` end on it, instead of waiting for their
+    /// idle timeout).
+    fn end_early(&mut self, why: &str) {
+        self.log
+            .info(format!("run over at cycle {}: {why}", self.sim.time()));
         self.measures_sent += self
             .clients
             .send_measures(&self.sim, world::buttons(SimState::Finished));
-    }
-
-    fn is_over(&self) -> bool {
-        if self.sim.state() == SimState::Finished {
-            return true;
-        }
-        self.clients.all_done(&self.sim)
+        self.clients.update_views(&self.sim);
     }
 
     pub(super) fn drain_inbox(&mut self) {
