@@ -8,6 +8,7 @@ use rato_net::client::{connect, ConnectConfig};
 use rato_session::agents;
 
 use crate::error::{CliError, CliResult};
+use crate::output::{eprint_line, Stdout};
 
 /// Drive a robot of a CiberRato simulator with a RatoLab agent.
 #[derive(Debug, clap::Args)]
@@ -81,10 +82,12 @@ pub fn run(args: Args) -> CliResult {
             "cycles_skipped": report.cycles_skipped,
             "ignored": report.ignored,
         });
-        println!("{json}");
+        let mut out = Stdout::new();
+        out.line(json)?;
+        out.finish()?;
     }
     if !args.quiet {
-        eprintln!(
+        eprint_line(format_args!(
             "connect: {} after Time {} ({} Measures, {} agent steps, {} stale Measures dropped, \
              {} cycles not seen, {} ignored){}",
             if report.finished { "finished" } else { "ended" },
@@ -99,7 +102,7 @@ pub fn run(args: Args) -> CliResult {
             } else {
                 ""
             }
-        );
+        ));
     }
     Ok(())
 }

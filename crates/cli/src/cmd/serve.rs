@@ -9,6 +9,7 @@ use rato_net::server::{ServeConfig, Server, ViewerControl};
 
 use crate::error::{CliError, CliResult};
 use crate::load::MazeArgs;
+use crate::output::{eprint_line, Stdout};
 
 /// Serve a lab to CiberRato clients (robots on the port, viewers too).
 #[derive(Debug, clap::Args)]
@@ -103,9 +104,11 @@ pub fn run(args: Args) -> CliResult {
         .local_addr()
         .map_err(|e| CliError::failed(format!("error: {e}")))?;
     // The first line on stdout is the address (tests and scripts read the port from it).
-    println!("ratolab serve listening on {addr}");
+    let mut out = Stdout::new();
+    out.line(format_args!("ratolab serve listening on {addr}"))?;
+    out.finish()?;
     if !args.quiet {
-        eprintln!(
+        eprint_line(format_args!(
             "serve: {} ({} grid positions, CycleTime {} ms, SimTime {}){}",
             if maze.lab.name.is_empty() {
                 "lab"
@@ -116,11 +119,11 @@ pub fn run(args: Args) -> CliResult {
             maze.params.cycle_time_ms,
             maze.params.sim_time,
             if args.lockstep { ", lock-step" } else { "" }
-        );
+        ));
     }
     let report = server.run(None);
     if !args.quiet {
-        eprintln!(
+        eprint_line(format_args!(
             "serve: done after {} cycles{} ({} steps, {} Measures sent, {} datagrams ignored \
              ({} from a foreign address), {} lock-step timeouts, {} robots and {} viewers timed \
              out, {} viewer commands without control, {:.1} s running)",
@@ -135,7 +138,7 @@ pub fn run(args: Args) -> CliResult {
             report.timed_out_viewers,
             report.refused_commands,
             report.running_wall.as_secs_f64()
-        );
+        ));
     }
     if let Some(path) = &args.json {
         let text = rato_net::stats::to_json_lines(&report.stats)
