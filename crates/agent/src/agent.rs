@@ -70,6 +70,8 @@ pub struct PathfinderAgent {
     pub(crate) unknown_cells: Vec<usize>,
     pub(crate) paths_revision: Option<u64>,
     pub(crate) to_objective: Option<(u32, usize)>,
+    /// Moves of the known way back, refreshed with `to_objective` (swift's one-search test).
+    pub(crate) known_return_moves: usize,
     pub(crate) return_waypoints: Vec<Point>,
     pub(crate) settle: u32,
     pub(crate) probe: Option<Probe>,
@@ -140,6 +142,7 @@ impl PathfinderAgent {
             unknown_cells: Vec::new(),
             paths_revision: None,
             to_objective: None,
+            known_return_moves: 0,
             return_waypoints: Vec::new(),
             settle: 0,
             probe: None,

@@ -54,6 +54,64 @@ pub fn astar(
     None
 }
 
+/// Cost of one move in [`astar_prefer_known`]; an UNKNOWN cell adds 1 on top, so among the
+/// shortest paths the one with the fewest UNKNOWN cells wins (paths stay shortest as long as
+/// they cross fewer than this many UNKNOWN cells).
+pub const MOVE_COST: u32 = 4096;
+
+/// The shortest optimistic (GROUND + UNKNOWN) cell path, and among equally short ones the path
+/// with the fewest UNKNOWN cells (profile `swift`): it is all GROUND exactly when a known path
+/// as short as the optimistic one exists — the paper's known-versus-unknown test in one
+/// search — and its first UNKNOWN cell is the one that can still shorten the way back.
+pub fn astar_prefer_known(
+    grid: &OccupancyGrid,
+    start: usize,
+    goal: usize,
+    clearance: usize,
+    relax: u32,
+    s: &mut SearchScratch,
+) -> Option<Vec<usize>> {
+    let (w, n) = (grid.width(), grid.width() * grid.height());
+    if start >= n || goal >= n || w == 0 {
+        return None;
+    }
+    let (gx, gy) = ((goal % w) as isize, (goal / w) as isize);
+    let h =
+        |x: isize, y: isize| ((x - gx).unsigned_abs() + (y - gy).unsigned_abs()) as u32 * MOVE_COST;
+    s.begin(n);
+    s.push(
+        start,
+        0,
+        h((start % w) as isize, (start / w) as isize),
+        start,
+    );
+    while let Some(i) = s.pop_open() {
+        if i == goal {
+            return Some(s.path(start, goal));
+        }
+        let g = s.g[i];
+        let (x, y) = ((i % w) as isize, (i / w) as isize);
+        for (dx, dy) in NEIGHBOURS {
+            let (nx, ny) = (x + dx, y + dy);
+            if nx < 0 || ny < 0 || nx as usize >= w || ny as usize >= grid.height() {
+                continue;
+            }
+            if !s.in_window(nx, ny) {
+                continue;
+            }
+            let j = ny as usize * w + nx as usize;
+            let r = if g / MOVE_COST < relax { 0 } else { clearance };
+            if j != goal && !passable(grid, nx, ny, Traverse::Optimistic, r) {
+                continue;
+            }
+            let unknown = u32::from(grid.state(j) == rato_types::CellState::Unknown);
+            let step = g.saturating_add(MOVE_COST + unknown);
+            s.offer(j, step, h(nx, ny), i);
+        }
+    }
+    None
+}
+
 /// Tries each clearance in order; the first path found wins.
 pub fn astar_with_fallback(
     grid: &OccupancyGrid,

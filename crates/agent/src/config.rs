@@ -217,6 +217,12 @@ pub struct AgentConfig {
     /// with a contact every 2–3 cycles never makes 8 in a row). `None` = consecutive contacts
     /// only (paper, tuned). `swift`: (20, 4).
     pub contact_guard: Option<(u32, u32)>,
+    /// EXPLORING_FINAL_PATH makes the known-versus-unknown test with one search: the shortest
+    /// optimistic path preferring known cells ([`crate::astar::astar_prefer_known`]) — proven
+    /// when it is all GROUND — instead of a known and an optimistic A*. The next goal is its
+    /// first UNKNOWN cell: a cell that can still shorten the way back, on the path that needs
+    /// the fewest such cells. False in paper and tuned; true in swift.
+    pub prefer_known_paths: bool,
 }
 
 impl Default for AgentConfig {
@@ -325,6 +331,7 @@ impl AgentConfig {
             search_margin_cells: None,
             pursuit: None,
             contact_guard: None,
+            prefer_known_paths: false,
         }
     }
 
@@ -365,6 +372,7 @@ impl AgentConfig {
             pursuit: Some(crate::pursuit::PursuitConfig::default()),
             home_reached: 0.5,
             contact_guard: Some((20, 4)),
+            prefer_known_paths: true,
             ..Self::tuned()
         }
     }

@@ -25,6 +25,9 @@ const BUMP_STREAK_REPLAN: u32 = 8;
 /// Cycles between two contact replans of a pursuit leg.
 const CONTACT_REPLAN_CYCLES: u32 = 5;
 
+/// Speed (units per cycle) below which a robot on the target counts as stopped there.
+const ARRIVAL_SPEED: f64 = 0.02;
+
 /// Contact replans after which a pursuit leg falls back to cell-centre waypoints (the PD
 /// follower, slower but proven in tight spots).
 const LEG_CONTACT_LIMIT: u32 = 2;
@@ -290,6 +293,10 @@ impl PathfinderAgent {
             return;
         }
         self.paths_revision = Some(self.grid.revision());
+        if self.config.prefer_known_paths {
+            self.refresh_paths_prefer_known(obj);
+            return;
+        }
         let (cl, relax) = (
             &self.config.astar_clearance_cells,
             self.config.clearance_relax_cells,
@@ -299,6 +306,38 @@ impl PathfinderAgent {
             astar_with_fallback(g, obj, start, Traverse::Known, cl, relax, s).unwrap_or_default();
         self.unknown_cells = astar_with_fallback(g, obj, start, Traverse::Optimistic, cl, relax, s)
             .unwrap_or_default();
+    }
+
+    /// [`Self::refresh_paths`] in one search ([`crate::astar::astar_prefer_known`]): the
+    /// optimistic path preferring known cells; when it is all GROUND it is also the known path
+    /// (the best way back is proven), else the known path is left empty and the first UNKNOWN
+    /// cell of the optimistic one is the next goal.
+    fn refresh_paths_prefer_known(&mut self, obj: usize) {
+        let (cl, relax) = (
+            &self.config.astar_clearance_cells,
+            self.config.clearance_relax_cells,
+        );
+        let (g, s, start) = (&self.grid, &mut self.scratch, self.start_cell);
+        let path = cl
+            .iter()
+            .find_map(|&r| crate::astar::astar_prefer_known(g, obj, start, r, relax, s))
+            .unwrap_or_default();
+        let proven = !path.is_empty() && path.iter().all(|&c| g.state(c) != CellState::Unknown);
+        self.known_cells = if proven { path.clone() } else { Vec::new() };
+        self.unknown_cells = path;
+    }
+
+    /// Moves of the known objective → start path (0 when there is none).
+    fn known_return_length(&mut self) -> usize {
+        let Some(obj) = self.objective else { return 0 };
+        let (cl, relax) = (
+            &self.config.astar_clearance_cells,
+            self.config.clearance_relax_cells,
+        );
+        let (g, s, start) = (&self.grid, &mut self.scratch, self.start_cell);
+        moves(
+            &astar_with_fallback(g, obj, start, Traverse::Known, cl, relax, s).unwrap_or_default(),
+        )
     }
 
     /// Known path from the robot to the objective.
@@ -333,9 +372,19 @@ impl PathfinderAgent {
         if stale {
             let n = moves(&self.path_to_objective());
             self.to_objective = Some((self.time, n));
+            if self.config.prefer_known_paths {
+                // The one-search test leaves the known path empty until it is proven: measure
+                // the known way back here, at the time check's own pace.
+                self.known_return_moves = self.known_return_length();
+            }
         }
         let to_obj = self.to_objective.map_or(0, |(_, n)| n);
-        let required = (moves(&self.known_cells) + to_obj) as f64 / self.config.cells_per_square();
+        let known = if self.config.prefer_known_paths && self.known_cells.is_empty() {
+            self.known_return_moves
+        } else {
+            moves(&self.known_cells)
+        };
+        let required = (known + to_obj) as f64 / self.config.cells_per_square();
         let remaining = self.sim_time.saturating_sub(self.time) as f64;
         remaining / self.config.cycles_per_square < required
     }
@@ -415,6 +464,12 @@ impl PathfinderAgent {
 
     fn return_to_objective(&mut self) -> (f64, f64) {
         if self.on_target() && self.config.pursuit.is_some() {
+            // Brake first: at speed the robot would coast out of the target area, and the
+            // simulator counts a return only if the ReturningLed comes on inside it.
+            let (l, r) = self.pose.outputs();
+            if (l + r).abs() / 2.0 > ARRIVAL_SPEED {
+                return (0.0, 0.0);
+            }
             self.replanned("on target: any-angle return planned");
             self.leg_contacts = 0;
             self.pursue(self.start_cell, Some(Point::new(0.0, 0.0)));
@@ -468,6 +523,13 @@ impl PathfinderAgent {
     }
 
     fn prepare_to_return(&mut self) -> (f64, f64) {
+        if self.config.pursuit.is_some() && !self.on_target() {
+            // Drifted off the target while turning: back to it before the ReturningLed.
+            self.replanned("off target: back to it");
+            self.pursuit = None;
+            self.set_state(AgentState::ReturnToObjective);
+            return (0.0, 0.0);
+        }
         let pc = self.config.pursuit.unwrap_or_default();
         let robot = self.pose.pose.position();
         let aim = match self.pursuit.as_mut() {
@@ -595,9 +657,12 @@ impl PathfinderAgent {
             }
         }
         let (pose, out) = (self.pose.pose, self.pose.outputs());
+        // The leg to the target slows down at its end (the target is small); home is reached
+        // at speed.
+        let arrive = self.state == AgentState::ReturnToObjective;
         self.pursuit
             .as_mut()
-            .and_then(|p| p.command(pose, out, &pc))
+            .and_then(|p| p.command(pose, out, &pc, arrive))
             .unwrap_or((0.0, 0.0))
     }
 
@@ -620,7 +685,7 @@ impl PathfinderAgent {
             self.pursuit = None;
             return None;
         }
-        p.command(pose, out, &pc)
+        p.command(pose, out, &pc, false)
     }
 
     /// Follows the waypoint list with the PD controller, popping reached waypoints.

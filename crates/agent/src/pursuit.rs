@@ -37,6 +37,11 @@ pub struct PursuitConfig {
     pub turn_in_place_deg: f64,
     /// In-place turn gain, wheel power per degree of bearing error. Default 0.15 / 45.
     pub turn_gain: f64,
+    /// Arrival: the top speed is this × the distance left to the path's end, per cycle.
+    /// Default 0.3.
+    pub arrive_gain: f64,
+    /// Arrival: the speed never drops below this, units per cycle. Default 0.03.
+    pub arrive_min_speed: f64,
     /// Invert the motor filter (see the module docs). Default true.
     pub invert_motor_filter: bool,
     /// Drive exploration legs with the pursuit too (their waypoints pulled taut the same way),
@@ -55,6 +60,8 @@ impl Default for PursuitConfig {
             top_speed: 0.15,
             turn_in_place_deg: 60.0,
             turn_gain: 0.15 / 45.0,
+            arrive_gain: 0.3,
+            arrive_min_speed: 0.03,
             invert_motor_filter: true,
             explore: false,
         }
@@ -151,14 +158,22 @@ impl Pursuit {
     }
 
     /// Motor commands (left, right) for this cycle. `out` is the motor filter's current output
-    /// (the pose estimator's copy); `None` when the path is empty.
+    /// (the pose estimator's copy); with `arrive` the speed falls with the distance left to the
+    /// path's end (`arrive_gain`), so the robot stops there. `None` when the path is empty.
     pub fn command(
         &mut self,
         pose: Pose,
         out: (f64, f64),
         c: &PursuitConfig,
+        arrive: bool,
     ) -> Option<(f64, f64)> {
         let g = self.goal(pose.position(), c)?;
+        let top = if arrive {
+            let left = self.end()?.distance(pose.position());
+            (c.arrive_gain * left).clamp(c.arrive_min_speed, c.top_speed)
+        } else {
+            c.top_speed
+        };
         let err_deg = heading_error_deg(pose, g);
         let (l, r) = if err_deg.abs() > c.turn_in_place_deg {
             let w = clip(err_deg * c.turn_gain, c.top_speed);
@@ -166,7 +181,7 @@ impl Pursuit {
         } else {
             let d = pose.position().distance(g).max(1e-6);
             let kappa = 2.0 * libm::sin(err_deg.to_radians()) / d;
-            let v = c.top_speed / (1.0 + kappa.abs() / 2.0);
+            let v = top / (1.0 + kappa.abs() / 2.0);
             (v * (1.0 - kappa / 2.0), v * (1.0 + kappa / 2.0))
         };
         if !c.invert_motor_filter {
@@ -192,7 +207,7 @@ mod tests {
         let (mut pose, mut out) = (start, (0.0, 0.0));
         let mut poses = Vec::new();
         for _ in 0..cycles {
-            let Some((l, r)) = p.command(pose, out, &c) else {
+            let Some((l, r)) = p.command(pose, out, &c, false) else {
                 break;
             };
             out = (0.5 * l + 0.5 * out.0, 0.5 * r + 0.5 * out.1);

@@ -11,8 +11,8 @@ use crate::reactive::ReactiveAgent;
 /// Name of the fixture agent.
 pub const REACTIVE: &str = "reactive";
 
-/// The default agent: the seed paper's profile.
-pub const DEFAULT_AGENT: &str = "paper";
+/// The default agent: the recommended profile (`rato_agent::RECOMMENDED`).
+pub const DEFAULT_AGENT: &str = rato_agent::RECOMMENDED;
 
 /// An agent name the registry does not know.
 #[derive(Debug, Clone, PartialEq, Eq)]

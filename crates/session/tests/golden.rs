@@ -134,3 +134,18 @@ fn golden_default_tuned_seed_1() {
 fn golden_micromouse_tuned_seed_1() {
     check("japan2000-tuned-s1", common::micromouse_16(), "tuned", 1);
 }
+
+#[test]
+fn golden_default_swift_seed_1() {
+    check(
+        "default-swift-s1",
+        common::default_maze(SimParams::default()),
+        "swift",
+        1,
+    );
+}
+
+#[test]
+fn golden_micromouse_swift_seed_1() {
+    check("japan2000-swift-s1", common::micromouse_16(), "swift", 1);
+}
