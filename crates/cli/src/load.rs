@@ -146,15 +146,6 @@ impl LoadSettings {
     }
 }
 
-/// Load a maze; warnings are printed on stderr unless `quiet`.
-pub fn load_maze(files: &MazeFiles, quiet: bool) -> Result<Maze, CliError> {
-    let settings = LoadSettings {
-        quiet,
-        ..LoadSettings::default()
-    };
-    load_maze_with(files, &settings)
-}
-
 /// Load a maze with [`format::load_maze_with`] (one rule for every subcommand: micromouse or
 /// Lab XML from the content, a grid and parameters applied over the lab's own); without a
 /// lab file, the built-in default lab and grid.

@@ -321,6 +321,17 @@ fn the_exit_status_follows_the_documented_rule() {
     let l = lines(&json);
     assert_eq!(of_type(&l, "run").len(), 1);
     assert_eq!(of_type(&l, "failed").len(), 1);
+    // A maze without S and G is a bad file, unless the classic default is asked for.
+    let plain = tmp("no_start_goal.txt");
+    let text = std::fs::read_to_string(&lab).unwrap_or_default();
+    std::fs::write(&plain, text.replace(['S', 'G'], " ")).ok();
+    let p = s(&plain);
+    let mut a = vec!["bench", p.as_str(), "--seeds", "1", "--max-cycles", "30"];
+    a.extend(AGENT);
+    assert_eq!(ratolab(&a).status.code(), Some(1));
+    a.push("--default-start-goal");
+    let o = ratolab(&a);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let help = ratolab(&["bench", "--help"]);
     let text = String::from_utf8_lossy(&help.stdout);
     assert!(

@@ -12,7 +12,7 @@ use super::progress::Progress;
 use super::record::{FailedRun, RunRecord, Settings, Writer};
 use super::runner::{self, Prepared, RunSettings};
 use crate::error::CliError;
-use crate::load::{load_maze, Noise};
+use crate::load::{load_maze_with, LoadSettings};
 use crate::output::eprint_line;
 
 /// What the runs gave: records and failures in run-list order, and the first write error (the
@@ -32,9 +32,14 @@ pub fn prepare(
     entries: &[Entry],
     plan: &Plan,
     indices: &[u64],
-    noise: Noise,
+    settings: &Settings,
     pool: &rayon::ThreadPool,
 ) -> Vec<Option<Result<Prepared, String>>> {
+    let load = LoadSettings {
+        quiet: true,
+        default_start_goal: settings.default_start_goal,
+        ..LoadSettings::default()
+    };
     let mut wanted = vec![false; entries.len()];
     for &i in indices {
         wanted[plan.run(i).maze] = true;
@@ -45,8 +50,8 @@ pub fn prepare(
             .zip(wanted)
             .map(|(e, wanted)| {
                 wanted.then(|| {
-                    let mut maze = load_maze(&e.files, true).map_err(|err| err.to_string())?;
-                    noise.apply(&mut maze.params);
+                    let mut maze = load_maze_with(&e.files, &load).map_err(|e| e.to_string())?;
+                    settings.noise.apply(&mut maze.params);
                     Ok(Prepared {
                         name: e.name.clone(),
                         lab: super::maze_ref(e).lab,

@@ -54,6 +54,10 @@ fn difference(a: &Settings, b: &Settings) -> String {
         let c = |s: &Settings| s.max_cycles.map_or("none".into(), |c| c.to_string());
         return pair("--max-cycles", c(a), c(b));
     }
+    if a.default_start_goal != b.default_start_goal {
+        let d = |s: &Settings| s.default_start_goal.to_string();
+        return pair("--default-start-goal", d(a), d(b));
+    }
     if a.mazes.len() != b.mazes.len() {
         return pair(
             "maze count",

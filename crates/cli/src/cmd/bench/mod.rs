@@ -71,6 +71,10 @@ pub struct Args {
     /// Noise preset applied over each maze's parameters.
     #[arg(long, value_enum, default_value_t = Noise::Maze)]
     pub noise: Noise,
+    /// A micromouse maze without `S` or `G` starts in the bottom-left cell with the goal at the
+    /// maze centre (as `run --default-start-goal`), e.g. the training mazes.
+    #[arg(long)]
+    pub default_start_goal: bool,
     /// Stop each run after this many cycles (default: the maze's SimTime).
     #[arg(long, value_name = "CYCLES", value_parser = clap::value_parser!(u32).range(1..))]
     pub max_cycles: Option<u32>,
@@ -137,6 +141,7 @@ pub fn run(args: Args) -> CliResult {
         seeds: args.seeds,
         first_seed: args.first_seed,
         max_cycles: args.max_cycles,
+        default_start_goal: args.default_start_goal,
         mazes: entries.iter().map(maze_ref).collect(),
     };
     let indices = plan.indices(args.shard);
@@ -159,7 +164,7 @@ pub fn run(args: Args) -> CliResult {
         .num_threads(jobs)
         .build()
         .map_err(|e| CliError::failed(format!("error: thread pool: {e}")))?;
-    let mazes = execute::prepare(&entries, &plan, &indices, args.noise, &pool);
+    let mazes = execute::prepare(&entries, &plan, &indices, &settings, &pool);
     let execute::Outcome {
         runs,
         failed,

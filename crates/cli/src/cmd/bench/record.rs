@@ -56,6 +56,9 @@ pub struct Settings {
     pub first_seed: u64,
     /// Cycle cap per run (`--max-cycles`); `None`: each maze's SimTime.
     pub max_cycles: Option<u32>,
+    /// Micromouse mazes without `S` or `G` take the classic default (`--default-start-goal`).
+    #[serde(default)]
+    pub default_start_goal: bool,
     /// Every maze of the benchmark, in run-list order.
     pub mazes: Vec<MazeRef>,
 }
