@@ -70,6 +70,9 @@ pub struct PathfinderAgent {
     pub(crate) unknown_cells: Vec<usize>,
     pub(crate) paths_revision: Option<u64>,
     pub(crate) to_objective: Option<(u32, usize)>,
+    /// swift's objective → start path preferring known cells, with the clearance it was found
+    /// with and the grid's wall-removal count then (see `refresh_paths_prefer_known`).
+    pub(crate) final_path: Option<(Vec<usize>, usize, u64)>,
     /// Moves of the known way back, refreshed with `to_objective` (swift's one-search test).
     pub(crate) known_return_moves: usize,
     pub(crate) return_waypoints: Vec<Point>,
@@ -94,6 +97,8 @@ pub struct PathfinderAgent {
     pub(crate) pursuit: Option<crate::pursuit::Pursuit>,
     /// Cycle of the last contact replan of a pursuit leg.
     pub(crate) contact_replan: u32,
+    /// Points visited round the target spot on the way back to it (see `look_round_target`).
+    pub(crate) target_probes: u32,
     /// Contacts during the current pursuit leg; at [`crate::decisions`]' limit the leg falls
     /// back to cell-centre waypoints and the PD follower.
     pub(crate) leg_contacts: u32,
@@ -143,6 +148,7 @@ impl PathfinderAgent {
             paths_revision: None,
             to_objective: None,
             known_return_moves: 0,
+            final_path: None,
             return_waypoints: Vec::new(),
             settle: 0,
             probe: None,
@@ -158,6 +164,7 @@ impl PathfinderAgent {
             pursuit: None,
             contact_replan: 0,
             leg_contacts: 0,
+            target_probes: 0,
             display_origin: Point::default(),
             config,
         }

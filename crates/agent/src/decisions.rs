@@ -13,7 +13,7 @@ use crate::astar::astar_with_fallback;
 use crate::controller::{rotate_toward, Pd};
 use crate::flood_fill::{nearest_unknown_with_fallback, Preference};
 use crate::path::snap;
-use crate::search::{moves, Traverse};
+use crate::search::{moves, passable, Traverse};
 use crate::state::AgentState;
 
 /// Cycles between refreshes of the robot → objective distance used by the time-left check.
@@ -24,6 +24,13 @@ const BUMP_STREAK_REPLAN: u32 = 8;
 
 /// Cycles between two contact replans of a pursuit leg.
 const CONTACT_REPLAN_CYCLES: u32 = 5;
+
+/// Distance (units) at which the end of the leg back to the target counts as reached.
+const TARGET_REACHED: f64 = 0.15;
+
+/// Points per ring of the look round the target spot, and the ring spacing (units).
+const TARGET_PROBE_POINTS: u32 = 6;
+const TARGET_PROBE_RADIUS: f64 = 0.3;
 
 /// Speed (units per cycle) below which a robot on the target counts as stopped there.
 const ARRIVAL_SPEED: f64 = 0.02;
@@ -317,10 +324,33 @@ impl PathfinderAgent {
             &self.config.astar_clearance_cells,
             self.config.clearance_relax_cells,
         );
-        let (g, s, start) = (&self.grid, &mut self.scratch, self.start_cell);
-        let path = cl
-            .iter()
-            .find_map(|&r| crate::astar::astar_prefer_known(g, obj, start, r, relax, s))
+        // Incremental: the current path stays the shortest optimistic one until a cell on it
+        // stops being passable (a wall seen within its clearance) or a wall anywhere is undone
+        // (which may open a shorter one); cells turning from UNKNOWN to GROUND only make it
+        // cheaper. So the search reruns on those events alone, and the proof is re-read from
+        // the path's cells every cycle.
+        let removals = self.grid.wall_removals();
+        let still_valid = self.final_path.as_ref().is_some_and(|(path, r, seen)| {
+            *seen == removals
+                && !path.is_empty()
+                && path.iter().enumerate().all(|(k, &c)| {
+                    let (x, y) = self.grid.xy(c);
+                    let r = if (k as u32) < relax { 0 } else { *r };
+                    k + 1 == path.len() || passable(&self.grid, x, y, Traverse::Optimistic, r)
+                })
+        });
+        if !still_valid {
+            let (g, s, start) = (&self.grid, &mut self.scratch, self.start_cell);
+            self.final_path = cl.iter().find_map(|&r| {
+                crate::astar::astar_prefer_known(g, obj, start, r, relax, s)
+                    .map(|p| (p, r, removals))
+            });
+        }
+        let g = &self.grid;
+        let path = self
+            .final_path
+            .as_ref()
+            .map(|(p, _, _)| p.clone())
             .unwrap_or_default();
         let proven = !path.is_empty() && path.iter().all(|&c| g.state(c) != CellState::Unknown);
         self.known_cells = if proven { path.clone() } else { Vec::new() };
@@ -484,6 +514,7 @@ impl PathfinderAgent {
         if self.config.pursuit.is_some() && self.leg_contacts < LEG_CONTACT_LIMIT {
             let obj = self.objective.unwrap_or(self.start_cell);
             let end = self.objective_point;
+            self.look_round_target();
             return self.pursue_leg(obj, end);
         }
         if self.on_target() {
@@ -619,11 +650,33 @@ impl PathfinderAgent {
         let points = if posts.is_some() {
             let mut centres = vec![crate::path::snap(robot, self.config.square_size)];
             centres.extend_from_slice(points);
-            crate::smooth::orthogonal(&self.grid, &centres)
+            crate::smooth::with_midpoints(&crate::smooth::orthogonal(&self.grid, &centres))
         } else {
             points.to_vec()
         };
         crate::smooth::pull(&self.grid, &points, robot, pc.clearance, posts)
+    }
+
+    /// At the end of the leg back to the target without the ground sensor firing (the pose
+    /// error put the robot beside the spot where it fired): visit points round that spot, one
+    /// after the other, until it fires.
+    fn look_round_target(&mut self) {
+        let (Some(spot), Some(p)) = (self.objective_point, self.pursuit.as_ref()) else {
+            return;
+        };
+        let robot = self.pose.pose.position();
+        if !p.end().is_some_and(|e| e.distance(robot) < TARGET_REACHED) {
+            return;
+        }
+        self.target_probes += 1;
+        let k = self.target_probes;
+        let ring = 1 + (k - 1) / TARGET_PROBE_POINTS;
+        let a =
+            (k % TARGET_PROBE_POINTS) as f64 * std::f64::consts::TAU / TARGET_PROBE_POINTS as f64;
+        let r = (TARGET_PROBE_RADIUS * ring as f64).min(1.0);
+        let aim = Point::new(spot.x + r * libm::cos(a), spot.y + r * libm::sin(a));
+        self.replanned("target not under the robot: looking round it");
+        self.pursuit = Some(crate::pursuit::Pursuit::new(vec![robot, aim]));
     }
 
     /// One cycle of a pursuit leg toward `goal` (`end`): replans after a contact (at most every

@@ -30,6 +30,8 @@ pub struct OccupancyGrid {
     /// to date on every change to or from WALL, so a clearance test is one lookup instead of up
     /// to 49.
     wall_near: [Vec<u16>; NEAR_RADII],
+    /// How many times a WALL cell stopped being WALL.
+    wall_removals: u64,
 }
 
 /// Clearance radii (cells) whose wall counts the grid keeps: 1, 2 and 3.
@@ -59,6 +61,7 @@ impl OccupancyGrid {
             revision: 0,
             bbox: None,
             wall_near: [vec![0; n], vec![0; n], vec![0; n]],
+            wall_removals: 0,
         }
     }
 
@@ -108,7 +111,10 @@ impl OccupancyGrid {
     fn track_wall(&mut self, idx: usize, was: CellState, now: CellState) {
         let delta: i32 = match (was == CellState::Wall, now == CellState::Wall) {
             (false, true) => 1,
-            (true, false) => -1,
+            (true, false) => {
+                self.wall_removals += 1;
+                -1
+            }
             _ => return,
         };
         let (w, h) = (self.width as isize, self.height as isize);
@@ -132,6 +138,18 @@ impl OccupancyGrid {
                 }
             }
         }
+    }
+
+    /// How many times a WALL cell stopped being WALL (evidence against it): a planner whose
+    /// result only walls can spoil reruns when this moves.
+    pub fn wall_removals(&self) -> u64 {
+        self.wall_removals
+    }
+
+    /// Column and row of cell `idx`.
+    pub fn xy(&self, idx: usize) -> (isize, isize) {
+        let w = self.width.max(1);
+        ((idx % w) as isize, (idx / w) as isize)
     }
 
     /// Whether any WALL lies in the (2r+1)² square around (`x`, `y`), counting outside the grid

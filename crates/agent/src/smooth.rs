@@ -193,6 +193,20 @@ pub fn orthogonal(grid: &OccupancyGrid, centres: &[Point]) -> Vec<Point> {
     out
 }
 
+/// `points` with the midpoint of every pair of neighbours inserted: in a lattice maze a
+/// taut path through a staircase runs through the middles of the cell sides, not the centres.
+pub fn with_midpoints(points: &[Point]) -> Vec<Point> {
+    let mut out = Vec::with_capacity(points.len() * 2);
+    for (k, &p) in points.iter().enumerate() {
+        if k > 0 {
+            let q = points[k - 1];
+            out.push(Point::new((p.x + q.x) / 2.0, (p.y + q.y) / 2.0));
+        }
+        out.push(p);
+    }
+    out
+}
+
 /// Length of a polyline, units.
 pub fn length(points: &[Point]) -> f64 {
     points.windows(2).map(|w| w[0].distance(w[1])).sum()
