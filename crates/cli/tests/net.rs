@@ -188,3 +188,19 @@ fn connect_against_serve_lockstep_matches_run() {
     }
     assert_eq!(served["success"], Value::Bool(true));
 }
+
+#[test]
+fn serve_rejects_bad_network_options_with_status_2() {
+    for args in [
+        &["serve", "--port", "0", "--lockstep-timeout", "100"][..],
+        &["serve", "--port", "0", "--viewer-control", "everyone"][..],
+        &["serve", "--port", "0", "--robot-timeout", "-1"][..],
+    ] {
+        let out = Command::new(env!("CARGO_BIN_EXE_ratolab"))
+            .args(args)
+            .output()
+            .expect("run serve");
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        assert!(!out.stderr.is_empty(), "{args:?} says why");
+    }
+}

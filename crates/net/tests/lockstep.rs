@@ -232,3 +232,46 @@ fn a_vanished_robot_is_removed_after_the_robot_timeout() {
     assert_eq!(report.stats[1].run.final_state, "Removed");
     assert!(report.stats[1].run.cycles_simulated <= 12);
 }
+
+#[test]
+fn lockstep_without_robots_stands_still_until_a_newcomer_registers() {
+    let mut maze = default_maze();
+    maze.params.sim_time = 1000;
+    let config = ServeConfig {
+        lockstep: true,
+        autostart: Some(1),
+        robot_timeout: Some(Duration::from_millis(300)),
+        ..ServeConfig::default()
+    };
+    let server = Running::start(&maze, 4, config);
+    let (a, pa) = robot(server.addr, "leaves", 1);
+    let mut left_at = 0;
+    while let Some((m, _)) = a.recv_starting("<Measures", Duration::from_secs(2)) {
+        left_at = time_of(&m);
+        if left_at >= 5 {
+            break; // goes silent: removed after 300 ms
+        }
+        a.send(pa, STILL);
+    }
+    std::thread::sleep(Duration::from_millis(800));
+    let (b, pb) = robot(server.addr, "arrives", 2);
+    let mut times = Vec::new();
+    while let Some((m, _)) = b.recv_starting("<Measures", Duration::from_secs(2)) {
+        let t = time_of(&m);
+        if times.last() != Some(&t) {
+            times.push(t);
+        }
+        if t >= left_at + 10 {
+            break;
+        }
+        b.send(pb, STILL);
+    }
+    let report = server.stop();
+    assert_eq!(report.timed_out_robots, 1);
+    assert!(
+        times.first().is_some_and(|&t| t <= left_at + 1),
+        "time stood still without robots: left at {left_at}, newcomer saw {times:?}"
+    );
+    let want: Vec<u32> = (times[0]..=left_at + 10).collect();
+    assert_eq!(times, want, "then every cycle once");
+}

@@ -166,8 +166,7 @@ impl Driver {
             if self.stopped() {
                 break;
             }
-            let running = self.sim.state() == SimState::Running;
-            if self.config.lockstep && running {
+            if self.lockstep_advances() {
                 self.wait_lockstep();
                 if !self.clients.viewers.is_empty() {
                     self.pump_until(last_step + self.viewer_pace());
@@ -285,8 +284,18 @@ impl Driver {
     }
 
     /// One cycle in the official order (§2.4).
+    /// Lock-step and a running cycle is due: running with at least one active robot (with
+    /// none, time stands still as while stopped, until a robot registers).
+    fn lockstep_advances(&self) -> bool {
+        self.config.lockstep
+            && self.sim.state() == SimState::Running
+            && self.clients.robot_count() > 0
+    }
+
     fn step(&mut self) {
         self.steps += 1;
+        // Decided before this step's registrations: a newcomer gets its Measures first.
+        let advance = !self.config.lockstep || self.lockstep_advances();
         self.clients.apply_actions(&mut self.sim);
         // Autostart counts the robots registered in earlier cycles: each has had its first
         // (Stop="On") Measures, as a robot of the official simulator has before a Start.
@@ -313,8 +322,7 @@ impl Driver {
         }
         self.start_requested |= cmds.start;
         self.stop_requested |= cmds.stop;
-        let state = self.sim.state();
-        if state == SimState::Running || !self.config.lockstep {
+        if advance {
             self.sim.step();
         }
         // Start / Stop take effect at the end of the step (the official `nextState`).

@@ -11,8 +11,8 @@
 //! Actions since its last Measures, however long that takes (exact: a run is bit-identical to
 //! the in-process session of the same seed); [`ServeConfig::lockstep_timeout`] gives each robot
 //! a waiting credit instead, so a slow robot cannot stall the others. In lock-step mode a
-//! stopped simulator is not stepped (the Time-0 Measures is re-sent every CycleTime), so no
-//! noise is drawn before the start; with a viewer registered, cycles are paced to at most one
+//! stopped simulator, or one without active robots, is not stepped (the last Measures is
+//! re-sent every CycleTime), so no noise is drawn before the start; with a viewer registered, cycles are paced to at most one
 //! per [`ServeConfig::viewer_pace`].
 //!
 //! Abuse: robot and viewer sockets are `connect`ed to their registered peer (the kernel drops
