@@ -1,7 +1,8 @@
 //! Abuse of the dedicated ports and of registration (issue 12, items 10 and 11): Actions from
 //! another socket never reach a robot; silent viewers and silent robots are dropped after their
-//! timeout and free their slot or grid position; a removed robot's position is free again;
-//! only the viewer with control may Start, Stop or remove robots.
+//! timeout and free their slot or grid position, clients that quit (closed port) at once; a
+//! removed robot's position is free again; only the viewer with control may Start, Stop or
+//! remove robots.
 
 mod common;
 
@@ -250,4 +251,42 @@ fn with_autostart_no_viewer_controls_by_default_and_local_lets_loopback_viewers(
     second.send(sport, "<Start/>");
     assert!(runs(&r, rport), "a loopback viewer may start the run");
     assert_eq!(server.stop().refused_commands, 0);
+}
+
+#[test]
+fn clients_that_quit_are_dropped_at_once_and_a_new_viewer_gets_control() {
+    let server = Running::start(&fast_maze(100_000), 1, ServeConfig::default());
+    let (first, fport) = viewer(server.addr);
+    first.send(fport, "<LabReq/>");
+    let (quitter, _) = robot(server.addr, "quits", 1);
+    let (stays, sport) = robot(server.addr, "stays", 2);
+    drop(quitter);
+    drop(first); // the official Viewer closed
+    let (again, aport) = viewer(server.addr);
+    // Position 1 is free again long before any timeout (30 s for robots) ...
+    let t0 = Instant::now();
+    let (r, rport) = loop {
+        let raw = Raw::new();
+        raw.send(server.addr, "<Robot Name=\"back\" Id=\"1\"/>");
+        if let Some((reply, p)) = raw.recv_starting("<Reply", Duration::from_millis(200)) {
+            if reply.contains("Ok") {
+                break (raw, p);
+            }
+        }
+        assert!(
+            t0.elapsed() < Duration::from_secs(3),
+            "position 1 never freed"
+        );
+    };
+    // ... and the reopened viewer has control once the old one is dropped.
+    let started = (0..20).any(|_| {
+        again.send(aport, "<Start/>");
+        stays.send(sport, STILL);
+        runs(&r, rport)
+    });
+    assert!(started, "the reopened viewer started the run");
+    let report = server.stop();
+    assert_eq!(report.stats.len(), 3);
+    assert_eq!(report.stats[0].run.final_state, "Removed");
+    assert_eq!(report.timed_out_robots, 0, "not by the timeout");
 }

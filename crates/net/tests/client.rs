@@ -136,7 +136,8 @@ impl Agent for Slow {
 #[test]
 fn a_slow_client_in_real_time_drops_stale_measures_and_still_finishes() {
     let mut maze = default_maze();
-    maze.params.cycle_time_ms = 10;
+    // 20 ms: a debug-build agent on a loaded machine keeps up by itself; the misses are ours.
+    maze.params.cycle_time_ms = 20;
     let server = Running::start(
         &maze,
         3,
@@ -148,8 +149,8 @@ fn a_slow_client_in_real_time_drops_stale_measures_and_still_finishes() {
     let mut agent = Slow {
         inner: agents::by_name(agents::DEFAULT_AGENT).expect("agent"),
         calls: 0,
-        every: 25,
-        pause: Duration::from_millis(45),
+        every: 40,
+        pause: Duration::from_millis(70), // 3 cycles go stale
     };
     let config = ConnectConfig {
         server: server.addr,

@@ -197,7 +197,8 @@ fn a_vanished_robot_is_removed_after_the_robot_timeout() {
     let server = Running::start(&maze, 4, config);
     let (a, pa) = robot(server.addr, "stays", 1);
     let (b, pb) = robot(server.addr, "vanishes", 2);
-    // Robot b answers 10 cycles in a thread, then its socket is closed.
+    // Robot b answers 10 cycles in a thread, then goes silent (its socket stays open: a
+    // closed one is noticed at once, see `abuse.rs`).
     let hb = std::thread::spawn(move || {
         while let Some((m, _)) = b.recv_starting("<Measures", Duration::from_secs(2)) {
             if m.contains("Start=\"On\"") {
@@ -207,6 +208,7 @@ fn a_vanished_robot_is_removed_after_the_robot_timeout() {
                 }
             }
         }
+        b
     });
     let t0 = Instant::now();
     let mut last = 0;

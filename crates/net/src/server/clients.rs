@@ -195,7 +195,7 @@ impl Clients {
                 Registration::Robot { ref name, id, .. } => {
                     let reply = frame(&write_reply_ok(sim.params(), sim.lab().beacons.len()));
                     // The same registration again from the same address: a retry, not a robot.
-                    let again = self.robots.iter().find(|r| {
+                    let again = self.robots.iter_mut().find(|r| {
                         r.active() && r.peer == from && r.name == *name && r.requested == id
                     });
                     if let Some(r) = again {
@@ -318,6 +318,37 @@ impl Clients {
         r.socket = None;
         r.pending.clear();
         r.departed = Some(Departed { stats, status });
+    }
+
+    /// The reader of `source` saw its peer's port closed.
+    pub fn peer_gone(&mut self, source: Source) {
+        match source {
+            Source::Robot(key) => {
+                if let Some(r) = self.robots.iter_mut().find(|r| r.key == key) {
+                    r.gone = true;
+                }
+            }
+            Source::Viewer(key) => self.viewers.gone(key),
+            Source::Reception => {}
+        }
+    }
+
+    /// Remove the robots whose client quit (its port is closed) before finishing; a finished
+    /// robot's client may leave. Returns how many were removed.
+    pub fn remove_gone(&mut self, sim: &mut Simulator, inbox: &mut Inbox, log: &mut Log) -> usize {
+        let mut removed = 0;
+        for i in 0..self.robots.len() {
+            let r = &self.robots[i];
+            if r.gone && Self::expected(r, sim) {
+                let (name, id) = (r.name.clone(), r.id);
+                self.depart(i, sim, inbox);
+                removed += 1;
+                log.info(format!(
+                    "robot {name:?} ({id}) quit (its port is closed): removed, position {id} free"
+                ));
+            }
+        }
+        removed
     }
 
     /// The run (re)started: silence is counted from now.

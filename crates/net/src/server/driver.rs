@@ -269,6 +269,7 @@ impl Driver {
                 let msg = format!("oversized datagram ({n} bytes)");
                 return self.log.ignore(p.source, p.from, &msg);
             }
+            super::inbox::Payload::PeerGone => return self.clients.peer_gone(p.source),
         };
         match p.source {
             Source::Reception => self
@@ -295,6 +296,8 @@ impl Driver {
     fn step(&mut self) {
         self.steps += 1;
         // Decided before this step's registrations: a newcomer gets its Measures first.
+        self.clients
+            .remove_gone(&mut self.sim, &mut self.inbox, &mut self.log);
         let advance = !self.config.lockstep || self.lockstep_advances();
         self.clients.apply_actions(&mut self.sim);
         // Autostart counts the robots registered in earlier cycles: each has had its first

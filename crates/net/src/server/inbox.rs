@@ -36,6 +36,8 @@ pub enum Payload {
     Bytes(Vec<u8>),
     /// Longer than the limit: only its length is kept.
     Oversized(usize),
+    /// Not a datagram: the connected peer's port is closed (ICMP port unreachable).
+    PeerGone,
 }
 
 /// One received datagram.
@@ -191,7 +193,18 @@ fn read_loop(
                 if e.kind() == std::io::ErrorKind::WouldBlock
                     || e.kind() == std::io::ErrorKind::TimedOut
                     || e.kind() == std::io::ErrorKind::Interrupted => {}
-            // ICMP port-unreachable (a vanished client) and similar errors: keep reading.
+            // ICMP port unreachable on a connected socket: the client quit.
+            Err(e) if e.kind() == std::io::ErrorKind::ConnectionRefused => {
+                if let Ok(from) = sock.peer_addr() {
+                    let _ = tx.try_send(Packet {
+                        source,
+                        from,
+                        payload: Payload::PeerGone,
+                    });
+                }
+                std::thread::sleep(Duration::from_millis(1));
+            }
+            // Other errors: keep reading.
             Err(_) => std::thread::sleep(Duration::from_millis(1)),
         }
     }

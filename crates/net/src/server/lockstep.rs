@@ -29,6 +29,8 @@ impl Driver {
         loop {
             self.clients
                 .expire_silent(&mut self.sim, &mut self.inbox, &mut self.log);
+            self.clients
+                .remove_gone(&mut self.sim, &mut self.inbox, &mut self.log);
             let budget = self.config.lockstep_timeout;
             let now = Instant::now();
             let mut next_deadline: Option<Instant> = None;

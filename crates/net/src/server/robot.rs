@@ -54,6 +54,8 @@ pub struct RobotClient {
     pub last_heard: Instant,
     /// Set once removed.
     pub departed: Option<Departed>,
+    /// Its client's port is closed (a send was refused): the client quit.
+    pub gone: bool,
 }
 
 impl RobotClient {
@@ -74,6 +76,7 @@ impl RobotClient {
             last_time: None,
             last_heard: Instant::now(),
             departed: None,
+            gone: false,
         }
     }
 
@@ -97,7 +100,15 @@ impl RobotClient {
     }
 
     /// Send one framed datagram to the peer (errors are the peer's problem: UDP).
-    pub fn send(&self, bytes: &[u8]) -> bool {
-        self.socket.as_ref().is_some_and(|s| s.send(bytes).is_ok())
+    /// A closed port ("connection refused", ICMP port unreachable) marks the robot as gone.
+    pub fn send(&mut self, bytes: &[u8]) -> bool {
+        match self.socket.as_ref().map(|s| s.send(bytes)) {
+            Some(Ok(_)) => true,
+            Some(Err(e)) => {
+                self.gone |= super::viewers::port_closed(&e);
+                false
+            }
+            None => false,
+        }
     }
 }

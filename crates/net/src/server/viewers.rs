@@ -1,6 +1,7 @@
 //! The registered viewers: their sockets (connected to the registered peer), who may control
 //! the run, and the timeout of viewers that never speak.
 
+use std::cell::Cell;
 use std::net::{IpAddr, SocketAddr, UdpSocket};
 use std::time::{Duration, Instant};
 
@@ -20,6 +21,13 @@ struct ViewerClient {
     registered_at: Instant,
     /// Sent at least one valid command.
     heard: bool,
+    /// A send failed with "connection refused" (ICMP port unreachable): the viewer quit.
+    gone: Cell<bool>,
+}
+
+/// Whether a send error means the peer's port is closed.
+pub fn port_closed(e: &std::io::Error) -> bool {
+    e.kind() == std::io::ErrorKind::ConnectionRefused
 }
 
 /// Every registered viewer.
@@ -90,6 +98,7 @@ impl Viewers {
                     peer,
                     registered_at: Instant::now(),
                     heard: false,
+                    gone: Cell::new(false),
                 });
                 let may = self.control.allows(peer, first);
                 log.info(format!(
@@ -122,6 +131,13 @@ impl Viewers {
         }
     }
 
+    /// Viewer `key`'s port is closed: it is dropped at the next [`Viewers::expire`].
+    pub fn gone(&self, key: u64) {
+        if let Some(v) = self.list.iter().find(|v| v.key == key) {
+            v.gone.set(true);
+        }
+    }
+
     /// Whether viewer `key` may Start, Stop or remove robots.
     pub fn may_control(&self, key: u64) -> bool {
         let first = self.list.first().map(|v| v.key) == Some(key);
@@ -147,28 +163,41 @@ impl Viewers {
     /// Send one datagram to every viewer.
     pub fn broadcast(&self, bytes: &[u8]) {
         for v in &self.list {
-            let _ = v.socket.send(bytes);
+            if let Err(e) = v.socket.send(bytes) {
+                if port_closed(&e) {
+                    v.gone.set(true);
+                }
+            }
         }
     }
 
-    /// Drop the viewers that never spoke within the timeout (their slot is free again).
+    /// Drop the viewers that never spoke within the timeout and those whose port closed (a
+    /// Viewer that quit; a new one can take its slot and, with `first`, its control).
     pub fn expire(&mut self, inbox: &mut Inbox, log: &mut Log) {
-        let Some(limit) = self.timeout else {
-            return;
-        };
         let now = Instant::now();
-        let (gone, kept): (Vec<_>, Vec<_>) = std::mem::take(&mut self.list)
+        let silent = |v: &ViewerClient| {
+            self.timeout
+                .is_some_and(|limit| !v.heard && now.duration_since(v.registered_at) >= limit)
+        };
+        let (dropped, kept): (Vec<_>, Vec<_>) = std::mem::take(&mut self.list)
             .into_iter()
-            .partition(|v| !v.heard && now.duration_since(v.registered_at) >= limit);
+            .partition(|v| v.gone.get() || silent(v));
         self.list = kept;
-        for v in gone {
-            self.timed_out += 1;
+        for v in dropped {
             inbox.unwatch(Source::Viewer(v.key));
-            log.info(format!(
-                "viewer at {} sent nothing for {:.1} s: dropped (--viewer-timeout)",
-                v.peer,
-                limit.as_secs_f64()
-            ));
+            if v.gone.get() {
+                log.info(format!(
+                    "viewer at {} quit (its port is closed): dropped",
+                    v.peer
+                ));
+            } else {
+                self.timed_out += 1;
+                log.info(format!(
+                    "viewer at {} sent nothing for {:.1} s: dropped (--viewer-timeout)",
+                    v.peer,
+                    self.timeout.unwrap_or_default().as_secs_f64()
+                ));
+            }
         }
     }
 }
