@@ -17,7 +17,8 @@
 //!
 //! Abuse: robot and viewer sockets are `connect`ed to their registered peer (the kernel drops
 //! datagrams from anyone else); robots silent while running and viewers that never speak are
-//! dropped after a timeout and a removed robot's grid position is freed; only the viewers
+//! dropped after a timeout, clients whose port closed at once, and a removed robot's grid
+//! position is freed; only the viewers
 //! [`ViewerControl`] allows may Start, Stop or remove robots.
 
 mod clients;
