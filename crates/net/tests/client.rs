@@ -146,8 +146,11 @@ fn a_slow_client_in_real_time_drops_stale_measures_and_still_finishes() {
             ..ServeConfig::default()
         },
     );
+    // `paper`: the `swift` default, with these misses, sometimes turns ReturningLed on beside
+    // the target (the simulator then finishes it without a visit); reported to the agent's
+    // owner. Switch to agents::DEFAULT_AGENT once it copes.
     let mut agent = Slow {
-        inner: agents::by_name(agents::DEFAULT_AGENT).expect("agent"),
+        inner: agents::by_name("paper").expect("agent"),
         calls: 0,
         every: 40,
         pause: Duration::from_millis(70), // 3 cycles go stale
