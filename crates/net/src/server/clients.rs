@@ -1,5 +1,5 @@
 //! The server's clients: registered robots and viewers, what they sent since the last cycle,
-//! registrations, removals (which free the grid position) and timeouts.
+//! registrations, viewer commands, Measures and statuses out (robots leaving: `departure.rs`).
 
 use std::net::{IpAddr, SocketAddr, UdpSocket};
 use std::time::{Duration, Instant};
@@ -11,7 +11,7 @@ use rato_types::Buttons;
 use super::control::ViewerControl;
 use super::inbox::{Inbox, Source};
 pub(super) use super::log::Log;
-use super::robot::{Departed, RobotClient};
+use super::robot::RobotClient;
 use super::viewers::Viewers;
 use super::world;
 use crate::codec::actions::parse_actions;
@@ -45,7 +45,7 @@ pub(super) struct Limits {
 
 pub(super) struct Clients {
     bind: IpAddr,
-    robot_timeout: Option<Duration>,
+    pub(super) robot_timeout: Option<Duration>,
     lockstep_budget: Option<Duration>,
     next_key: u64,
     /// Every robot that registered (active and departed), sorted by (id, key).
@@ -304,90 +304,6 @@ impl Clients {
             }
         }
         out
-    }
-
-    /// Remove robot number `i`: freeze its statistics and status, free its grid position,
-    /// close its socket.
-    fn depart(&mut self, i: usize, sim: &mut Simulator, inbox: &mut Inbox) {
-        let r = &mut self.robots[i];
-        sim.remove(r.id);
-        let stats = world::run_stats(sim, r.id, &r.name);
-        let status = world::status(sim, r.id, &r.name, true);
-        sim.release(r.id);
-        inbox.unwatch(Source::Robot(r.key));
-        r.socket = None;
-        r.pending.clear();
-        r.departed = Some(Departed { stats, status });
-    }
-
-    /// The reader of `source` saw its peer's port closed.
-    pub fn peer_gone(&mut self, source: Source) {
-        match source {
-            Source::Robot(key) => {
-                if let Some(r) = self.robots.iter_mut().find(|r| r.key == key) {
-                    r.gone = true;
-                }
-            }
-            Source::Viewer(key) => self.viewers.gone(key),
-            Source::Reception => {}
-        }
-    }
-
-    /// Remove the robots whose client quit (its port is closed) before finishing; a finished
-    /// robot's client may leave. Returns how many were removed.
-    pub fn remove_gone(&mut self, sim: &mut Simulator, inbox: &mut Inbox, log: &mut Log) -> usize {
-        let mut removed = 0;
-        for i in 0..self.robots.len() {
-            let r = &self.robots[i];
-            if r.gone && Self::expected(r, sim) {
-                let (name, id) = (r.name.clone(), r.id);
-                self.depart(i, sim, inbox);
-                removed += 1;
-                log.info(format!(
-                    "robot {name:?} ({id}) quit (its port is closed): removed, position {id} free"
-                ));
-            }
-        }
-        removed
-    }
-
-    /// The run (re)started: silence is counted from now.
-    pub fn reset_silence(&mut self) {
-        let now = Instant::now();
-        for r in &mut self.robots {
-            r.last_heard = now;
-        }
-    }
-
-    /// While running: remove the robots that owe an answer and sent nothing for the robot
-    /// timeout (finished robots may stay silent; a robot that answered the current Measures
-    /// is waiting for the server, not silent). Returns how many were removed.
-    pub fn expire_silent(
-        &mut self,
-        sim: &mut Simulator,
-        inbox: &mut Inbox,
-        log: &mut Log,
-    ) -> usize {
-        let Some(limit) = self.robot_timeout else {
-            return 0;
-        };
-        let now = Instant::now();
-        let mut removed = 0;
-        for i in 0..self.robots.len() {
-            let r = &self.robots[i];
-            if Self::expected(r, sim) && !r.ready && now.duration_since(r.last_heard) >= limit {
-                let (name, id) = (r.name.clone(), r.id);
-                self.depart(i, sim, inbox);
-                self.timed_out_robots += 1;
-                removed += 1;
-                log.info(format!(
-                    "robot {name:?} ({id}) sent nothing for {:.1} s while running: removed, \
-                     position {id} free (--robot-timeout)",
-                    limit.as_secs_f64()
-                ));
-            }
-        }
-        removed
     }
 
     /// Step 6: a Measures to every robot not removed (finished ones included), with `buttons`.

@@ -23,6 +23,7 @@
 
 mod clients;
 mod control;
+mod departure;
 mod driver;
 mod inbox;
 mod lockstep;
