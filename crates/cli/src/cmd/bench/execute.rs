@@ -1,6 +1,8 @@
 //! Doing the runs of a bench: load the mazes the shard needs, run them in parallel, stream
 //! every record to the bench file as it arrives.
 
+use std::any::Any;
+use std::panic::AssertUnwindSafe;
 use std::sync::mpsc;
 
 use rayon::prelude::*;
@@ -113,7 +115,11 @@ pub fn execute(
                 todo.par_iter().for_each_with(tx, |tx, &index| {
                     let run = plan.run(index);
                     if let Some(Ok(maze)) = &mazes[run.maze] {
-                        let result = runner::run_one(index, maze, run.seed, run_settings);
+                        // A panicking agent or simulator loses one run, not the bench.
+                        let result = std::panic::catch_unwind(AssertUnwindSafe(|| {
+                            runner::run_one(index, maze, run.seed, run_settings)
+                        }))
+                        .unwrap_or_else(|panic| Err(panic_message(&maze.lab, run.seed, &*panic)));
                         // The receiver lives until every sender is gone.
                         tx.send((index, result)).ok();
                     }
@@ -164,5 +170,33 @@ fn failed_run(settings: &Settings, index: u64, seed: u64, maze: usize, error: St
         lab: m.lab.clone(),
         seed,
         error,
+    }
+}
+
+/// The error of a run that panicked (a bug in the agent or the simulator).
+fn panic_message(lab: &str, seed: u64, panic: &(dyn Any + Send)) -> String {
+    let what = panic
+        .downcast_ref::<&str>()
+        .map(|s| (*s).to_string())
+        .or_else(|| panic.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic".into());
+    format!("{lab}: seed {seed}: the run panicked (a bug): {what}")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_panic_becomes_the_run_s_error() {
+        let caught = std::panic::catch_unwind(|| panic!("index {} out of range", 7));
+        let msg = caught.err().map(|p| panic_message("m.txt", 3, &*p));
+        assert_eq!(
+            msg.as_deref(),
+            Some("m.txt: seed 3: the run panicked (a bug): index 7 out of range")
+        );
+        let caught = std::panic::catch_unwind(|| std::panic::panic_any(5u8));
+        let msg = caught.err().map(|p| panic_message("m.txt", 3, &*p));
+        assert!(msg.is_some_and(|m| m.ends_with("unknown panic")));
     }
 }

@@ -123,7 +123,7 @@ pub fn run(args: Args) -> CliResult {
     manifest::check_unique(&entries)?;
     let plan = Plan::new(entries.len(), args.seeds, args.first_seed)
         .map_err(|e| CliError::usage(format!("error: {e}")))?;
-    // Outputs before any maze is loaded or run: a bench that cannot write its results does not start.
+    // Outputs before any maze is loaded or run: a bench that cannot write does not start.
     let outputs: Vec<&Path> = args
         .json
         .iter()
