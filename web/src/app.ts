@@ -89,7 +89,7 @@ export class App implements EditorHost {
     };
     this.layers = new LayerToggles(client.layers(), () => (this.dirty = true));
     fillLegend(client.legend());
-    this.toolbar = new Toolbar(this, client.agentNames(), catalogue);
+    this.toolbar = new Toolbar(this, client.agentNames(), catalogue, client.agentSummaries());
     this.controller.onChange((to) => this.toolbar.reflect(to));
     // User-timing marks around each run, for profilers (DevTools, the perf test's frame count).
     this.controller.onChange((to, from) => {

@@ -60,6 +60,8 @@ pub struct PathfinderAgent {
     /// Recent cycles with the bumper on (newest last, at most [`CONTACT_MEMORY`]).
     pub(crate) contact_times: std::collections::VecDeque<u32>,
     pub(crate) ground: i32,
+    /// Consecutive Measures with the ground sensor on a target.
+    pub(crate) ground_streak: u32,
     pub(crate) objective: Option<usize>,
     pub(crate) objective_point: Option<Point>,
     pub(crate) start_cell: usize,
@@ -78,8 +80,6 @@ pub struct PathfinderAgent {
     pub(crate) return_waypoints: Vec<Point>,
     pub(crate) settle: u32,
     pub(crate) probe: Option<Probe>,
-    /// Collision recovery in progress.
-    pub(crate) recovery: Option<crate::recovery::Recovery>,
     /// Consecutive flood fills that found nothing (unreachable-target confirmation).
     pub(crate) empty_floods: u32,
     /// Trips through weak walls since the last ordinary exploration goal.
@@ -138,6 +138,7 @@ impl PathfinderAgent {
             bump_streak: 0,
             contact_times: Default::default(),
             ground: -1,
+            ground_streak: 0,
             objective: None,
             objective_point: None,
             start_cell,
@@ -154,7 +155,6 @@ impl PathfinderAgent {
             probe: None,
             empty_floods: 0,
             hopeful_trips: 0,
-            recovery: None,
             anchor: (Point::default(), 0),
             replans: 0,
             covered: Vec::new(),
@@ -282,6 +282,11 @@ impl Agent for PathfinderAgent {
             self.contact_times.push_back(m.time);
         }
         self.ground = m.ground.unwrap_or(-1);
+        self.ground_streak = if self.ground >= 0 {
+            self.ground_streak + 1
+        } else {
+            0
+        };
         self.filters.update(&m.ir);
         // Cycles since the previous Measures: more than one when a real-time client missed
         // some (the simulator kept applying the last command), capped against absurd jumps.
@@ -311,7 +316,7 @@ impl Agent for PathfinderAgent {
         }
         self.leds = Leds::default();
         let (mut l, mut r) = self.decide();
-        if self.state.is_moving() && self.probe.is_none() && self.recovery.is_none() {
+        if self.state.is_moving() && self.probe.is_none() {
             let back = self.filters.nearest(3);
             let front = self.filters.nearest(FRONT);
             if let Some(rev) = reverse_reflex(front, back, self.bumped, &self.config) {

@@ -121,12 +121,8 @@ pub struct AgentConfig {
     pub norm_factor: f64,
     /// Proportional gain. Default 0.2.
     pub kp: f64,
-    /// Integral gain. Default 0.
-    pub ki: f64,
     /// Derivative gain. Default 0.2.
     pub kd: f64,
-    /// Upper integral clip (the original's lower clip was −0.28 through a macro quirk; KI = 0).
-    pub integral_clip: f64,
     /// Reset the PD derivative memory when the waypoint or state changes (spec §4 guard).
     /// Paper: false (the original shares it across waypoints and states).
     pub reset_derivative: bool,
@@ -147,9 +143,6 @@ pub struct AgentConfig {
     /// Cycles an unreachable-looking exploration goal is probed by rotating in place before it is
     /// given up (the fix for the post-visit trap; 0 disables the guard). Default 24.
     pub probe_cycles: u32,
-    /// Collision recovery (module `recovery`): back off, turn toward the waypoint, then drive
-    /// (experimental; measured no better on the bench). Default false.
-    pub collision_recovery: bool,
     /// Look-arounds in place before an empty flood fill is believed and the agent ends in
     /// TARGET_UNREACHABLE (spurious wall rings from over-marked arcs wash out meanwhile).
     /// Default 3.
@@ -183,20 +176,11 @@ pub struct AgentConfig {
     /// are covered while the robot is there); 0 = coverage only as the last resort. Default 0
     /// (12 was measured worse: detours to open-room vertices cost row labs time and collisions).
     pub coverage_local_cells: u32,
-    /// Maximum replans per cycle-window before the "front < limit" trigger is ignored for the
-    /// rest of the window (anti flip-flop). 0 = the paper's replan-every-cycle. Default 0.
-    pub replan_cooldown_cycles: u32,
     /// Keep the robot's own cell centre as the first waypoint when the straight line to the
     /// next one passes closer than this (units) to a WALL cell ([`crate::path::waypoints`]; a
     /// fix of corner-cutting collisions at wall ends). `None` = the paper's rule (always drop
     /// it). Default `None`; `tuned` 0.45.
     pub corner_clearance: Option<f64>,
-    /// Turn charge of an exploration goal, in moves per 90° between the robot's heading and
-    /// the bearing to the goal ([`crate::flood_fill::Preference`]; goals up to twice this
-    /// farther than the nearest are candidates). 0 = the paper's nearest goal. Default 0 in
-    /// every profile: 8 was measured worse on the bench (96.6 % against 99.4 % success for
-    /// `tuned`; straight-ahead goals leave side branches for long trips back).
-    pub explore_turn_penalty_cells: u32,
     /// Map with the latest raw IR distances instead of the filtered ones while the heading has
     /// turned more than this many degrees over the filter window (a fix beyond the paper: the
     /// mean of readings taken at different headings paints walls across open corridors when the
@@ -302,9 +286,7 @@ impl AgentConfig {
             max_speed: 0.15,
             norm_factor: 20.0,
             kp: 0.2,
-            ki: 0.0,
             kd: 0.2,
-            integral_clip: 0.02,
             reset_derivative: false,
             rotate_gain: 0.15 / 90.0,
             rotate_tolerance_deg: 2.0,
@@ -314,11 +296,9 @@ impl AgentConfig {
             correction: CorrectionConfig::code(),
             lattice: None,
             probe_cycles: 24,
-            replan_cooldown_cycles: 0,
             stuck_cycles: 60,
             blocked_path_guard: true,
             unreachable_confirm_probes: 3,
-            collision_recovery: false,
             coverage: true,
             coverage_radius: 0.5,
             coverage_goal_clearance_cells: 3,
@@ -326,7 +306,6 @@ impl AgentConfig {
             coverage_local_cells: 0,
             coverage_vertices_only: true,
             corner_clearance: None,
-            explore_turn_penalty_cells: 0,
             raw_mapping_turn_deg: None,
             search_margin_cells: None,
             pursuit: None,
@@ -355,7 +334,6 @@ impl AgentConfig {
             lattice: Some(crate::lattice::LatticeConfig::default()),
             reset_derivative: true,
             astar_clearance_cells: vec![2, 0],
-            replan_cooldown_cycles: 0,
             coverage_local_cells: 10,
             corner_clearance: Some(0.45),
             raw_mapping_turn_deg: Some(10.0),
@@ -414,8 +392,8 @@ mod tests {
     fn paper_holds_the_final_code_constants() {
         let c = AgentConfig::paper();
         assert_eq!(
-            (c.kp, c.ki, c.kd, c.base_speed, c.max_speed),
-            (0.2, 0.0, 0.2, 0.13, 0.15)
+            (c.kp, c.kd, c.base_speed, c.max_speed),
+            (0.2, 0.2, 0.13, 0.15)
         );
         assert_eq!(c.ir_angles_deg, [60.0, 0.0, -60.0, 180.0]);
         assert_eq!(c.cells_per_square(), 8.0);

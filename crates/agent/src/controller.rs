@@ -29,21 +29,20 @@ pub fn heading_error_deg(pose: Pose, target: Point) -> f64 {
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Pd {
     last_error: f64,
-    integral: f64,
 }
 
 impl Pd {
-    /// Forgets the derivative and integral memory.
+    /// Forgets the derivative memory.
     pub fn reset(&mut self) {
         self.last_error = 0.0;
-        self.integral = 0.0;
     }
 
     /// Motor powers (left, right) driving `pose` toward `target`, clipped to ±max_speed.
     pub fn follow(&mut self, pose: Pose, target: Point, c: &AgentConfig) -> (f64, f64) {
         let e = heading_error_deg(pose, target) / c.norm_factor;
-        self.integral = (self.integral + e).clamp(-c.max_speed - c.base_speed, c.integral_clip);
-        let corr = c.kp * e + c.ki * self.integral + c.kd * (e - self.last_error);
+        // The original's integral term had KI = 0 (and a lower clip of −0.28 through a macro
+        // quirk): it never contributed, so it is not modelled.
+        let corr = c.kp * e + c.kd * (e - self.last_error);
         self.last_error = e;
         (
             clip(c.base_speed - corr, c.max_speed),

@@ -11,7 +11,7 @@ use rato_types::{CellState, Point};
 use crate::agent::{PathfinderAgent, Probe};
 use crate::astar::astar_with_fallback;
 use crate::controller::{rotate_toward, Pd};
-use crate::flood_fill::{nearest_unknown_with_fallback, Preference};
+use crate::flood_fill::nearest_unknown_with_fallback;
 use crate::path::snap;
 use crate::search::{moves, passable, Traverse};
 use crate::state::AgentState;
@@ -168,16 +168,8 @@ impl PathfinderAgent {
             let (grid, square, cores) = (&self.grid, c.square_size, c.wall_lines_only);
             let goal_ok =
                 |i: usize| !cores || !crate::mapping::near_lattice_line(grid.center(i), square);
-            let pose = self.pose.pose;
-            let turn = c.explore_turn_penalty_cells;
-            let penalty = |i: usize| {
-                let err = crate::controller::heading_error_deg(pose, grid.center(i)).abs();
-                libm::round(err / 90.0 * turn as f64) as u32
-            };
-            let prefer = (turn > 0).then_some(Preference {
-                penalty: &penalty,
-                window: 2 * turn,
-            });
+            // A turn charge among nearly equal goals (flood_fill::Preference) was measured
+            // worse (96.6 % against 99.4 % success for tuned; BENCH.md): nearest goal only.
             let found = nearest_unknown_with_fallback(
                 &self.grid,
                 mode,
@@ -186,7 +178,7 @@ impl PathfinderAgent {
                 &c.flood_clearance_cells,
                 c.clearance_relax_cells,
                 &goal_ok,
-                prefer,
+                None,
                 &mut self.scratch,
             );
             let found = match found {
@@ -573,7 +565,10 @@ impl PathfinderAgent {
             return (0.0, 0.0);
         };
         let (l, r, done) = rotate_toward(self.pose.pose, first, &self.config);
-        if done {
+        // swift: the ground sensor must have fired in the last two Measures too (a real-time
+        // client may act on a stale one while the robot still drifts).
+        let settled = self.config.pursuit.is_none() || self.ground_streak >= 2;
+        if done && settled {
             self.leds.returning = Some(true);
             self.set_state(AgentState::ReturnToStart);
         }
@@ -743,10 +738,6 @@ impl PathfinderAgent {
 
     /// Follows the waypoint list with the PD controller, popping reached waypoints.
     pub(crate) fn follow(&mut self) -> (f64, f64) {
-        self.note_collision();
-        if let Some(out) = self.recovering() {
-            return out;
-        }
         let pos = self.pose.pose.position();
         if let Some(cmd) = self.follow_exploration_pursuit() {
             return cmd;

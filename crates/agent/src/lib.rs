@@ -6,12 +6,33 @@
 //! Module map: [`config`] (every constant, named profiles), [`sensing`] (IR mean filters),
 //! [`pose`] (motor-model dead reckoning on the compass heading), [`occupancy`] and [`mapping`]
 //! (the evidence grid and its ray filling), [`search`], [`flood_fill`] and [`astar`] (planners),
-//! [`path`] (waypoint discretisation), [`controller`] (PD follower, rotation, reflex),
+//! [`path`] (waypoint discretisation), [`smooth`] (any-angle paths pulled taut over known
+//! cells) and [`pursuit`] (the speed-profile follower), [`controller`] (PD follower, rotation,
+//! reflex),
 //! [`correction`] (side-wall centring), [`state`] and the private state machine, [`agent`]
 //! (the [`rato_types::Agent`] implementation) and the debug view.
 //!
-//! ## Profiles ([`AgentConfig::profile`])
-//! - `paper` (default): the author's final constants (spec §1.1), flood-fill clearance 2 → 0 as
+//! ## Profiles ([`AgentConfig::profile`], one table: [`PROFILES`])
+//! - `swift` (recommended, the default of the CLI and the web app): `tuned`'s mapping and
+//!   localisation, plus
+//!   - planner searches bounded to the map's observed bounding box plus 24 cells
+//!     ([`search::SearchScratch::window`]) and O(1) clearance tests from wall counts the grid
+//!     keeps ([`OccupancyGrid::wall_within`]): thinking time follows what the robot has seen;
+//!   - the known-versus-unknown test in one search that prefers known cells
+//!     ([`astar::astar_prefer_known`]), rerun only when a wall spoils its path or a wall is
+//!     undone: the next goal is the first UNKNOWN cell of the shortest way back that needs the
+//!     fewest of them;
+//!   - the legs over known cells (back to the target, and home) pulled taut into any-angle
+//!     paths ([`smooth`]: maze-cell centres and cell-side midpoints as anchors, wall and
+//!     UNKNOWN cells and the lattice's posts kept clear) and driven by pure pursuit at the
+//!     largest speed the wheel limit allows for the curvature, with the motor filter inverted
+//!     ([`pursuit`]); after two contacts a leg falls back to cell-centre waypoints;
+//!   - braking on the target and re-acquiring it (the simulator counts a return only if the
+//!     ReturningLed comes on inside the target), a look round the target spot when the ground
+//!     sensor does not fire at the end of the leg back, home reached at 0.5 (CiberRato counts
+//!     a return within 1.0), and an intermittent-contact guard on return legs.
+//!   Exploration still drives cell-centre waypoints with the PD follower (see `BENCH.md`).
+//! - `paper`: the author's final constants (spec §1.1), flood-fill clearance 2 → 0 as
 //!   the paper describes, plus these documented fixes of the original's failures: binary-heap
 //!   planners on flat arrays with a fixed tie-break ([`search`]); known/optimistic paths
 //!   recomputed only when a map cell changed state; the **post-visit trap** (an exploration goal
@@ -38,6 +59,21 @@
 //!   8 neighbour vertices: a small room such as a micromouse goal area) within 10 moves is
 //!   visited before unknown cells.
 //!
+//! Every profile counts the simulator cycles a Measures stands for from its `Time` (a real-time
+//! client can miss some; the simulator keeps applying the last command), see
+//! [`pose::PoseEstimator::update_over`]; in-process runs see one cycle per Measures, so the
+//! `paper` golden runs are unchanged.
+//!
+//! **`paper` explores unlike the original** on the Default lab (the original turned north into
+//! the first side opening and reached the target at cycle 1 527; `paper` drives straight along
+//! the y = 7 corridor and arrives at cycle 240; the return matches, 173 against 177 cycles).
+//! The flood fill's goal is the nearest UNKNOWN cell at cost ≥ 10 in the neighbour order east,
+//! west, south, north with a FIFO tie-break ([`search`]); the original re-sorted a vector open
+//! list after every expansion with `std::sort`, which orders equal costs arbitrarily, so the
+//! original's choice among the many equally near unknown cells of its first flood fill is not
+//! reproducible from the paper or the constants: our tie-break is documented and fixed instead
+//! of imitating an unstable sort. (Not reproduced; recorded as a known difference.)
+//!
 //! Depends only on `rato-types` (plus `serde` and `libm`): never on `rato-sim`, so it can see
 //! nothing but [`rato_types::Measures`]. Deterministic: no clocks, no RNG, no hash maps.
 #![warn(missing_docs)]
@@ -58,7 +94,6 @@ pub mod occupancy;
 pub mod path;
 pub mod pose;
 pub mod pursuit;
-mod recovery;
 pub mod search;
 pub mod sensing;
 pub mod smooth;

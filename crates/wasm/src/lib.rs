@@ -36,12 +36,25 @@ pub fn has_panicked() -> bool {
     PANICKED.load(Ordering::SeqCst)
 }
 
-/// The agent profiles the session registry knows, default (`paper`) first.
+/// The agent profiles the session registry knows, the recommended one first.
 #[wasm_bindgen(js_name = agentNames)]
 pub fn agent_names() -> Vec<String> {
     rato_session::names()
         .into_iter()
         .map(String::from)
+        .collect()
+}
+
+/// The one-line summary of each of [`agent_names`], in the same order (the picker's tooltips).
+#[wasm_bindgen(js_name = agentSummaries)]
+pub fn agent_summaries() -> Vec<String> {
+    rato_session::names()
+        .into_iter()
+        .map(|n| {
+            rato_session::agents::summary(n)
+                .unwrap_or_default()
+                .to_string()
+        })
         .collect()
 }
 

@@ -235,6 +235,11 @@ export function agentNames(): string[] {
   return wasm.agentNames();
 }
 
+/** One-line summary of each agent of {@link agentNames}, same order. */
+export function agentSummaries(): string[] {
+  return wasm.agentSummaries();
+}
+
 /** `[name, bit]` of each render layer. */
 export function layers(): [string, number][] {
   const names = wasm.layerNames();

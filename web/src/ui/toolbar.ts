@@ -38,8 +38,12 @@ export class Toolbar {
     private readonly app: ToolbarTarget,
     agents: string[],
     private readonly mazes: MazeSource[],
+    summaries: string[] = [],
   ) {
-    this.agent.replaceChildren(...agents.map((a) => h("option", { value: a }, a)));
+    // Each profile's one-line summary is its option's tooltip (the registry's own table).
+    this.agent.replaceChildren(
+      ...agents.map((a, i) => h("option", { value: a, title: summaries[i] ?? "" }, a)),
+    );
     this.maze.replaceChildren(...mazes.map((m) => h("option", { value: m.name }, m.name)));
     this.play.addEventListener("click", () => app.play());
     this.pause.addEventListener("click", () => app.pause());
