@@ -69,8 +69,10 @@ impl<'a> EventFile<'a> {
 pub fn run(args: Args) -> CliResult {
     let mut out = Stdout::new();
     if args.list_agents {
+        // The registry's own table: name, then its one-line summary (the default first).
         for name in agents::names() {
-            out.line(name)?;
+            let summary = agents::summary(name).unwrap_or_default();
+            out.line(format_args!("{name:12} {summary}"))?;
         }
         return out.finish();
     }
