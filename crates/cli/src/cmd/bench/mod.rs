@@ -2,10 +2,11 @@
 //! progress on stderr (indicatif), every finished run streamed to the bench file, then the
 //! per-maze table and the totals. `ratolab bench merge` joins shard files.
 //!
-//! Modules: [`manifest`] (which mazes), [`plan`] (the run list and its shards), [`runner`] (one
-//! run, with [`timing`] and [`area`] for the step times and the exploration share), [`record`]
-//! (the JSON Lines bench file), [`execute`] (the parallel runs), [`row`] / [`table`] / [`report`] (aggregation and output),
-//! [`merge`], [`out_paths`] (checked before the first run), [`progress`].
+//! Modules: [`manifest`] (which mazes), [`plan`] (the run list and its shards), [`execute`]
+//! (the parallel runs), [`runner`] (one run, with [`timing`] and [`area`] for the step times and
+//! the exploration share, [`histogram`] to aggregate the former), [`record`] (the JSON Lines
+//! bench file), [`row`] / [`table`] / [`report`] (aggregation and output), [`merge`],
+//! [`out_paths`] (checked before the first run), [`progress`].
 
 mod area;
 mod execute;
@@ -34,9 +35,9 @@ use record::{Header, MazeRef, Settings, Writer};
 
 /// The exit rule, shown by `--help`.
 const EXIT_HELP: &str = "\
-Exit status: 0 when every run was done, whatever its outcome (a failed run is a result);
-1 when a maze file could not be loaded or run, an output could not be written, or, with
---fail-on-unsuccessful, a run did not succeed; 2 for bad arguments.";
+Exit status: 0 when every run was done, whatever its outcome (an unsuccessful run is a
+result); 1 when a maze file could not be loaded or run, an output could not be written, or,
+with --fail-on-unsuccessful, a run did not succeed; 2 for bad arguments.";
 
 /// Benchmark an agent: every maze × seed, then a table per maze (success rate, collisions,
 /// median exploration and return cycles, return lower bound, return / lower bound and its 90th
