@@ -30,8 +30,8 @@
 //!   - braking on the target and re-acquiring it (the simulator counts a return only if the
 //!     ReturningLed comes on inside the target), a look round the target spot when the ground
 //!     sensor does not fire at the end of the leg back, home reached at 0.5 (CiberRato counts
-//!     a return within 1.0), and an intermittent-contact guard on return legs.
-//!   Exploration still drives cell-centre waypoints with the PD follower (see `BENCH.md`).
+//!     a return within 1.0), and an intermittent-contact guard on return legs;
+//!   - exploration still drives cell-centre waypoints with the PD follower (see `BENCH.md`).
 //! - `paper`: the author's final constants (spec §1.1), flood-fill clearance 2 → 0 as
 //!   the paper describes, plus these documented fixes of the original's failures: binary-heap
 //!   planners on flat arrays with a fixed tie-break ([`search`]); known/optimistic paths
