@@ -1,8 +1,10 @@
 //! Scenario tables for the flood fill and A* (maze, start, goal, expected length), and property
-//! tests: A* length equals BFS length on random grids; no plan crosses a WALL cell.
+//! tests: A* length equals BFS length on random grids; no plan crosses a WALL cell; `swift`'s
+//! one-search test is optimal against brute force and its incremental reuse is exact; a search
+//! window cuts only what lies outside it.
 
 use proptest::prelude::*;
-use rato_agent::astar::astar;
+use rato_agent::astar::{astar, astar_prefer_known};
 use rato_agent::flood_fill::{nearest_unknown, nearest_unknown_in, Preference};
 use rato_agent::search::moves;
 use rato_agent::{OccupancyGrid, SearchScratch, Traverse};
@@ -263,4 +265,135 @@ fn a_preference_picks_the_cheapest_goal_within_the_window() {
     };
     assert_eq!(with(4), 5);
     assert_eq!(with(0), 0);
+}
+
+/// Brute force for [`astar_prefer_known`]: breadth-first layers over optimistic cells give the
+/// shortest length; a dynamic programme over those layers gives the fewest UNKNOWN cells any
+/// shortest path can cross (the goal counts as a cell of the path, like every other one).
+fn fewest_unknown_on_a_shortest_path(
+    g: &OccupancyGrid,
+    a: usize,
+    b: usize,
+) -> Option<(usize, u32)> {
+    let (w, h) = (g.width(), g.height());
+    let n = w * h;
+    let mut dist = vec![usize::MAX; n];
+    let mut unk = vec![u32::MAX; n];
+    let cost = |i: usize| u32::from(g.state(i) == CellState::Unknown);
+    dist[a] = 0;
+    unk[a] = 0;
+    let mut layer = vec![a];
+    while !layer.is_empty() {
+        let mut next = Vec::new();
+        for &i in &layer {
+            let (x, y) = (i % w, i / w);
+            let mut nb = Vec::new();
+            if x + 1 < w {
+                nb.push(i + 1)
+            }
+            if x > 0 {
+                nb.push(i - 1)
+            }
+            if y + 1 < h {
+                nb.push(i + w)
+            }
+            if y > 0 {
+                nb.push(i - w)
+            }
+            for j in nb {
+                if j != b && g.state(j) == CellState::Wall {
+                    continue;
+                }
+                if dist[j] == usize::MAX {
+                    dist[j] = dist[i] + 1;
+                    next.push(j);
+                }
+                if dist[j] == dist[i] + 1 {
+                    unk[j] = unk[j].min(unk[i] + cost(j));
+                }
+            }
+        }
+        layer = next;
+    }
+    (dist[b] != usize::MAX).then(|| (dist[b], unk[b]))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 200, ..ProptestConfig::default() })]
+
+    /// `astar_prefer_known` is optimal against brute force: shortest, and among the shortest
+    /// the fewest UNKNOWN cells (the one-search known-versus-unknown test of `swift`).
+    #[test]
+    fn prefer_known_is_shortest_then_fewest_unknown(
+        (w, h, cells) in random_grid(), a in 0usize..576, b in 0usize..576
+    ) {
+        let g = build(w, h, &cells);
+        let (a, b) = (a % (w * h), b % (w * h));
+        let mut s = SearchScratch::default();
+        let got = astar_prefer_known(&g, a, b, 0, 0, &mut s);
+        let want = fewest_unknown_on_a_shortest_path(&g, a, b);
+        let unknown = |p: &Vec<usize>| {
+            p[1..].iter().filter(|&&c| g.state(c) == CellState::Unknown).count() as u32
+        };
+        prop_assert_eq!(got.as_ref().map(|p| (moves(p), unknown(p))), want);
+        // Its length is the plain optimistic A*'s.
+        let plain = astar(&g, a, b, Traverse::Optimistic, 0, 0, &mut s);
+        prop_assert_eq!(got.map(|p| moves(&p)), plain.map(|p| moves(&p)));
+    }
+
+    /// The incremental refresh of `swift` keeps its path while no wall lands on it: after random
+    /// walls elsewhere (and UNKNOWN cells turning GROUND), the kept path is still as short as a
+    /// search from scratch finds.
+    #[test]
+    fn a_path_no_new_wall_touches_stays_shortest(
+        (w, h, cells) in random_grid(), a in 0usize..576, b in 0usize..576,
+        changes in prop::collection::vec((0usize..576, any::<bool>()), 1..40)
+    ) {
+        let mut g = build(w, h, &cells);
+        let (a, b) = (a % (w * h), b % (w * h));
+        let mut s = SearchScratch::default();
+        let Some(path) = astar_prefer_known(&g, a, b, 0, 0, &mut s) else { return Ok(()) };
+        for (c, wall) in changes {
+            let c = c % (w * h);
+            if path.contains(&c) {
+                continue;
+            }
+            let st = if wall {
+                CellState::Wall
+            } else if g.state(c) == CellState::Unknown {
+                CellState::Ground
+            } else {
+                continue;
+            };
+            g.set_state(c, st);
+        }
+        let fresh = astar_prefer_known(&g, a, b, 0, 0, &mut s).map(|p| moves(&p));
+        prop_assert_eq!(fresh, Some(moves(&path)));
+    }
+
+    /// A search window never changes a path that lies inside it, and nothing outside is entered.
+    #[test]
+    fn the_search_window_only_cuts_what_lies_outside(
+        (w, h, cells) in random_grid(), a in 0usize..576, b in 0usize..576, m in 0isize..4
+    ) {
+        let g = build(w, h, &cells);
+        let (a, b) = (a % (w * h), b % (w * h));
+        let (ax, ay, bx, by) = ((a % w) as isize, (a / w) as isize, (b % w) as isize, (b / w) as isize);
+        let window = (ax.min(bx) - m, ay.min(by) - m, ax.max(bx) + m, ay.max(by) + m);
+        let mut s = SearchScratch::default();
+        let whole = astar(&g, a, b, Traverse::Optimistic, 0, 0, &mut s);
+        s.window = Some(window);
+        let inside = astar(&g, a, b, Traverse::Optimistic, 0, 0, &mut s);
+        if let Some(p) = &inside {
+            for &c in p {
+                prop_assert!(s.in_window((c % w) as isize, (c / w) as isize));
+            }
+            prop_assert!(whole.as_ref().is_some_and(|q| moves(q) <= moves(p)));
+        }
+        if let Some(q) = &whole {
+            if q.iter().all(|&c| s.in_window((c % w) as isize, (c / w) as isize)) {
+                prop_assert_eq!(inside.map(|p| moves(&p)), Some(moves(q)));
+            }
+        }
+    }
 }
