@@ -14,10 +14,14 @@ import { mkdirSync, writeFileSync } from "node:fs";
 import { expect, test, type Page } from "@playwright/test";
 import { assertNoErrors, boot } from "./helpers";
 
-/** far-target: ~3 750 cycles (there and back); unreachable-target: the full SimTime of 5 000. */
+/**
+ * Cycles each run must at least last (the default agent, `swift`): far-target ~3 300 there and
+ * back; unreachable-target until the agent concludes TARGET_UNREACHABLE (~4 000), at most the
+ * SimTime of 5 000.
+ */
 const RUNS = [
   { maze: "far-target", minCycles: 3000 },
-  { maze: "unreachable-target", minCycles: 5000 },
+  { maze: "unreachable-target", minCycles: 3500 },
 ];
 /** Runs after the cold one, summed into the sustained figure (~0.5–1 s each). */
 const WARM_RUNS = 4;
