@@ -128,10 +128,12 @@ for (const { maze, minCycles } of RUNS) {
     for (const r of [cold, ...warm]) expect(r.cycles).toBeGreaterThanOrEqual(minCycles);
     expect(line).toMatch(/^\d+ cycles\/s · \d+ fps$/);
     // Sanity only (the target is 5 000 / 30): a broken scheduler or renderer lands far below.
-    for (const r of [cold, sum]) {
-      expect(rates(r).cps).toBeGreaterThan(300);
-      expect(rates(r).fps).toBeGreaterThan(3);
-    }
+    // The cold run of the recommended agent lasts only ~0.4 s, most of it the engine's first
+    // optimisation of the simulator, so it may draw a single frame: it must draw one, and the
+    // frame rate is bounded on the sustained runs.
+    for (const r of [cold, sum]) expect(rates(r).cps).toBeGreaterThan(300);
+    expect(cold.frames).toBeGreaterThanOrEqual(1);
+    expect(rates(sum).fps).toBeGreaterThan(3);
     assertNoErrors(b);
   });
 }
