@@ -76,23 +76,27 @@ impl PathfinderAgent {
             && pose.position().distance(w) > self.config.sensor_offset + front + 0.25
     }
 
-    /// Recomputes the known path (else the optimistic one) from the robot to `goal` as the new
-    /// waypoint list.
-    pub(crate) fn replan_known_to(&mut self, goal: usize) {
+    /// The cell path from the robot to `goal` over known cells; when the map no longer holds a
+    /// known way (walls painted across it), the optimistic one — standing still or driving
+    /// straight at the goal would not get there either. Empty when neither exists.
+    pub(crate) fn known_else_optimistic_to(&mut self, goal: usize) -> Vec<usize> {
         let (cl, relax) = (
             &self.config.astar_clearance_cells,
             self.config.clearance_relax_cells,
         );
         let from = self.robot_cell();
-        // Known cells first; when the map no longer holds a known way (walls painted across
-        // it), the optimistic path: standing still or driving straight at the goal would not
-        // get there either.
-        let cells = [Traverse::Known, Traverse::Optimistic]
+        [Traverse::Known, Traverse::Optimistic]
             .into_iter()
             .find_map(|t| {
                 astar_with_fallback(&self.grid, from, goal, t, cl, relax, &mut self.scratch)
             })
-            .unwrap_or_default();
+            .unwrap_or_default()
+    }
+
+    /// Recomputes the known path (else the optimistic one) from the robot to `goal` as the new
+    /// waypoint list.
+    pub(crate) fn replan_known_to(&mut self, goal: usize) {
+        let cells = self.known_else_optimistic_to(goal);
         let robot = self.pose.pose.position();
         self.waypoints = self.path_waypoints(&cells, robot);
         self.exploration_cells = cells;

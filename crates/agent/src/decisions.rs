@@ -603,17 +603,7 @@ impl PathfinderAgent {
         if self.config.pursuit.is_none() {
             return;
         }
-        let (cl, relax) = (
-            &self.config.astar_clearance_cells,
-            self.config.clearance_relax_cells,
-        );
-        let from = self.robot_cell();
-        let cells = [Traverse::Known, Traverse::Optimistic]
-            .into_iter()
-            .find_map(|t| {
-                astar_with_fallback(&self.grid, from, goal, t, cl, relax, &mut self.scratch)
-            })
-            .unwrap_or_default();
+        let cells = self.known_else_optimistic_to(goal);
         let robot = self.pose.pose.position();
         let points = if self.config.wall_lines_only {
             self.path_waypoints(&cells, robot)

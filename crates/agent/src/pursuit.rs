@@ -16,6 +16,7 @@
 use rato_types::{Point, Pose};
 
 use crate::controller::{clip, heading_error_deg};
+use crate::smooth::project;
 
 /// Tunables of the pursuit follower and of the paths it is given.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -73,19 +74,6 @@ impl Default for PursuitConfig {
 pub struct Pursuit {
     path: Vec<Point>,
     seg: usize,
-}
-
-/// Closest point of segment `a`–`b` to `p`: (parameter in [0, 1], squared distance).
-fn project(p: Point, a: Point, b: Point) -> (f64, f64) {
-    let (dx, dy) = (b.x - a.x, b.y - a.y);
-    let len2 = dx * dx + dy * dy;
-    let t = if len2 > 0.0 {
-        (((p.x - a.x) * dx + (p.y - a.y) * dy) / len2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    let q = Point::new(a.x + t * dx, a.y + t * dy);
-    (t, (q.x - p.x).powi(2) + (q.y - p.y).powi(2))
 }
 
 impl Pursuit {

@@ -29,8 +29,8 @@ pub struct Posts {
     pub clearance: f64,
 }
 
-/// Distance from `p` to the segment `a`–`b`.
-fn segment_distance(p: Point, a: Point, b: Point) -> f64 {
+/// Closest point of segment `a`–`b` to `p`: (parameter in [0, 1], squared distance).
+pub(crate) fn project(p: Point, a: Point, b: Point) -> (f64, f64) {
     let (dx, dy) = (b.x - a.x, b.y - a.y);
     let len2 = dx * dx + dy * dy;
     let t = if len2 > 0.0 {
@@ -38,7 +38,13 @@ fn segment_distance(p: Point, a: Point, b: Point) -> f64 {
     } else {
         0.0
     };
-    p.distance(Point::new(a.x + t * dx, a.y + t * dy))
+    let q = Point::new(a.x + t * dx, a.y + t * dy);
+    (t, (q.x - p.x).powi(2) + (q.y - p.y).powi(2))
+}
+
+/// Distance from `p` to the segment `a`–`b`.
+fn segment_distance(p: Point, a: Point, b: Point) -> f64 {
+    project(p, a, b).1.sqrt()
 }
 
 /// Whether the segment `a`–`b` keeps the posts' clearance from every lattice vertex.
