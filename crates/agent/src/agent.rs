@@ -364,6 +364,10 @@ impl Agent for PathfinderAgent {
         self.display_origin = start.position();
     }
 
+    fn snapshot(&self) -> Option<Box<dyn Agent>> {
+        Some(Box::new(self.clone()))
+    }
+
     fn debug(&self) -> Option<AgentDebug> {
         Some(crate::debug_view::build(self, self.display_origin))
     }

@@ -33,3 +33,32 @@ fn recorded_measures_replay_to_identical_actions_and_outcome() {
     assert!(a1.iter().any(|a| a.returning_led == Some(true)));
     assert_eq!(a1.last().and_then(|a| a.end_led), Some(true));
 }
+
+/// A snapshot taken at any cycle answers the rest of the recorded Measures exactly as the agent
+/// it was copied from (every profile), so checkpoints can stand in for the agent.
+#[test]
+fn a_snapshot_steps_like_the_original() {
+    let measures: Vec<Measures> = serde_json::from_str(DEFAULT_LAB).expect("fixture parses");
+    for profile in rato_agent::PROFILES {
+        let mut a = PathfinderAgent::new((profile.build)());
+        a.start(&SimParams::default());
+        let mut copies: Vec<(usize, Box<dyn Agent>)> = Vec::new();
+        let mut expected: Vec<Actions> = Vec::new();
+        for (i, m) in measures.iter().enumerate() {
+            if i % 151 == 13 {
+                copies.push((i, a.snapshot().expect("the pathfinder can be copied")));
+            }
+            expected.push(a.step(m));
+        }
+        for (at, mut copy) in copies {
+            for (i, m) in measures.iter().enumerate().skip(at) {
+                assert_eq!(
+                    copy.step(m),
+                    expected[i],
+                    "{} from {at}, cycle {i}",
+                    profile.name
+                );
+            }
+        }
+    }
+}

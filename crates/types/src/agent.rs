@@ -50,6 +50,13 @@ pub trait Agent {
     /// agent no absolute start pose, so this must never influence a decision. Default: ignored.
     fn set_display_origin(&mut self, _start: crate::geometry::Pose) {}
 
+    /// A copy of the agent's complete state, for checkpoints and time travel: stepping the copy
+    /// with the same Measures gives the same Actions, bit for bit, as stepping `self`. `None`
+    /// (the default) when the agent cannot be copied; callers then re-simulate from the start.
+    fn snapshot(&self) -> Option<Box<dyn Agent>> {
+        None
+    }
+
     /// A cheap status (state name, estimated pose, replan count), asked for every cycle by the
     /// session for its event trace. The default derives it from [`Agent::debug`]; agents with a
     /// large map should override it.
