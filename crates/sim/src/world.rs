@@ -23,6 +23,7 @@
 //! - d(·) comes from [`PathGraph`] (see [`shortest_path`] for its method and accuracy), with
 //!   the straight-line distance standing in where it finds no path.
 
+pub mod checkpoint;
 pub mod control_loop;
 pub mod kinematics;
 pub mod latency;
@@ -38,6 +39,7 @@ pub mod simulator;
 pub mod wall_geometry;
 pub mod wall_grid;
 
+pub use checkpoint::{CheckpointMismatch, SimCheckpoint};
 pub use shortest_path::{shortest_disc_path, PathGraph, ShortestPath};
 pub use simulator::Simulator;
 
