@@ -50,6 +50,16 @@ pub fn summary(name: &str) -> Option<&'static str> {
     PROFILES.iter().find(|p| p.name == name).map(|p| p.summary)
 }
 
+/// The complete configuration of a registered agent as text (the `Debug` form of its
+/// `rato_agent::AgentConfig`, one field a line), recorded in replay files so that a changed
+/// constant can be named; `None` for an unknown name.
+pub fn config_text(name: &str) -> Option<String> {
+    if name == REACTIVE {
+        return Some(format!("{:#?}", ReactiveAgent::new()));
+    }
+    AgentConfig::profile(name).map(|c| format!("{c:#?}"))
+}
+
 /// A fresh agent by registry name.
 pub fn by_name(name: &str) -> Result<Box<dyn Agent>, UnknownAgent> {
     if name == REACTIVE {

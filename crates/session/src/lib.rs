@@ -14,19 +14,25 @@
 #![warn(missing_docs)]
 
 pub mod agents;
+pub mod checkpoint;
 pub mod digest;
 pub mod event;
 pub mod reactive;
+pub mod runfile;
 pub mod session;
 mod slot;
 pub mod stats;
 pub mod summary;
+pub mod timeline;
 mod view;
 
 pub use agents::{by_name, names, UnknownAgent};
+pub use checkpoint::{Checkpoint, RestoreError};
 pub use event::{Event, EventKind};
 pub use reactive::ReactiveAgent;
+pub use runfile::{Recorder, RunFile, RunFileError};
 pub use session::{Session, SessionError, SessionOptions};
 pub use slot::{HistorySample, IoRecord};
 pub use stats::RunStats;
 pub use summary::{RobotSummary, Summary};
+pub use timeline::{Timeline, TimelineOptions};

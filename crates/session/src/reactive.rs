@@ -71,6 +71,10 @@ impl ReactiveAgent {
 }
 
 impl Agent for ReactiveAgent {
+    fn snapshot(&self) -> Option<Box<dyn Agent>> {
+        Some(Box::new(self.clone()))
+    }
+
     fn spec(&self) -> RobotSpec {
         RobotSpec {
             name: "reactive".into(),

@@ -72,6 +72,27 @@ impl Slot {
         }
     }
 
+    /// A copy of this slot with a copy of its agent ([`Agent::snapshot`]); `None` when the
+    /// agent cannot be copied.
+    pub fn snapshot(&self) -> Option<Slot> {
+        Some(Slot {
+            id: self.id,
+            agent: self.agent.snapshot()?,
+            agent_name: self.agent_name.clone(),
+            states: self.states.clone(),
+            measures: self.measures.clone(),
+            actions: self.actions.clone(),
+            status: self.status.clone(),
+            trail: self.trail.clone(),
+            history: self.history.clone(),
+            collisions_seen: self.collisions_seen,
+            leds: self.leds,
+            targets_found: self.targets_found.clone(),
+            finished: self.finished,
+            io: self.io.clone(),
+        })
+    }
+
     /// Give the agent its measures, keep its answer (and record both if asked).
     pub fn think(&mut self, m: Measures, record: bool) -> Actions {
         let actions = self.agent.step(&m);
