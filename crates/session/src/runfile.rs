@@ -147,7 +147,7 @@ impl Recorder {
     /// Records a keyframe when the session's cycle is one (call after every step).
     pub fn observe(&mut self, session: &Session) {
         let t = session.time();
-        if t % self.interval == 0 && self.keyframes.last().is_none_or(|k| k.cycle < t) {
+        if t.is_multiple_of(self.interval) && self.keyframes.last().is_none_or(|k| k.cycle < t) {
             self.push(session);
         }
     }

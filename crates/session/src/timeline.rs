@@ -151,7 +151,7 @@ impl Timeline {
         self.horizon = t;
         self.events.extend(events);
         self.recorder.observe(&self.session);
-        if t % self.interval == 0 {
+        if t.is_multiple_of(self.interval) {
             self.take_keyframe();
         }
     }

@@ -78,6 +78,20 @@ proptest! {
     }
 }
 
+proptest! {
+    // The pathfinder profiles (a checkpoint copies the agent's whole map and planner state).
+    #![proptest_config(ProptestConfig { cases: 4, ..ProptestConfig::default() })]
+
+    #[test]
+    fn restore_then_step_equals_uninterrupted_pathfinder(
+        cols in 3usize..=5, rows in 2usize..=4, loops in 0.0f64..0.5, maze_seed in any::<u64>(),
+        seed in any::<u64>(), c in 0u32..250, k in 0u32..150,
+        agent in proptest::sample::select(rato_session::names()),
+    ) {
+        check_restore(&random_maze(cols, rows, loops, maze_seed), seed, agent, c, k);
+    }
+}
+
 #[test]
 fn a_checkpoint_of_another_run_is_refused_and_leaves_the_session_alone() {
     let maze = random_maze(4, 3, 0.1, 7);

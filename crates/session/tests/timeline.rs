@@ -84,7 +84,10 @@ fn rebuild(maze: &Maze, copyable: bool) -> Rebuild {
     Box::new(move || Ok(build(&maze, copyable)))
 }
 
-fn observed(s: &Session) -> (u32, u64, String, String) {
+/// Cycle, digest, frame and summary: what a view of the session shows.
+type Observed = (u32, u64, String, String);
+
+fn observed(s: &Session) -> Observed {
     (
         s.time(),
         s.digest(),
@@ -94,7 +97,7 @@ fn observed(s: &Session) -> (u32, u64, String, String) {
 }
 
 /// The uninterrupted run: observations at every cycle, its events and its replay digests.
-fn reference(maze: &Maze) -> (Vec<(u32, u64, String, String)>, Vec<Event>, Recorder) {
+fn reference(maze: &Maze) -> (Vec<Observed>, Vec<Event>, Recorder) {
     let mut s = build(maze, true);
     let mut rec = Recorder::new(&s, 50);
     let mut seen = vec![observed(&s)];
