@@ -29,6 +29,15 @@ pub enum Noise {
 }
 
 impl Noise {
+    /// The preset's name on the command line (`maze`, `default`, `none`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Noise::Maze => "maze",
+            Noise::Default => "default",
+            Noise::None => "none",
+        }
+    }
+
     /// Apply the preset to `params`.
     pub fn apply(self, params: &mut SimParams) {
         let reference = match self {

@@ -44,6 +44,8 @@ macro_rules! subcommands {
 subcommands! {
     /// One headless run of an agent on a lab; prints its statistics (JSON with --json).
     Run => run,
+    /// Print a .ratorun replay file's statistics, its state at a cycle, or --verify it.
+    Replay => replay,
     /// Replay scripted motor commands; print one JSON line of measures per cycle.
     Drive => drive,
     /// Validate labs, grids, parameter files and micromouse mazes; exit 1 if any is invalid.

@@ -6,5 +6,6 @@ pub mod connect;
 pub mod convert;
 pub mod drive;
 pub mod generate;
+pub mod replay;
 pub mod run;
 pub mod serve;

@@ -5,7 +5,7 @@ use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use rato_session::{agents, Event, Session, SessionError, SessionOptions};
+use rato_session::{agents, runfile, Event, Recorder, Session, SessionError, SessionOptions};
 
 use crate::error::{CliError, CliResult};
 use crate::load::MazeArgs;
@@ -27,6 +27,10 @@ pub struct Args {
     /// as JSON lines, as the run goes (without it no trace is kept).
     #[arg(long, value_name = "FILE")]
     pub events: Option<PathBuf>,
+    /// Write the run as a `.ratorun` replay file (the maze embedded, seed, agent and its
+    /// configuration, noise, statistics, a digest every 200 cycles; see `ratolab replay`).
+    #[arg(long, value_name = "FILE")]
+    pub record: Option<PathBuf>,
     /// Stop after N cycles even if SimTime is later (default: SimTime; 100 000 when SimTime
     /// is 0, untimed). SimTime itself is at most 10 000 000.
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
@@ -82,6 +86,14 @@ pub fn run(args: Args) -> CliResult {
         Some(path) => Some(EventFile::create(path)?),
         None => None,
     };
+    // Checked before the run too, so an unwritable path costs no cycle.
+    let record = match &args.record {
+        Some(path) => Some((
+            path,
+            File::create(path).map_err(|e| CliError::io(path, &e))?,
+        )),
+        None => None,
+    };
     let options = SessionOptions {
         max_cycles: args.max_cycles,
         record_events: events.is_some(),
@@ -93,15 +105,27 @@ pub fn run(args: Args) -> CliResult {
             SessionError::UnknownAgent(_) => CliError::usage(format!("error: {e}")),
             _ => CliError::failed(format!("error: {e}")),
         })?;
+    let mut recorder = record
+        .is_some()
+        .then(|| Recorder::new(&session, runfile::DEFAULT_KEYFRAME_INTERVAL));
     while !session.is_over() {
         session.step();
         if let Some(file) = &mut events {
             file.write(&session.take_events())?;
         }
+        if let Some(r) = &mut recorder {
+            r.observe(&session);
+        }
     }
     let wall_ms = started.elapsed().as_secs_f64() * 1e3;
     if let Some(file) = events {
         file.finish()?;
+    }
+    if let (Some((path, mut file)), Some(r)) = (record, recorder) {
+        let run = r.finish(&session, args.maze.noise.name(), args.max_cycles);
+        file.write_all(run.to_json().as_bytes())
+            .and_then(|()| file.write_all(b"\n"))
+            .map_err(|e| CliError::io(path, &e))?;
     }
     let mut stats = session
         .run_stats()
