@@ -3,8 +3,8 @@
 //! correction, then drive the motors.
 //!
 //! The agent works in its own frame: the start is the origin and the axes are the lab's (the
-//! compass is absolute). CiberRato never tells it its start pose, so `set_display_origin`
-//! (from `rato_types::Agent`) exists only to express the debug view in the lab frame; it never influences a decision.
+//! compass is absolute). CiberRato never tells it its start pose; its debug view is in that
+//! frame too, and the session moves it into the lab frame.
 
 use rato_types::{
     Actions, Agent, AgentDebug, AgentStatus, Measures, Point, Pose, RobotSpec, SimParams,
@@ -102,7 +102,6 @@ pub struct PathfinderAgent {
     /// Contacts during the current pursuit leg; at [`crate::decisions`]' limit the leg falls
     /// back to cell-centre waypoints and the PD follower.
     pub(crate) leg_contacts: u32,
-    display_origin: Point,
 }
 
 /// LED commands of this cycle.
@@ -165,7 +164,6 @@ impl PathfinderAgent {
             contact_replan: 0,
             leg_contacts: 0,
             target_probes: 0,
-            display_origin: Point::default(),
             config,
         }
     }
@@ -188,11 +186,6 @@ impl PathfinderAgent {
     /// The occupancy grid (agent frame).
     pub fn grid(&self) -> &OccupancyGrid {
         &self.grid
-    }
-
-    /// The display offset set by [`Agent::set_display_origin`].
-    pub fn display_origin(&self) -> Point {
-        self.display_origin
     }
 
     pub(crate) fn front(&self) -> Option<f64> {
@@ -356,28 +349,18 @@ impl Agent for PathfinderAgent {
         }
     }
 
-    /// Where the agent's origin (its start) lies in the lab, for the debug view **only**: the
-    /// estimated pose, map and paths of [`Agent::debug`] are shifted by it. The heading part is
-    /// ignored (the agent's axes are the lab's, since the compass is absolute). It never
-    /// influences a decision.
-    fn set_display_origin(&mut self, start: Pose) {
-        self.display_origin = start.position();
-    }
-
     fn snapshot(&self) -> Option<Box<dyn Agent>> {
         Some(Box::new(self.clone()))
     }
 
     fn debug(&self) -> Option<AgentDebug> {
-        Some(crate::debug_view::build(self, self.display_origin))
+        Some(crate::debug_view::build(self))
     }
 
     fn status(&self) -> Option<AgentStatus> {
-        let o = self.display_origin;
-        let p = self.pose.pose;
         Some(AgentStatus {
             state: self.state.name().to_string(),
-            estimated_pose: Some(Pose::new(p.x + o.x, p.y + o.y, p.heading)),
+            estimated_pose: Some(self.pose.pose),
             replans: self.replans,
             last_replan_reason: self.last_replan_reason.clone(),
         })

@@ -1,7 +1,7 @@
-//! The read-only debug view ([`rato_types::AgentDebug`]): map, pose, paths and state, shifted
-//! from the agent's frame into the lab frame by the display origin (display only).
+//! The read-only debug view ([`rato_types::AgentDebug`]): map, pose, paths and state, in the
+//! agent's own frame (its start at the origin); the session moves it into the lab frame.
 
-use rato_types::{AgentDebug, Point, Pose};
+use rato_types::{AgentDebug, Point};
 
 use crate::agent::PathfinderAgent;
 use crate::path::centres;
@@ -10,38 +10,27 @@ use crate::state::AgentState;
 /// Cells of margin kept around the observed part of the map.
 const VIEW_MARGIN: usize = 4;
 
-fn shift(points: &[Point], o: Point) -> Vec<Point> {
-    points
-        .iter()
-        .map(|p| Point::new(p.x + o.x, p.y + o.y))
-        .collect()
-}
-
-/// Builds the debug view of `a` with the agent origin at lab point `o`.
-pub fn build(a: &PathfinderAgent, o: Point) -> AgentDebug {
+/// Builds the debug view of `a`.
+pub fn build(a: &PathfinderAgent) -> AgentDebug {
     let g = &a.grid;
-    let p = a.pose.pose;
     AgentDebug {
         state: a.state.name().to_string(),
         states: AgentState::ALL
             .iter()
             .map(|s| s.name().to_string())
             .collect(),
-        estimated_pose: Pose::new(p.x + o.x, p.y + o.y, p.heading),
-        occupancy: Some(g.view(o, VIEW_MARGIN)),
+        estimated_pose: a.pose.pose,
+        occupancy: Some(g.view(Point::default(), VIEW_MARGIN)),
         exploration_path: match (&a.pursuit, a.state) {
             // The any-angle leg back to the target is the path being driven.
-            (Some(p), AgentState::ReturnToObjective) => shift(p.path(), o),
-            _ => shift(&centres(g, &a.exploration_cells), o),
+            (Some(p), AgentState::ReturnToObjective) => p.path().to_vec(),
+            _ => centres(g, &a.exploration_cells),
         },
-        known_path: shift(&centres(g, &a.known_cells), o),
-        unknown_path: shift(&centres(g, &a.unknown_cells), o),
-        return_path: shift(&a.return_waypoints, o),
-        target: a.objective.map(|c| {
-            let t = g.center(c);
-            Point::new(t.x + o.x, t.y + o.y)
-        }),
-        start: Some(o),
+        known_path: centres(g, &a.known_cells),
+        unknown_path: centres(g, &a.unknown_cells),
+        return_path: a.return_waypoints.clone(),
+        target: a.objective.map(|c| g.center(c)),
+        start: Some(Point::default()),
         last_replan_reason: a.last_replan_reason.clone(),
     }
 }

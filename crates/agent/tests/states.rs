@@ -207,24 +207,25 @@ fn odd_measures_never_panic() {
 }
 
 #[test]
-fn the_display_origin_shifts_the_view_but_not_the_decisions() {
-    let mut w1 = corridor_with_target();
-    let mut w2 = corridor_with_target();
+fn the_debug_view_is_in_the_agents_own_frame() {
+    let mut w = corridor_with_target();
     let mut a = PathfinderAgent::new(AgentConfig::paper());
-    let mut b = PathfinderAgent::new(AgentConfig::paper());
-    b.set_display_origin(rato_types::Pose::new(5.0, 7.0, 1.0));
-    let (mut ma, mut mb) = (w1.measures(), w2.measures());
+    let mut m = w.measures();
     for _ in 0..300 {
-        let (xa, xb) = (a.step(&ma), b.step(&mb));
-        assert_eq!(xa, xb);
-        ma = w1.step(&xa);
-        mb = w2.step(&xb);
+        let x = a.step(&m);
+        m = w.step(&x);
     }
-    let (da, db) = (a.debug().unwrap(), b.debug().unwrap());
-    assert!((db.estimated_pose.x - da.estimated_pose.x - 5.0).abs() < 1e-9);
-    assert!((db.estimated_pose.y - da.estimated_pose.y - 7.0).abs() < 1e-9);
-    assert_eq!(db.start, Some(Point::new(5.0, 7.0)));
-    let (oa, ob) = (da.occupancy.unwrap(), db.occupancy.unwrap());
-    assert_eq!(oa.cells, ob.cells);
-    assert!((ob.origin.x - oa.origin.x - 5.0).abs() < 1e-9);
+    let d = a.debug().unwrap();
+    assert_eq!(d.start, Some(Point::new(0.0, 0.0)));
+    assert_eq!(d.estimated_pose, a.estimated_pose());
+    let s = a.status().unwrap();
+    assert_eq!(s.estimated_pose, Some(a.estimated_pose()));
+    // The session moves it into the lab frame; the map keeps its cells.
+    let by = Point::new(5.0, 7.0);
+    let moved = d.clone().shifted(by);
+    assert_eq!(moved.start, Some(by));
+    assert!((moved.estimated_pose.x - d.estimated_pose.x - 5.0).abs() < 1e-9);
+    let (o, mo) = (d.occupancy.unwrap(), moved.occupancy.unwrap());
+    assert_eq!(o.cells, mo.cells);
+    assert!((mo.origin.y - o.origin.y - 7.0).abs() < 1e-9);
 }

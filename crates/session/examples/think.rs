@@ -39,9 +39,6 @@ impl Agent for Timed {
     fn debug(&self) -> Option<AgentDebug> {
         self.inner.debug()
     }
-    fn set_display_origin(&mut self, start: rato_types::Pose) {
-        self.inner.set_display_origin(start)
-    }
     fn status(&self) -> Option<AgentStatus> {
         self.inner.status()
     }

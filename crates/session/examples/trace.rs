@@ -145,13 +145,13 @@ fn trace() -> Result<(), String> {
             }
         }
         if s.time().is_multiple_of(every) {
-            let st = s.agent(0).and_then(|a| a.status());
+            let st = s.agent_status(0);
             let (state, reason) = st
                 .map(|x| (x.state, x.last_replan_reason))
                 .unwrap_or_default();
             let e = r.estimated_pose.unwrap_or(pose);
             if std::env::var_os("TRACE_PATHS").is_some() {
-                if let Some(d) = s.agent(0).and_then(|a| a.debug()) {
+                if let Some(d) = s.agent_debug(0) {
                     let fmt = |v: &[rato_types::Point]| {
                         v.iter()
                             .map(|p| format!("({:.1},{:.1})", p.x, p.y))

@@ -8,7 +8,7 @@
 
 use rato_sim::format::Maze;
 use rato_sim::world::{RobotState, SimState, Simulator};
-use rato_types::Agent;
+use rato_types::{Agent, AgentDebug, AgentStatus};
 
 use crate::agents;
 use crate::event::Event;
@@ -143,9 +143,9 @@ impl Session {
                 reason: e.to_string(),
             })?;
             agent.start(sim.params());
-            // Display only: lets the agent draw its map, pose and paths in the lab frame.
-            agent.set_display_origin(sim.robot(id).start);
             let mut slot = Slot::new(id, agent, name, n_targets);
+            // Display only: the agent's map, pose and paths are drawn in the lab frame.
+            slot.origin = sim.robot(id).start.position();
             slot.states = slot.agent.debug().map(|d| d.states).unwrap_or_default();
             slots.push(slot);
         }
@@ -230,9 +230,19 @@ impl Session {
         self.slots.len()
     }
 
-    /// The agent driving robot `index` (0-based), read-only (its debug view, for tests).
+    /// The agent driving robot `index` (0-based), read-only (its own-frame views, for tests).
     pub fn agent(&self, index: usize) -> Option<&dyn Agent> {
         self.slots.get(index).map(|s| s.agent.as_ref())
+    }
+
+    /// The debug view of robot `index`'s agent, moved into the lab frame.
+    pub fn agent_debug(&self, index: usize) -> Option<AgentDebug> {
+        self.slots.get(index).and_then(|s| s.debug())
+    }
+
+    /// The status of robot `index`'s agent now, in the lab frame.
+    pub fn agent_status(&self, index: usize) -> Option<AgentStatus> {
+        self.slots.get(index).and_then(|s| s.status_now())
     }
 
     /// The event trace so far (empty unless [`SessionOptions::record_events`]; without what

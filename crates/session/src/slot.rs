@@ -3,7 +3,7 @@
 
 use std::collections::VecDeque;
 
-use rato_types::{Actions, Agent, AgentStatus, Leds, Measures, Point, Pose};
+use rato_types::{Actions, Agent, AgentDebug, AgentStatus, Leds, Measures, Point, Pose};
 
 use crate::event::{Event, EventKind};
 
@@ -32,6 +32,9 @@ pub(crate) struct Slot {
     /// The simulator's id for this robot (its grid position, 1-based).
     pub id: u32,
     pub agent: Box<dyn Agent>,
+    /// Where the robot started in the lab: the agent's own frame has its origin there (the
+    /// debug view and status are moved by it into the lab frame).
+    pub origin: Point,
     /// Registry name of the agent (`paper`, `reactive`, …).
     pub agent_name: String,
     /// The agent's state names (from its debug view at start), display order.
@@ -57,6 +60,7 @@ impl Slot {
         Self {
             id,
             agent,
+            origin: Point::default(),
             agent_name,
             states: Vec::new(),
             measures: Measures::default(),
@@ -107,9 +111,19 @@ impl Slot {
         actions
     }
 
+    /// The agent's debug view, in the lab frame.
+    pub fn debug(&self) -> Option<AgentDebug> {
+        self.agent.debug().map(|d| d.shifted(self.origin))
+    }
+
+    /// The agent's status now, in the lab frame.
+    pub fn status_now(&self) -> Option<AgentStatus> {
+        self.agent.status().map(|s| s.shifted(self.origin))
+    }
+
     /// Compare the agent's fresh status with the previous one and log the changes.
     pub fn observe_agent(&mut self, cycle: u32, events: &mut Vec<Event>) {
-        let status = self.agent.status();
+        let status = self.status_now();
         if let (Some(old), Some(new)) = (&self.status, &status) {
             if old.state != new.state {
                 self.push(

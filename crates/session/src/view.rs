@@ -21,7 +21,7 @@ impl Session {
             .map(|g| Pose::new(g.position.x, g.position.y, g.heading_deg.to_radians()))
             .collect();
         let robots = self.slots.iter().map(|s| self.robot_view(s)).collect();
-        let debug = self.slots.first().and_then(|s| s.agent.debug());
+        let debug = self.slots.first().and_then(|s| s.debug());
         let (occupancy, paths) = match debug {
             Some(d) => {
                 let paths = [
@@ -131,7 +131,7 @@ impl Session {
                 u8::from(leds.returning),
                 u8::from(leds.end),
             ]);
-            if let Some(occ) = slot.agent.debug().and_then(|d| d.occupancy) {
+            if let Some(occ) = slot.debug().and_then(|d| d.occupancy) {
                 h.u64(occ.width as u64).u64(occ.height as u64);
                 h.f64(occ.origin.x).f64(occ.origin.y);
                 let cells: Vec<u8> = occ.cells.iter().map(|c| *c as u8).collect();

@@ -7,7 +7,7 @@
 mod common;
 
 use rato_session::{agents, Session, SessionOptions};
-use rato_types::{Actions, Agent, AgentDebug, AgentStatus, Measures, Pose, RobotSpec, SimParams};
+use rato_types::{Actions, Agent, AgentDebug, AgentStatus, Measures, RobotSpec, SimParams};
 
 /// Passes one Measures in `every` to the agent only when `keep(time)`; repeats the last
 /// Actions otherwise (motors only: LEDs are commands, not state).
@@ -39,9 +39,6 @@ impl Agent for Lossy {
     }
     fn debug(&self) -> Option<AgentDebug> {
         self.inner.debug()
-    }
-    fn set_display_origin(&mut self, start: Pose) {
-        self.inner.set_display_origin(start)
     }
     fn status(&self) -> Option<AgentStatus> {
         self.inner.status()

@@ -42,10 +42,7 @@ fn check_map(agent: &str, one_in: usize) {
         .unwrap_or_else(|e| panic!("{e}"));
     session.run_to_end();
     let pose_error = session.summary().robots[0].pose_error;
-    let debug = session
-        .agent(0)
-        .and_then(|a| a.debug())
-        .expect("the agent has a debug view");
+    let debug = session.agent_debug(0).expect("the agent has a debug view");
     let occ = debug.occupancy.expect("the agent exposes its map");
     let mut ground_in_wall = Vec::new();
     let (mut known, mut wall_cells_seen) = (0usize, 0usize);

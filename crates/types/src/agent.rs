@@ -40,15 +40,13 @@ pub trait Agent {
     /// One cycle: read the measures of cycle `m.time`, return the actions for the next cycle.
     fn step(&mut self, m: &Measures) -> Actions;
 
-    /// The agent's read-only debug view, if it has one (for renderers and tests).
+    /// The agent's read-only debug view, if it has one (for renderers and tests), in the agent's
+    /// own frame: its start at the origin, the lab's axes (CiberRato never tells an agent its
+    /// start pose). Whoever knows the start moves it into the lab frame with
+    /// [`AgentDebug::shifted`].
     fn debug(&self) -> Option<AgentDebug> {
         None
     }
-
-    /// Tells the agent where its start lies in the lab, **for the debug view only** (map, pose
-    /// and paths of [`Agent::debug`] / [`Agent::status`] in the lab frame). CiberRato gives an
-    /// agent no absolute start pose, so this must never influence a decision. Default: ignored.
-    fn set_display_origin(&mut self, _start: crate::geometry::Pose) {}
 
     /// A copy of the agent's complete state, for checkpoints and time travel: stepping the copy
     /// with the same Measures gives the same Actions, bit for bit, as stepping `self`. `None`

@@ -17,7 +17,7 @@ pub enum CellState {
     Wall = 2,
 }
 
-/// A snapshot of the agent's occupancy grid, in the lab frame.
+/// A snapshot of the agent's occupancy grid (agent frame until [`AgentDebug::shifted`]).
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct OccupancyView {
     /// Lab coordinates of the grid's bottom-left corner (cell (0, 0)'s corner).
@@ -32,8 +32,9 @@ pub struct OccupancyView {
     pub cells: Vec<CellState>,
 }
 
-/// Everything an agent exposes for observation. All positions are the agent's own estimates,
-/// expressed in the lab frame.
+/// Everything an agent exposes for observation. All positions are the agent's own estimates in
+/// its own frame (its start at the origin, the lab's axes); [`AgentDebug::shifted`] moves them
+/// into the lab frame.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct AgentDebug {
     /// Name of the current state, e.g. `EXPLORING_OBJECTIVE`.
@@ -68,12 +69,52 @@ pub struct AgentDebug {
 pub struct AgentStatus {
     /// Name of the current state, e.g. `EXPLORING_OBJECTIVE`.
     pub state: String,
-    /// Estimated pose in the lab frame, if the agent keeps one.
+    /// Estimated pose (agent frame until [`AgentStatus::shifted`]), if the agent keeps one.
     pub estimated_pose: Option<Pose>,
     /// How many times the agent has replanned so far (0 if it does not count).
     pub replans: u64,
     /// Why the agent last replanned (empty if never or not tracked).
     pub last_replan_reason: String,
+}
+
+fn shift(p: Point, by: Point) -> Point {
+    Point::new(p.x + by.x, p.y + by.y)
+}
+
+fn shift_pose(p: Pose, by: Point) -> Pose {
+    Pose::new(p.x + by.x, p.y + by.y, p.heading)
+}
+
+impl AgentDebug {
+    /// The view moved from the agent's frame into the lab frame, the agent's start lying at
+    /// `by` (the heading needs no turn: the compass gives the agent the lab's axes).
+    pub fn shifted(mut self, by: Point) -> Self {
+        self.estimated_pose = shift_pose(self.estimated_pose, by);
+        if let Some(o) = self.occupancy.as_mut() {
+            o.origin = shift(o.origin, by);
+        }
+        for path in [
+            &mut self.exploration_path,
+            &mut self.known_path,
+            &mut self.unknown_path,
+            &mut self.return_path,
+        ] {
+            for p in path.iter_mut() {
+                *p = shift(*p, by);
+            }
+        }
+        self.target = self.target.map(|t| shift(t, by));
+        self.start = self.start.map(|s| shift(s, by));
+        self
+    }
+}
+
+impl AgentStatus {
+    /// The status moved from the agent's frame into the lab frame (see [`AgentDebug::shifted`]).
+    pub fn shifted(mut self, by: Point) -> Self {
+        self.estimated_pose = self.estimated_pose.map(|p| shift_pose(p, by));
+        self
+    }
 }
 
 impl From<&AgentDebug> for AgentStatus {

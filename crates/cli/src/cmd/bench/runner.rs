@@ -82,10 +82,7 @@ pub fn run_one(
         .next()
         .ok_or_else(|| format!("{}: no robot", maze.lab))?;
     stats.lab = maze.lab.clone();
-    let map = session
-        .agent(0)
-        .and_then(|a| a.debug())
-        .and_then(|d| d.occupancy);
+    let map = session.agent_debug(0).and_then(|d| d.occupancy);
     let exploration_share = match (&maze.area, &map) {
         (Some(area), Some(map)) => Some(area.mapped_share(map)),
         _ => None,

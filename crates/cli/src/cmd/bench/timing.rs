@@ -6,7 +6,7 @@ use std::cell::RefCell;
 use std::rc::Rc;
 use std::time::Instant;
 
-use rato_types::{Actions, Agent, AgentDebug, AgentStatus, Measures, Pose, RobotSpec, SimParams};
+use rato_types::{Actions, Agent, AgentDebug, AgentStatus, Measures, RobotSpec, SimParams};
 
 use super::histogram::Histogram;
 
@@ -47,10 +47,6 @@ impl Agent for TimedAgent {
 
     fn debug(&self) -> Option<AgentDebug> {
         self.inner.debug()
-    }
-
-    fn set_display_origin(&mut self, start: Pose) {
-        self.inner.set_display_origin(start);
     }
 
     fn status(&self) -> Option<AgentStatus> {
