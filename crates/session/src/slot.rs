@@ -82,6 +82,7 @@ impl Slot {
         Some(Slot {
             id: self.id,
             agent: self.agent.snapshot()?,
+            origin: self.origin,
             agent_name: self.agent_name.clone(),
             states: self.states.clone(),
             measures: self.measures.clone(),

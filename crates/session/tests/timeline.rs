@@ -56,9 +56,6 @@ impl Agent for NoCopy {
     fn debug(&self) -> Option<AgentDebug> {
         self.0.debug()
     }
-    fn set_display_origin(&mut self, start: rato_types::Pose) {
-        self.0.set_display_origin(start)
-    }
     fn status(&self) -> Option<AgentStatus> {
         self.0.status()
     }
