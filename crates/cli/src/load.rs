@@ -109,6 +109,22 @@ pub struct MazeArgs {
     /// the maze centre (the classic convention), instead of being an error.
     #[arg(long)]
     pub default_start_goal: bool,
+    /// Scoring mode, as the official `--scoring`: 0 competitive (2016), 1 C1 control, 2 C2
+    /// mapping, 3 C3/C4 planning (default: the parameters' `ScoringMode`, else 0).
+    #[arg(long, value_name = "N", value_parser = scoring_mode)]
+    pub scoring: Option<u32>,
+}
+
+/// Parses `--scoring N`: 0 to 3 (the iris line modes 4–7 are not implemented).
+pub fn scoring_mode(s: &str) -> Result<u32, String> {
+    match s.parse::<u32>() {
+        Ok(n) if n <= rato_sim::course::MAX_SCORING_MODE => Ok(n),
+        Ok(4..=7) => Err(
+            "modes 4 to 7 (the iris line-following editions) are not implemented; use 0 to 3"
+                .into(),
+        ),
+        _ => Err("expected a scoring mode 0, 1, 2 or 3".into()),
+    }
 }
 
 impl MazeArgs {
@@ -126,6 +142,9 @@ impl MazeArgs {
         };
         let mut maze = load_maze_with(&files, &settings)?;
         self.noise.apply(&mut maze.params);
+        if let Some(mode) = self.scoring {
+            maze.params.scoring_mode = mode;
+        }
         Ok(maze)
     }
 }

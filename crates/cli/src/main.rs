@@ -54,6 +54,8 @@ subcommands! {
     Convert => convert,
     /// Run an agent over many mazes × seeds in parallel and print the results table.
     Bench => bench,
+    /// Score a course challenge offline: a C2 map or a C3/C4 path file, as the official awks.
+    Score => score,
     /// Generate a random maze (perfect maze plus loops) as Lab + Grid XML.
     Generate => generate,
     /// Serve a lab over CiberRato's UDP protocol (existing agents and the official Viewer).

@@ -4,6 +4,8 @@
 //! - [`format`]: Lab / Grid / Parameters XML and micromouse text, parsed from `&str` into
 //!   `rato-types` values with located diagnostics, and written back.
 //! - [`world`]: robots, motors, collisions, sensors with seeded noise, scoring.
+//! - [`course`]: the course challenges' reference maps (`mapping.out`, `planning.out`) and
+//!   the official offline mapping / planning scorers.
 //! - [`validate`] and [`generate`]: maze validation and random maze generation (editor support);
 //!   [`edit`]: the maze editor's lattice model, undo / redo and share codes.
 //!
@@ -12,6 +14,7 @@
 //! transcendental functions come from `libm` so both targets round alike).
 #![warn(missing_docs)]
 
+pub mod course;
 pub mod edit;
 pub mod format;
 pub mod generate;

@@ -16,8 +16,9 @@
 //!   method (same distributions, not the same numbers); the GPS offset is the official
 //!   first-run value ([`sensor::compass::official_gps_offset`]), changeable with
 //!   [`Simulator::set_gps_offset`].
-//! - Scoring modes 0 and 1 are implemented; modes 2 and 3 score as mode 0 and finish on EndLed
-//!   (their `mapping.out` / `planning.out` files are not written); the cooperative mode (§9.2),
+//! - Scoring modes 0 to 3 are implemented (modes 2 and 3 build their `mapping.out` /
+//!   `planning.out` at Time 0, [`Simulator::course_reference`]; writing them to disk is the
+//!   caller's job); the iris line modes 4–7, the cooperative mode (§9.2),
 //!   the iris line sensor (§4.7) and robot beacons are not implemented. Robot–robot collisions
 //!   are always on (no `ignoreOthers` switch).
 //! - d(·) comes from [`PathGraph`] (see [`shortest_path`] for its method and accuracy), with

@@ -3,11 +3,15 @@
 // `foo-params.xml`, or `foo.xml` / `foo.txt` alone) and classified by their content.
 import type { MazeSource } from "./client";
 
-const files = import.meta.glob(["../../../mazes/**/*.xml", "../../../mazes/**/*.txt"], {
-  query: "?raw",
-  import: "default",
-  eager: true,
-}) as Record<string, string>;
+// The course challenges (`mazes/course/`) are left out: they are listed from their manifest.
+const files = import.meta.glob(
+  ["../../../mazes/**/*.xml", "../../../mazes/**/*.txt", "!../../../mazes/course/**"],
+  {
+    query: "?raw",
+    import: "default",
+    eager: true,
+  },
+) as Record<string, string>;
 
 export type FileKind = "lab" | "grid" | "params" | "micromouse" | "unknown";
 

@@ -8,4 +8,5 @@ pub mod drive;
 pub mod generate;
 pub mod replay;
 pub mod run;
+pub mod score;
 pub mod serve;

@@ -86,6 +86,7 @@ pub fn run(args: Args) -> CliResult {
         viewer_control: args.viewer_control,
         verbose: !args.quiet,
         max_cycles: args.max_cycles,
+        reference_dir: Some(std::path::PathBuf::from(".")),
         lab_label: args
             .maze
             .lab

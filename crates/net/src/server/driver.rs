@@ -333,6 +333,9 @@ impl Driver {
             self.sim.start();
             self.clients.reset_silence();
             self.log.info("started".into());
+            if self.sim.time() == 0 {
+                self.write_references();
+            }
         }
         if self.stop_requested && self.sim.state() == SimState::Running {
             self.sim.stop();
@@ -342,6 +345,25 @@ impl Driver {
         self.stop_requested = false;
         self.send_measures();
         self.clients.update_views(&self.sim);
+    }
+
+    /// Modes 2 and 3: each robot's reference file, in robot order (the last one written wins,
+    /// as in the official simulator, where every robot writes the same file name).
+    fn write_references(&mut self) {
+        let Some(dir) = self.config.reference_dir.clone() else {
+            return;
+        };
+        for id in self.sim.robot_ids() {
+            let Some(r) = self.sim.course_reference(id) else {
+                continue;
+            };
+            let path = dir.join(r.file_name());
+            match std::fs::write(&path, r.text()) {
+                Ok(()) => self.log.info(format!("wrote {}", path.display())),
+                // As the official "Could not create mapping file": reported, the run goes on.
+                Err(e) => eprintln!("serve: error: could not write {}: {e}", path.display()),
+            }
+        }
     }
 
     fn send_measures(&mut self) {

@@ -82,6 +82,10 @@ pub struct ServeConfig {
     pub max_cycles: Option<u32>,
     /// The `lab` field of the statistics (e.g. the lab file path); empty = the lab's Name.
     pub lab_label: String,
+    /// Scoring modes 2 and 3: the folder where the reference `mapping.out` / `planning.out`
+    /// is written when the run starts (Time 0), as the official simulator writes it to its
+    /// working directory. `None` (default): not written.
+    pub reference_dir: Option<std::path::PathBuf>,
 }
 
 impl ServeConfig {
@@ -111,6 +115,7 @@ impl Default for ServeConfig {
             verbose: true,
             max_cycles: None,
             lab_label: String::new(),
+            reference_dir: None,
         }
     }
 }

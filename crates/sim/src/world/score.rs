@@ -1,6 +1,8 @@
 //! Scoring and the per-mode robot state machines (spec §9): mode 0, the 2016 competitive
 //! "visit the target and return" penalty score (lower is better) with its quirks, and mode 1,
-//! the RMI C1 "control" lap score (higher is better). Other modes score as mode 0.
+//! the RMI C1 "control" lap score (higher is better). Modes 2 and 3 (mapping, planning) use
+//! the competitive updater from P = 0, as the official simulator does (their real score is
+//! computed offline from the agent's files, [`crate::course`]); other modes score as mode 0.
 
 use super::RobotState;
 use rato_types::{Leds, SimParams};
@@ -47,6 +49,8 @@ pub struct ScoreState {
     pub control_path: Vec<(i64, i64)>,
     /// Index of the next loop cell (mode 1).
     pub next_path_index: usize,
+    /// The reference `mapping.out` / `planning.out` built at Time 0 (modes 2 and 3).
+    pub reference: Option<std::sync::Arc<crate::course::CourseReference>>,
 }
 
 /// What one cycle's score update needs to know.
@@ -74,9 +78,10 @@ pub struct ScoreInput<'a> {
 }
 
 impl ScoreState {
-    /// Initial state: P = 100 + 100·nTargets in mode 0, 0 in mode 1.
+    /// Initial state: P = 100 + 100·nTargets in mode 0 (and the modes scored as 0), 0 in
+    /// modes 1 to 3 (`cbRobot::setSimulator`).
     pub fn new(mode: u32, n_targets: usize) -> Self {
-        let penalties = if mode == 1 {
+        let penalties = if (1..=3).contains(&mode) {
             0
         } else {
             100 + 100 * n_targets as i64

@@ -7,6 +7,7 @@ use super::sensor::ground::target_at;
 use super::shortest_path::PathGraph;
 use super::wall_geometry::WallSet;
 use super::{RegisterError, RobotId, RobotState, RobotStats, RobotTruth, SimState};
+use crate::course::{CourseReference, ReferenceKind};
 use crate::format::Maze;
 use crate::world::score::{next_state, ScoreInput};
 use rato_types::{Actions, Grid, Lab, Measures, Point, Pose, RobotSpec, SimParams};
@@ -288,6 +289,13 @@ impl Simulator {
         })
     }
 
+    /// The reference `mapping.out` (mode 2) or `planning.out` (mode 3) robot `id`'s start
+    /// produced at Time 0, as the official simulator writes it then; `None` in other modes,
+    /// before the start, or for an unknown id.
+    pub fn course_reference(&self, id: RobotId) -> Option<&CourseReference> {
+        self.slot(id)?.score.reference.as_deref()
+    }
+
     /// Statistics and score of robot `id`. Panics on an id that was never registered; see
     /// [`try_stats`](Self::try_stats).
     pub fn stats(&self, id: RobotId) -> RobotStats {
@@ -431,14 +439,20 @@ impl Simulator {
                         && pos.distance(r.start.position()) <= 1.0;
                 }
             }
-            if mode == 1
-                && before == RobotState::Stopped
-                && after == RobotState::Running
-                && first_running
-            {
+            let starts = before == RobotState::Stopped && after == RobotState::Running;
+            if mode == 1 && starts && first_running {
                 let path = super::control_loop::control_loop(&self.walls, pos);
                 r.score.control_path = path;
                 r.score.next_path_index = 1;
+            }
+            if (2..=3).contains(&mode) && starts && first_running {
+                let kind = if mode == 2 {
+                    ReferenceKind::Mapping
+                } else {
+                    ReferenceKind::Planning
+                };
+                let reference = CourseReference::build(kind, &self.maze.lab, &self.walls, pos);
+                r.score.reference = Some(std::sync::Arc::new(reference));
             }
         }
     }

@@ -54,6 +54,9 @@ pub fn prepare(
                 wanted.then(|| {
                     let mut maze = load_maze_with(&e.files, &load).map_err(|e| e.to_string())?;
                     settings.noise.apply(&mut maze.params);
+                    if let Some(mode) = settings.scoring.or(e.scoring) {
+                        maze.params.scoring_mode = mode;
+                    }
                     Ok(Prepared {
                         name: e.name.clone(),
                         lab: super::maze_ref(e).lab,

@@ -21,6 +21,8 @@ pub struct Entry {
     pub files: MazeFiles,
     /// Where it was named: `MANIFEST item N` or the PATH argument (for error messages).
     pub source: String,
+    /// The maze's scoring mode (a course challenge's), unless `--scoring` overrides it.
+    pub scoring: Option<u32>,
 }
 
 /// One manifest item as written.
@@ -35,6 +37,13 @@ struct Item {
     #[serde(default)]
     #[allow(dead_code)]
     note: Option<String>,
+    /// Scoring mode 0–3 (the course challenges: 1 C1, 2 C2, 3 C3/C4).
+    #[serde(default)]
+    scoring: Option<u32>,
+    /// The rules in one paragraph (shown by the web app next to the maze); ignored here.
+    #[serde(default)]
+    #[allow(dead_code)]
+    summary: Option<String>,
 }
 
 /// Resolve `rel` against the manifest's folder, else the current directory.
@@ -63,11 +72,24 @@ pub fn from_manifest(path: &Path) -> Result<Vec<Entry>, CliError> {
         ))
     })?;
     let base = path.parent().unwrap_or(Path::new("."));
+    if let Some((k, it)) = items.iter().enumerate().find(|(_, it)| {
+        it.scoring
+            .is_some_and(|m| m > rato_sim::course::MAX_SCORING_MODE)
+    }) {
+        return Err(CliError::failed(format!(
+            "{}: error: item {} ({}): scoring mode {} is not implemented (0 to 3)",
+            path.display(),
+            k + 1,
+            it.name,
+            it.scoring.unwrap_or_default()
+        )));
+    }
     Ok(items
         .into_iter()
         .enumerate()
         .map(|(k, it)| Entry {
             source: format!("{} item {}", path.display(), k + 1),
+            scoring: it.scoring,
             name: it.name,
             files: MazeFiles {
                 lab: Some(resolve(base, &it.lab)),
@@ -173,6 +195,7 @@ fn entry_for(file: &Path, root: Option<&Path>) -> Entry {
         name,
         files,
         source: file.display().to_string(),
+        scoring: None,
     }
 }
 

@@ -97,6 +97,10 @@ pub struct Args {
     /// Exit 1 when any run did not succeed (for CI).
     #[arg(long)]
     pub fail_on_unsuccessful: bool,
+    /// Scoring mode 0–3 for every maze (as `run --scoring`; default: each maze's own, from its
+    /// manifest item or parameters).
+    #[arg(long, value_name = "N", value_parser = crate::load::scoring_mode)]
+    pub scoring: Option<u32>,
 }
 
 /// Subcommands of `bench`.
@@ -143,6 +147,7 @@ pub fn run(args: Args) -> CliResult {
         first_seed: args.first_seed,
         max_cycles: args.max_cycles,
         default_start_goal: args.default_start_goal,
+        scoring: args.scoring,
         mazes: entries.iter().map(maze_ref).collect(),
     };
     let indices = plan.indices(args.shard);

@@ -59,6 +59,9 @@ pub struct Settings {
     /// Micromouse mazes without `S` or `G` take the classic default (`--default-start-goal`).
     #[serde(default)]
     pub default_start_goal: bool,
+    /// `--scoring N` over every maze (else each maze's own: its manifest's, its parameters').
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scoring: Option<u32>,
     /// Every maze of the benchmark, in run-list order.
     pub mazes: Vec<MazeRef>,
 }
