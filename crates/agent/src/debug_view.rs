@@ -12,25 +12,26 @@ const VIEW_MARGIN: usize = 4;
 
 /// Builds the debug view of `a`.
 pub fn build(a: &PathfinderAgent) -> AgentDebug {
-    let g = &a.grid;
+    let (g, plan) = (&a.belief.grid, &a.planner);
+    let state = a.mode.state();
     AgentDebug {
-        state: a.state.name().to_string(),
+        state: state.name().to_string(),
         states: AgentState::ALL
             .iter()
             .map(|s| s.name().to_string())
             .collect(),
-        estimated_pose: a.pose.pose,
+        estimated_pose: a.belief.pose.pose,
         occupancy: Some(g.view(Point::default(), VIEW_MARGIN)),
-        exploration_path: match (&a.pursuit, a.state) {
+        exploration_path: match (a.mode.pursuit(), state) {
             // The any-angle leg back to the target is the path being driven.
             (Some(p), AgentState::ReturnToObjective) => p.path().to_vec(),
-            _ => centres(g, &a.exploration_cells),
+            _ => centres(g, &plan.exploration_cells),
         },
-        known_path: centres(g, &a.known_cells),
-        unknown_path: centres(g, &a.unknown_cells),
-        return_path: a.return_waypoints.clone(),
-        target: a.objective.map(|c| g.center(c)),
+        known_path: centres(g, &plan.known_cells),
+        unknown_path: centres(g, &plan.unknown_cells),
+        return_path: plan.return_waypoints.clone(),
+        target: a.belief.objective.map(|c| g.center(c)),
         start: Some(Point::default()),
-        last_replan_reason: a.last_replan_reason.clone(),
+        last_replan_reason: plan.last_replan_reason.clone(),
     }
 }

@@ -80,18 +80,18 @@
 
 pub mod agent;
 pub mod astar;
-pub mod blocked;
+pub mod behaviour;
+pub mod belief;
 pub mod config;
 pub mod controller;
 pub mod correction;
-mod coverage;
 mod debug_view;
-mod decisions;
 pub mod flood_fill;
 pub mod lattice;
 pub mod mapping;
 pub mod occupancy;
 pub mod path;
+pub mod planner;
 pub mod pose;
 pub mod pursuit;
 pub mod search;

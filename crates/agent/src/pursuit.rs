@@ -45,11 +45,6 @@ pub struct PursuitConfig {
     pub arrive_min_speed: f64,
     /// Invert the motor filter (see the module docs). Default true.
     pub invert_motor_filter: bool,
-    /// Drive exploration legs with the pursuit too (their waypoints pulled taut the same way),
-    /// not only the legs over known cells. Default false: measured worse on the micromouse
-    /// sample (collisions and false walls while replanning every cycle near walls; see
-    /// `crates/agent/BENCH.md`).
-    pub explore: bool,
 }
 
 impl Default for PursuitConfig {
@@ -64,7 +59,6 @@ impl Default for PursuitConfig {
             arrive_gain: 0.3,
             arrive_min_speed: 0.03,
             invert_motor_filter: true,
-            explore: false,
         }
     }
 }

@@ -1,0 +1,150 @@
+//! The [`Belief`]: what the agent holds true about the world — its pose, the occupancy map,
+//! the ground it has swept, where its start and the target are, and the time it was given.
+//! Updated once per cycle from the [`Percept`]; the behaviour states read it, and mark it only
+//! where the paper's rules say (a probed cell, a wall painted across a blocked path).
+
+use std::collections::VecDeque;
+
+use rato_types::Point;
+
+use crate::config::AgentConfig;
+use crate::correction::Correction;
+use crate::mapping;
+use crate::occupancy::OccupancyGrid;
+use crate::pose::PoseEstimator;
+use crate::sensing::{Percept, LEFT, RIGHT};
+
+/// The agent's belief about itself and the maze (agent frame: start at the origin).
+#[derive(Debug, Clone)]
+pub struct Belief {
+    /// The pose filter.
+    pub pose: PoseEstimator,
+    /// The occupancy grid.
+    pub grid: OccupancyGrid,
+    /// Side-wall position correction (its streak counter).
+    pub correction: Correction,
+    /// Ground coverage: cells the ground sensor has swept (see [`Self::cover`]).
+    pub covered: Vec<bool>,
+    /// The grid cell of the start.
+    pub start_cell: usize,
+    /// The grid cell where the ground sensor found the target, once found.
+    pub objective: Option<usize>,
+    /// The position where it fired.
+    pub objective_point: Option<Point>,
+    /// The run's time limit (cycles; 0 = none), from the simulator's parameters.
+    pub sim_time: u32,
+    /// Estimated headings of the last cycles (newest last), as long as the longest IR filter.
+    recent_headings: VecDeque<f64>,
+}
+
+impl Belief {
+    /// Nothing known yet: an all-UNKNOWN grid round the start.
+    pub fn new(c: &AgentConfig) -> Self {
+        let grid = OccupancyGrid::around_start(
+            c.grid_half_width_units,
+            c.grid_half_height_units,
+            c.cells_per_unit,
+            c.wall_margin,
+        );
+        let start_cell = grid.index_of(Point::new(1e-9, 1e-9)).unwrap_or(0);
+        Self {
+            pose: PoseEstimator::new(),
+            grid,
+            correction: Correction::default(),
+            covered: Vec::new(),
+            start_cell,
+            objective: None,
+            objective_point: None,
+            sim_time: 0,
+            recent_headings: VecDeque::new(),
+        }
+    }
+
+    /// One cycle's update: the pose filter over the cycles the Measures stands for, then the
+    /// map (paper §VI) and the ground coverage.
+    pub fn update(&mut self, p: &Percept, c: &AgentConfig) {
+        self.pose.update_over(p.cycles, p.bumped, p.compass);
+        let distances = if self.turning_fast(c) {
+            p.latest
+        } else {
+            p.distance
+        };
+        mapping::integrate(&mut self.grid, self.pose.pose, &distances, c);
+        self.cover(c);
+    }
+
+    /// After the decision: side-wall centring and, while moving, lattice localisation.
+    pub fn localise(&mut self, p: &Percept, c: &AgentConfig, moving: bool) {
+        let square = c.square_size;
+        self.correction.update(
+            &mut self.pose.pose,
+            p.distance[LEFT],
+            p.distance[RIGHT],
+            square,
+            &c.correction,
+        );
+        if let (Some(lc), true) = (c.lattice, moving) {
+            crate::lattice::update(
+                &mut self.pose.pose,
+                &p.distance,
+                &c.ir_angles_deg,
+                square,
+                &lc,
+            );
+        }
+    }
+
+    /// The robot's estimated position.
+    pub fn robot(&self) -> Point {
+        self.pose.pose.position()
+    }
+
+    /// The grid cell under the robot's estimated position (the start cell off the grid).
+    pub fn robot_cell(&self) -> usize {
+        self.grid.index_of(self.robot()).unwrap_or(self.start_cell)
+    }
+
+    /// Whether the heading turned more than [`AgentConfig::raw_mapping_turn_deg`] over the IR
+    /// filter window (records this cycle's heading).
+    fn turning_fast(&mut self, c: &AgentConfig) -> bool {
+        let window = c.ir_filter_sizes.iter().copied().max().unwrap_or(1);
+        self.recent_headings.push_back(self.pose.pose.heading);
+        while self.recent_headings.len() > window.max(1) {
+            self.recent_headings.pop_front();
+        }
+        let Some(limit) = c.raw_mapping_turn_deg else {
+            return false;
+        };
+        let now = self.pose.pose.heading;
+        self.recent_headings.iter().any(|&h| {
+            let d = libm::remainder(now - h, std::f64::consts::TAU);
+            d.abs().to_degrees() > limit
+        })
+    }
+
+    /// Marks the cells within [`AgentConfig::coverage_radius`] of the robot centre as covered
+    /// (swept by the ground sensor).
+    fn cover(&mut self, c: &AgentConfig) {
+        if !c.coverage {
+            return;
+        }
+        let n_cells = self.grid.width() * self.grid.height();
+        if self.covered.len() != n_cells {
+            self.covered = vec![false; n_cells];
+        }
+        let p = self.robot();
+        let r = c.coverage_radius;
+        let cs = self.grid.cell_size();
+        let n = (r / cs).ceil() as i32 + 1;
+        for dy in -n..=n {
+            for dx in -n..=n {
+                let q = Point::new(p.x + dx as f64 * cs, p.y + dy as f64 * cs);
+                if let Some(idx) = self.grid.index_of(q) {
+                    if self.grid.center(idx).distance(p) <= r {
+                        self.covered[idx] = true;
+                    }
+                }
+            }
+        }
+    }
+}
