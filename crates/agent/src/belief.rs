@@ -23,7 +23,7 @@ pub struct Belief {
     pub grid: OccupancyGrid,
     /// Side-wall position correction (its streak counter).
     pub correction: Correction,
-    /// Ground coverage: cells the ground sensor has swept (see [`Self::cover`]).
+    /// Ground coverage: cells the ground sensor has swept (see [`AgentConfig::coverage`]).
     pub covered: Vec<bool>,
     /// The grid cell of the start.
     pub start_cell: usize,

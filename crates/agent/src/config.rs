@@ -147,7 +147,7 @@ pub struct AgentConfig {
     /// TARGET_UNREACHABLE (spurious wall rings from over-marked arcs wash out meanwhile).
     /// Default 3.
     pub unreachable_confirm_probes: u32,
-    /// The blocked-path guard ([`crate::blocked`]): paint the wall the front sensor or bumper
+    /// The blocked-path guard (`behaviour::guards`): paint the wall the front sensor or bumper
     /// reports across a waypoint ahead, and replan return paths (fix). Default true.
     pub blocked_path_guard: bool,
     /// Cycles without moving 0.5 units in an exploring state before the robot stops to look

@@ -3,14 +3,15 @@
 //! It explores an unknown maze until its ground sensor finds the target area, makes sure it
 //! knows the best way back (the known-versus-unknown path test), and returns to its start.
 //!
-//! Module map: [`config`] (every constant, named profiles), [`sensing`] (IR mean filters),
-//! [`pose`] (motor-model dead reckoning on the compass heading), [`occupancy`] and [`mapping`]
-//! (the evidence grid and its ray filling), [`search`], [`flood_fill`] and [`astar`] (planners),
-//! [`path`] (waypoint discretisation), [`smooth`] (any-angle paths pulled taut over known
-//! cells) and [`pursuit`] (the speed-profile follower), [`controller`] (PD follower, rotation,
-//! reflex),
-//! [`correction`] (side-wall centring), [`state`] and the private state machine, [`agent`]
-//! (the [`rato_types::Agent`] implementation) and the debug view.
+//! One cycle ([`agent`]): the Measures are read once into a [`sensing::Percept`]; the
+//! [`belief::Belief`] (pose filter [`pose`], occupancy grid [`occupancy`] filled by [`mapping`],
+//! ground coverage, side-wall [`correction`] and [`lattice`] localisation) is updated from it;
+//! the current [`behaviour::Mode`] — a state of the paper's machine carrying its own data —
+//! decides, asking the [`planner::Planner`] for paths (planners [`search`], [`flood_fill`],
+//! [`astar`]; waypoints [`path`]; any-angle paths [`smooth`]) and driving them with the PD
+//! follower ([`controller`]) or pure pursuit ([`pursuit`]); the reverse reflex and the
+//! corrections follow. [`config`] holds every constant and the profile table; [`state`] the
+//! state names. No module depends on the agent type itself except [`agent`] and the debug view.
 //!
 //! ## Profiles ([`AgentConfig::profile`], one table: [`PROFILES`])
 //! - `swift` (recommended, the default of the CLI and the web app): `tuned`'s mapping and
@@ -39,7 +40,7 @@
 //!   inside the robot's own maze cell gave an empty waypoint list, so the original stood or
 //!   oscillated forever) is turned into an in-place look-around after which unseen cells of that
 //!   cell get a wall observation; a stuck guard (no progress for 60 cycles → look around); the
-//!   blocked-path guard ([`blocked`]: a wall seen or bumped across the next waypoint is painted
+//!   blocked-path guard (`behaviour::guards`: a wall seen or bumped across the next waypoint is painted
 //!   and return paths are replanned — the original never replanned them); the reflex never
 //!   reverses into a wall behind; an empty known path never counts as best; and the terminal
 //!   state TARGET_UNREACHABLE once nothing is left to explore (after look-arounds and a

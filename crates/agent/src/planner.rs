@@ -44,7 +44,9 @@ impl Planner {
     /// Bounds this cycle's searches to the observed map plus
     /// [`AgentConfig::search_margin_cells`].
     pub fn begin_cycle(&mut self, b: &Belief, c: &AgentConfig) {
-        self.scratch.window = c.search_margin_cells.and_then(|m| b.grid.observed_window(m));
+        self.scratch.window = c
+            .search_margin_cells
+            .and_then(|m| b.grid.observed_window(m));
     }
 
     /// Logs a replan.

@@ -3,11 +3,11 @@
 //! [`Percept`] and the [`Belief`], asks the [`Planner`] for paths, and returns the next mode and
 //! the motor powers (LED commands in [`Leds`]).
 //!
-//! - [`exploring`]: EXPLORING_OBJECTIVE and EXPLORING_FINAL_PATH (flood fill and the
+//! - `exploring`: EXPLORING_OBJECTIVE and EXPLORING_FINAL_PATH (flood fill and the
 //!   known-versus-unknown test, probes in place);
-//! - [`returning`]: the legs back to the target and home, PREPARE_TO_RETURN;
-//! - [`guards`]: the stuck, blocked-path and contact guards;
-//! - [`drive`]: the waypoint follower shared by all states.
+//! - `returning`: the legs back to the target and home, PREPARE_TO_RETURN;
+//! - `guards`: the stuck, blocked-path and contact guards;
+//! - `drive`: the waypoint follower shared by all states.
 
 mod drive;
 mod exploring;
