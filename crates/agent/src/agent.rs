@@ -32,7 +32,10 @@ impl PathfinderAgent {
     /// A fresh agent with the given constants, in STOPPED at its own origin.
     pub fn new(config: AgentConfig) -> Self {
         Self {
-            senses: Senses::new(config.ir_filter_sizes, config.ir_infinite_distance),
+            senses: Senses::new(
+                config.sensing.ir_filter_sizes,
+                config.sensing.ir_infinite_distance,
+            ),
             belief: Belief::new(&config),
             planner: Planner::default(),
             mode: Mode::Stopped,
@@ -84,7 +87,7 @@ impl Agent for PathfinderAgent {
     fn spec(&self) -> RobotSpec {
         RobotSpec {
             name: "pathfinder".into(),
-            ir_angles_deg: self.config.ir_angles_deg,
+            ir_angles_deg: self.config.sensing.ir_angles_deg,
         }
     }
 
@@ -123,7 +126,7 @@ impl Agent for PathfinderAgent {
         self.mode = mode;
         self.belief.localise(&p, &self.config, moving);
 
-        let max = self.config.max_speed;
+        let max = self.config.control.max_speed;
         let (l, r) = (clip(l, max), clip(r, max));
         self.belief.pose.commanded(l, r, moving);
         Actions {

@@ -23,7 +23,7 @@ pub struct Belief {
     pub grid: OccupancyGrid,
     /// Side-wall position correction (its streak counter).
     pub correction: Correction,
-    /// Ground coverage: cells the ground sensor has swept (see [`AgentConfig::coverage`]).
+    /// Ground coverage: cells the ground sensor has swept (see [`crate::config::AgentConfig::coverage`]).
     pub covered: Vec<bool>,
     /// The grid cell of the start.
     pub start_cell: usize,
@@ -41,10 +41,10 @@ impl Belief {
     /// Nothing known yet: an all-UNKNOWN grid round the start.
     pub fn new(c: &AgentConfig) -> Self {
         let grid = OccupancyGrid::around_start(
-            c.grid_half_width_units,
-            c.grid_half_height_units,
-            c.cells_per_unit,
-            c.wall_margin,
+            c.mapping.grid_half_width_units,
+            c.mapping.grid_half_height_units,
+            c.mapping.cells_per_unit,
+            c.mapping.wall_margin,
         );
         let start_cell = grid.index_of(Point::new(1e-9, 1e-9)).unwrap_or(0);
         Self {
@@ -75,19 +75,19 @@ impl Belief {
 
     /// After the decision: side-wall centring and, while moving, lattice localisation.
     pub fn localise(&mut self, p: &Percept, c: &AgentConfig, moving: bool) {
-        let square = c.square_size;
+        let square = c.mapping.square_size;
         self.correction.update(
             &mut self.pose.pose,
             p.distance[LEFT],
             p.distance[RIGHT],
             square,
-            &c.correction,
+            &c.localisation.correction,
         );
-        if let (Some(lc), true) = (c.lattice, moving) {
+        if let (Some(lc), true) = (c.localisation.lattice, moving) {
             crate::lattice::update(
                 &mut self.pose.pose,
                 &p.distance,
-                &c.ir_angles_deg,
+                &c.sensing.ir_angles_deg,
                 square,
                 &lc,
             );
@@ -104,15 +104,15 @@ impl Belief {
         self.grid.index_of(self.robot()).unwrap_or(self.start_cell)
     }
 
-    /// Whether the heading turned more than [`AgentConfig::raw_mapping_turn_deg`] over the IR
+    /// Whether the heading turned more than [`crate::config::SensingConfig::raw_mapping_turn_deg`] over the IR
     /// filter window (records this cycle's heading).
     fn turning_fast(&mut self, c: &AgentConfig) -> bool {
-        let window = c.ir_filter_sizes.iter().copied().max().unwrap_or(1);
+        let window = c.sensing.ir_filter_sizes.iter().copied().max().unwrap_or(1);
         self.recent_headings.push_back(self.pose.pose.heading);
         while self.recent_headings.len() > window.max(1) {
             self.recent_headings.pop_front();
         }
-        let Some(limit) = c.raw_mapping_turn_deg else {
+        let Some(limit) = c.sensing.raw_mapping_turn_deg else {
             return false;
         };
         let now = self.pose.pose.heading;
@@ -122,10 +122,10 @@ impl Belief {
         })
     }
 
-    /// Marks the cells within [`AgentConfig::coverage_radius`] of the robot centre as covered
+    /// Marks the cells within [`crate::config::CoverageConfig::radius`] of the robot centre as covered
     /// (swept by the ground sensor).
     fn cover(&mut self, c: &AgentConfig) {
-        if !c.coverage {
+        if !c.coverage.enabled {
             return;
         }
         let n_cells = self.grid.width() * self.grid.height();
@@ -133,7 +133,7 @@ impl Belief {
             self.covered = vec![false; n_cells];
         }
         let p = self.robot();
-        let r = c.coverage_radius;
+        let r = c.coverage.radius;
         let cs = self.grid.cell_size();
         let n = (r / cs).ceil() as i32 + 1;
         for dy in -n..=n {

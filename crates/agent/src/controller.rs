@@ -25,7 +25,7 @@ pub fn heading_error_deg(pose: Pose, target: Point) -> f64 {
 }
 
 /// The PD point follower. Its derivative memory is kept across waypoints and states unless
-/// [`AgentConfig::reset_derivative`] asks for a reset (the caller calls [`Pd::reset`]).
+/// [`crate::config::ControlConfig::reset_derivative`] asks for a reset (the caller calls [`Pd::reset`]).
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Pd {
     last_error: f64,
@@ -39,14 +39,14 @@ impl Pd {
 
     /// Motor powers (left, right) driving `pose` toward `target`, clipped to ±max_speed.
     pub fn follow(&mut self, pose: Pose, target: Point, c: &AgentConfig) -> (f64, f64) {
-        let e = heading_error_deg(pose, target) / c.norm_factor;
+        let e = heading_error_deg(pose, target) / c.control.norm_factor;
         // The original's integral term had KI = 0 (and a lower clip of −0.28 through a macro
         // quirk): it never contributed, so it is not modelled.
-        let corr = c.kp * e + c.kd * (e - self.last_error);
+        let corr = c.control.kp * e + c.control.kd * (e - self.last_error);
         self.last_error = e;
         (
-            clip(c.base_speed - corr, c.max_speed),
-            clip(c.base_speed + corr, c.max_speed),
+            clip(c.control.base_speed - corr, c.control.max_speed),
+            clip(c.control.base_speed + corr, c.control.max_speed),
         )
     }
 }
@@ -54,10 +54,10 @@ impl Pd {
 /// In-place rotation toward `target`: (left, right, done). Done when |error| ≤ the tolerance.
 pub fn rotate_toward(pose: Pose, target: Point, c: &AgentConfig) -> (f64, f64, bool) {
     let err = heading_error_deg(pose, target);
-    if err.abs() <= c.rotate_tolerance_deg {
+    if err.abs() <= c.control.rotate_tolerance_deg {
         return (0.0, 0.0, true);
     }
-    let v = clip(err * c.rotate_gain, c.max_speed);
+    let v = clip(err * c.control.rotate_gain, c.control.max_speed);
     (-v, v, false)
 }
 
@@ -70,14 +70,14 @@ pub fn reverse_reflex(
     bumped: bool,
     c: &AgentConfig,
 ) -> Option<(f64, f64)> {
-    let near = front.is_some_and(|d| d <= c.reverse_distance);
+    let near = front.is_some_and(|d| d <= c.control.reverse_distance);
     if !(near || bumped) {
         return None;
     }
-    if back.is_some_and(|d| d <= c.reverse_distance + 0.1) {
+    if back.is_some_and(|d| d <= c.control.reverse_distance + 0.1) {
         return Some((0.0, 0.0));
     }
-    Some((c.reverse_power, c.reverse_power))
+    Some((c.control.reverse_power, c.control.reverse_power))
 }
 
 /// Clamps `v` to ±`max` (NaN becomes 0).

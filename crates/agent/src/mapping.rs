@@ -18,28 +18,28 @@ pub fn integrate(
     distances: &[Option<f64>; NUM_IR_SENSORS],
     config: &AgentConfig,
 ) {
-    let points = config.ray_points.max(2);
+    let points = config.mapping.ray_points.max(2);
     let mut touched: Vec<usize> = Vec::with_capacity(16);
     for (i, d) in distances.iter().enumerate() {
         let Some(d) = d.filter(|d| d.is_finite() && *d >= 0.0) else {
             continue;
         };
-        let bearing = pose.heading + config.ir_angles_deg[i].to_radians();
+        let bearing = pose.heading + config.sensing.ir_angles_deg[i].to_radians();
         let origin = Point::new(
-            pose.x + config.sensor_offset * libm::cos(bearing),
-            pose.y + config.sensor_offset * libm::sin(bearing),
+            pose.x + config.sensing.sensor_offset * libm::cos(bearing),
+            pose.y + config.sensing.sensor_offset * libm::sin(bearing),
         );
-        for off in config.ray_offsets_deg {
+        for off in config.mapping.ray_offsets_deg {
             let dir = bearing + off.to_radians();
             let (c, s) = (libm::cos(dir), libm::sin(dir));
-            let hit = d < config.ray_range;
-            let len = if hit { d } else { config.ray_range };
+            let hit = d < config.mapping.ray_range;
+            let len = if hit { d } else { config.mapping.ray_range };
             touched.clear();
             let end_point = Point::new(origin.x + len * c, origin.y + len * s);
             if let Some(end) = grid.index_of(end_point) {
                 if hit
-                    && config.wall_lines_only
-                    && !near_lattice_line(end_point, config.square_size)
+                    && config.mapping.wall_lines_only
+                    && !near_lattice_line(end_point, config.mapping.square_size)
                 {
                     // Not a possible wall position: free up to here, nothing learnt at the end.
                 } else if hit {
@@ -83,7 +83,7 @@ pub fn visit_body(grid: &mut OccupancyGrid, pose: Pose, config: &AgentConfig) {
     if let Some(idx) = grid.index_of(pose.position()) {
         grid.visit(idx);
     }
-    if !config.mark_footprint {
+    if !config.mapping.mark_footprint {
         return;
     }
     let r = 0.25;
@@ -109,7 +109,7 @@ mod tests {
     #[test]
     fn a_near_front_reading_paints_wall_ahead_and_ground_before() {
         let c = AgentConfig::paper();
-        let mut g = OccupancyGrid::around_start(4.0, 4.0, 4, c.wall_margin);
+        let mut g = OccupancyGrid::around_start(4.0, 4.0, 4, c.mapping.wall_margin);
         // Facing +x, front sensor (index 1) sees a wall 0.4 ahead: face at x = 0.9.
         integrate(&mut g, Pose::default(), &[None, Some(0.4), None, None], &c);
         let wall = g.index_of(Point::new(0.91, 0.0)).unwrap();
@@ -127,7 +127,7 @@ mod tests {
     #[test]
     fn a_far_reading_marks_ground_up_to_the_range() {
         let c = AgentConfig::paper();
-        let mut g = OccupancyGrid::around_start(4.0, 4.0, 4, c.wall_margin);
+        let mut g = OccupancyGrid::around_start(4.0, 4.0, 4, c.mapping.wall_margin);
         integrate(&mut g, Pose::default(), &[None, Some(2.5), None, None], &c);
         let end = g.index_of(Point::new(1.45, 0.0)).unwrap();
         assert_eq!(g.state(end), CellState::Ground);

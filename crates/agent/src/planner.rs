@@ -42,9 +42,10 @@ pub struct Planner {
 
 impl Planner {
     /// Bounds this cycle's searches to the observed map plus
-    /// [`AgentConfig::search_margin_cells`].
+    /// [`crate::config::PlanningConfig::search_margin_cells`].
     pub fn begin_cycle(&mut self, b: &Belief, c: &AgentConfig) {
         self.scratch.window = c
+            .planning
             .search_margin_cells
             .and_then(|m| b.grid.observed_window(m));
     }
@@ -67,7 +68,10 @@ impl Planner {
         to: usize,
         t: Traverse,
     ) -> Option<Vec<usize>> {
-        let (cl, relax) = (&c.astar_clearance_cells, c.clearance_relax_cells);
+        let (cl, relax) = (
+            &c.planning.astar_clearance_cells,
+            c.planning.clearance_relax_cells,
+        );
         astar_with_fallback(&b.grid, from, to, t, cl, relax, &mut self.scratch)
     }
 
@@ -101,7 +105,7 @@ impl Planner {
             return;
         }
         self.paths_revision = Some(b.grid.revision());
-        if c.prefer_known_paths {
+        if c.planning.prefer_known_paths {
             self.refresh_paths_prefer_known(b, c, obj);
             return;
         }
@@ -119,7 +123,10 @@ impl Planner {
     /// (the best way back is proven), else the known path is left empty and the first UNKNOWN
     /// cell of the optimistic one is the next goal.
     fn refresh_paths_prefer_known(&mut self, b: &Belief, c: &AgentConfig, obj: usize) {
-        let (cl, relax) = (&c.astar_clearance_cells, c.clearance_relax_cells);
+        let (cl, relax) = (
+            &c.planning.astar_clearance_cells,
+            c.planning.clearance_relax_cells,
+        );
         let g = &b.grid;
         // Incremental: the current path stays the shortest optimistic one until a cell on it
         // stops being passable (a wall seen within its clearance) or a wall anywhere is undone
@@ -164,7 +171,7 @@ impl Planner {
     }
 
     /// The time-left check (paper §VII-G): whether the cycles left no longer cover the known
-    /// way to the objective and back, at [`AgentConfig::cycles_per_square`].
+    /// way to the objective and back, at [`crate::config::PlanningConfig::cycles_per_square`].
     pub fn out_of_time(&mut self, b: &Belief, c: &AgentConfig, now: u32) -> bool {
         if b.sim_time == 0 {
             return false;
@@ -175,24 +182,24 @@ impl Planner {
         if stale {
             let n = moves(&self.path_to_objective(b, c));
             self.to_objective = Some((now, n));
-            if c.prefer_known_paths {
+            if c.planning.prefer_known_paths {
                 // The one-search test leaves the known path empty until it is proven: measure
                 // the known way back here, at the time check's own pace.
                 self.known_return_moves = self.known_return_length(b, c);
             }
         }
         let to_obj = self.to_objective.map_or(0, |(_, n)| n);
-        let known = if c.prefer_known_paths && self.known_cells.is_empty() {
+        let known = if c.planning.prefer_known_paths && self.known_cells.is_empty() {
             self.known_return_moves
         } else {
             moves(&self.known_cells)
         };
         let required = (known + to_obj) as f64 / c.cells_per_square();
         let remaining = b.sim_time.saturating_sub(now) as f64;
-        remaining / c.cycles_per_square < required
+        remaining / c.planning.cycles_per_square < required
     }
 
-    /// Ground coverage (fix, see [`AgentConfig::coverage`]): the ground sensor has a footprint
+    /// Ground coverage (fix, see [`crate::config::AgentConfig::coverage`]): the ground sensor has a footprint
     /// (it fires only while the robot centre is within 0.5 of the target centre), so a target
     /// off the maze-cell centres (micromouse: on the central post point of the goal area) is
     /// found only if the robot centre passes over it. The path to the nearest uncovered cell
@@ -204,12 +211,12 @@ impl Planner {
         c: &AgentConfig,
         max_cost: u32,
     ) -> Option<Vec<usize>> {
-        if !c.coverage || b.covered.is_empty() {
+        if !c.coverage.enabled || b.covered.is_empty() {
             return None;
         }
         let (grid, covered, w) = (&b.grid, &b.covered, b.grid.width());
-        let gc = c.coverage_goal_clearance_cells;
-        let (vertices, square) = (c.coverage_vertices_only, c.square_size);
+        let gc = c.coverage.goal_clearance_cells;
+        let (vertices, square) = (c.coverage.vertices_only, c.mapping.square_size);
         let near_vertex = |p: Point| {
             let half = square / 2.0;
             let off = |v: f64| (v - half - libm::round((v - half) / square) * square).abs();
@@ -254,8 +261,8 @@ impl Planner {
         nearest_uncovered(
             grid,
             b.robot_cell(),
-            c.coverage_path_clearance_cells,
-            c.clearance_relax_cells,
+            c.coverage.path_clearance_cells,
+            c.planning.clearance_relax_cells,
             max_cost,
             &goal,
             &mut self.scratch,

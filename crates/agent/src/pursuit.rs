@@ -27,7 +27,7 @@ pub struct PursuitConfig {
     /// cell while the real face is 0.9 away; wall ends are kept off by the posts' clearance.
     pub clearance: f64,
     /// Clearance of a leg from the maze lattice's vertices (wall posts), when walls lie on the
-    /// lattice ([`crate::config::AgentConfig::wall_lines_only`]), units: the radius, the post's
+    /// lattice ([`crate::config::MappingConfig::wall_lines_only`]), units: the radius, the post's
     /// half diagonal (0.14) and a margin. Default 0.8.
     pub post_clearance: f64,
     /// Look-ahead distance along the path, units. Default 0.8.

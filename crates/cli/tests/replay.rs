@@ -63,7 +63,7 @@ fn record_then_replay_verify_and_at() {
 fn verify_names_the_first_diverging_keyframe_after_an_agent_change() {
     // What an older build, whose `swift` had another waypoint radius, recorded.
     let mut config = AgentConfig::profile("swift").unwrap_or_else(|| panic!("no swift"));
-    config.waypoint_reached *= 1.5;
+    config.control.waypoint_reached *= 1.5;
     let maze = rato_sim::format::default_maze();
     let agent = Box::new(PathfinderAgent::new(config.clone()));
     let mut s = Session::with_options(

@@ -123,7 +123,7 @@ fn an_edited_seed_diverges_at_a_named_keyframe() {
 fn verify_detects_a_changed_agent_constant() {
     // A build whose `swift` had another wall margin recorded this run.
     let mut config = AgentConfig::profile("swift").unwrap_or_else(|| panic!("no swift"));
-    config.wall_margin *= 2.0;
+    config.mapping.wall_margin *= 2.0;
     let agent: Box<dyn Agent> = Box::new(PathfinderAgent::new(config.clone()));
     let options = SessionOptions {
         max_cycles: Some(400),

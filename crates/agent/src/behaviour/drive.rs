@@ -26,9 +26,9 @@ impl Ctx<'_> {
     pub fn follow(&mut self) -> Cmd {
         let pos = self.robot();
         while let Some(&w) = self.d.waypoints.first() {
-            if pos.distance(w) < self.c.waypoint_reached {
+            if pos.distance(w) < self.c.control.waypoint_reached {
                 self.d.waypoints.remove(0);
-                if self.c.reset_derivative {
+                if self.c.control.reset_derivative {
                     self.d.pd.reset();
                 }
             } else {

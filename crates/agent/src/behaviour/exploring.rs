@@ -35,7 +35,7 @@ pub(super) fn objective(cx: &mut Ctx, mut s: Search) -> (Mode, Cmd) {
     blocked_ahead(cx);
     if let Some(reason) = replan_trigger(cx) {
         cx.replanned(reason);
-        let local = cx.c.coverage_local_cells;
+        let local = cx.c.coverage.local_cells;
         if local > 0 {
             if let Some(cells) = cx.plan.coverage_path(cx.b, cx.c, local) {
                 take_coverage_path(cx, cells);
@@ -44,14 +44,14 @@ pub(super) fn objective(cx: &mut Ctx, mut s: Search) -> (Mode, Cmd) {
         }
         let c = cx.c;
         let hopeful_left = s.hopeful_trips < MAX_HOPEFUL_TRIPS;
-        let mode = if s.empty_floods >= c.unreachable_confirm_probes && hopeful_left {
+        let mode = if s.empty_floods >= c.guards.unreachable_confirm_probes && hopeful_left {
             Traverse::Hopeful
         } else {
             Traverse::Optimistic
         };
         // With walls only on the lattice, only UNKNOWN cells inside a maze cell's core are
         // worth a trip: wall-slot cells are settled by seeing the faces.
-        let (grid, square, cores) = (&cx.b.grid, c.square_size, c.wall_lines_only);
+        let (grid, square, cores) = (&cx.b.grid, c.mapping.square_size, c.mapping.wall_lines_only);
         let goal_ok =
             |i: usize| !cores || !crate::mapping::near_lattice_line(grid.center(i), square);
         // A turn charge among nearly equal goals (flood_fill::Preference) was measured worse
@@ -60,9 +60,9 @@ pub(super) fn objective(cx: &mut Ctx, mut s: Search) -> (Mode, Cmd) {
             grid,
             mode,
             cx.b.robot_cell(),
-            c.explore_min_cost_cells,
-            &c.flood_clearance_cells,
-            c.clearance_relax_cells,
+            c.planning.explore_min_cost_cells,
+            &c.planning.flood_clearance_cells,
+            c.planning.clearance_relax_cells,
             &goal_ok,
             None,
             &mut cx.plan.scratch,
@@ -76,14 +76,14 @@ pub(super) fn objective(cx: &mut Ctx, mut s: Search) -> (Mode, Cmd) {
         };
         match found {
             Some((cells, usize::MAX)) => take_coverage_path(cx, cells),
-            None if s.empty_floods <= c.unreachable_confirm_probes => {
+            None if s.empty_floods <= c.guards.unreachable_confirm_probes => {
                 // Possibly a spurious wall ring (over-marked arcs): look around in place,
                 // which adds ground evidence, then try again.
                 s.empty_floods += 1;
                 cx.d.waypoints.clear();
                 cx.replanned("nothing to explore: looking around");
                 s.probe = Some(Probe {
-                    cycles_left: c.probe_cycles.max(1),
+                    cycles_left: c.guards.probe_cycles.max(1),
                     mark: false,
                 });
                 return (Mode::ExploringObjective(s), STOP);
@@ -123,7 +123,7 @@ pub(super) fn final_path(cx: &mut Ctx, mut s: FinalPath) -> (Mode, Cmd) {
     let best = !known.is_empty() && moves(known) <= moves(unknown);
     if best || (known.is_empty() && unknown.is_empty()) {
         s.settle += 1;
-        if s.settle >= cx.c.settle_cycles {
+        if s.settle >= cx.c.planning.settle_cycles {
             return returning::go_to_objective(cx, "best path known");
         }
         return (Mode::ExploringFinalPath(s), STOP);
@@ -160,10 +160,10 @@ fn take_exploration_path(cx: &mut Ctx, cells: Vec<usize>, probe: &mut Option<Pro
     let robot = cx.robot();
     cx.d.waypoints = cx.path_waypoints(&cells, robot);
     cx.plan.exploration_cells = cells;
-    if cx.d.waypoints.is_empty() && cx.c.probe_cycles > 0 {
+    if cx.d.waypoints.is_empty() && cx.c.guards.probe_cycles > 0 {
         cx.replanned("goal in own cell: probing");
         *probe = Some(Probe {
-            cycles_left: cx.c.probe_cycles,
+            cycles_left: cx.c.guards.probe_cycles,
             mark: true,
         });
     }
@@ -189,7 +189,7 @@ fn probing(cx: &mut Ctx, probe: &mut Option<Probe>) -> Option<Cmd> {
     let p = probe.as_mut()?;
     if p.cycles_left > 0 {
         p.cycles_left -= 1;
-        let v = cx.c.max_speed;
+        let v = cx.c.control.max_speed;
         return Some((-v, v));
     }
     let mark = p.mark;
@@ -198,7 +198,7 @@ fn probing(cx: &mut Ctx, probe: &mut Option<Probe>) -> Option<Cmd> {
     if !mark {
         return Some(STOP);
     }
-    let square = cx.c.square_size;
+    let square = cx.c.mapping.square_size;
     let centre = snap(cx.robot(), square);
     let half = square / 2.0;
     let grid = &mut cx.b.grid;

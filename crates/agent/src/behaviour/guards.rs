@@ -1,15 +1,15 @@
 //! The guards of the behaviour (documented fixes of the original's failures):
 //!
-//! - the stuck guard: no 0.5 units of progress for [`AgentConfig::stuck_cycles`] starts a
+//! - the stuck guard: no 0.5 units of progress for [`crate::config::GuardConfig::stuck_cycles`] starts a
 //!   look-around in place (exploring) or a replan from where the robot is (returning);
 //! - the blocked-path guard: when the front sensor sees a wall (or the bumper fires with one
 //!   near) short of the next waypoint ahead, the wall is painted into the grid so every planner
 //!   avoids it, and the path is replanned (the original never replanned return paths and drove
 //!   into walls its IR had seen);
-//! - the intermittent-contact guard of the return legs ([`AgentConfig::contact_guard`]).
+//! - the intermittent-contact guard of the return legs ([`crate::config::GuardConfig::contact_guard`]).
 //!
-//! [`AgentConfig::stuck_cycles`]: crate::config::AgentConfig::stuck_cycles
-//! [`AgentConfig::contact_guard`]: crate::config::AgentConfig::contact_guard
+//! [`crate::config::GuardConfig::stuck_cycles`]: crate::config::AgentConfig::stuck_cycles
+//! [`crate::config::GuardConfig::contact_guard`]: crate::config::AgentConfig::contact_guard
 
 use rato_types::{CellState, Point};
 
@@ -26,10 +26,10 @@ const BUMP_STREAK_REPLAN: u32 = 8;
 /// The exploring states' stuck guard: starts a look-around in place (more wall evidence) when
 /// the robot made no progress, after which planning resumes.
 pub(super) fn stuck(cx: &mut Ctx, probe: &mut Option<Probe>) -> bool {
-    if cx.c.probe_cycles > 0 && no_progress(cx, probe.is_some()) {
+    if cx.c.guards.probe_cycles > 0 && no_progress(cx, probe.is_some()) {
         cx.replanned("stuck: probing");
         *probe = Some(Probe {
-            cycles_left: cx.c.probe_cycles,
+            cycles_left: cx.c.guards.probe_cycles,
             mark: false,
         });
         return true;
@@ -45,7 +45,7 @@ fn no_progress(cx: &mut Ctx, probing: bool) -> bool {
         cx.d.anchor = (pos, now);
         return false;
     }
-    let limit = cx.c.stuck_cycles;
+    let limit = cx.c.guards.stuck_cycles;
     if limit > 0 && now >= cx.d.anchor.1 + limit {
         cx.d.anchor = (pos, now);
         return true;
@@ -57,12 +57,13 @@ fn no_progress(cx: &mut Ctx, probing: bool) -> bool {
 /// no progress for `stuck_cycles`, 8 bumped cycles in a row, or the contact guard's count — a
 /// robot wedged against a wall end by a stale waypoint list then gets a fresh one.
 pub(super) fn stuck_returning(cx: &mut Ctx) -> bool {
-    if !cx.c.blocked_path_guard {
+    if !cx.c.guards.blocked_path_guard {
         return false;
     }
     let wedged = cx.d.bump_streak >= BUMP_STREAK_REPLAN
         || cx
             .c
+            .guards
             .contact_guard
             .is_some_and(|(window, count)| cx.p.contacts_within(window) >= count);
     if !(wedged || no_progress(cx, false)) {
@@ -79,7 +80,7 @@ pub(super) fn replan_trigger(cx: &Ctx) -> Option<&'static str> {
         Some("path empty")
     } else if cx.p.bumped {
         Some("bumper")
-    } else if cx.p.front().is_some_and(|d| d < cx.c.obstacle_limit) {
+    } else if cx.p.front().is_some_and(|d| d < cx.c.guards.obstacle_limit) {
         Some("wall ahead")
     } else {
         None
@@ -89,7 +90,7 @@ pub(super) fn replan_trigger(cx: &Ctx) -> Option<&'static str> {
 /// The blocked-path guard: true (and the wall painted as WALL cells ahead) when the next
 /// waypoint lies ahead beyond a wall the front sensor sees, or beyond the bumper's contact.
 pub(crate) fn blocked_ahead(cx: &mut Ctx) -> bool {
-    if !cx.c.blocked_path_guard {
+    if !cx.c.guards.blocked_path_guard {
         return false;
     }
     let Some(&next) = cx.d.waypoints.first() else {
@@ -100,13 +101,13 @@ pub(crate) fn blocked_ahead(cx: &mut Ctx) -> bool {
         return false;
     }
     let front = cx.p.distance[FRONT].unwrap_or(f64::INFINITY);
-    let sensed = front < cx.c.obstacle_limit;
-    let bumped_ahead = cx.p.bumped && front < 2.0 * cx.c.obstacle_limit;
+    let sensed = front < cx.c.guards.obstacle_limit;
+    let bumped_ahead = cx.p.bumped && front < 2.0 * cx.c.guards.obstacle_limit;
     if !(sensed || bumped_ahead) {
         return false;
     }
     let d = if sensed { front } else { 0.05 };
-    let reach = cx.c.sensor_offset + d;
+    let reach = cx.c.sensing.sensor_offset + d;
     if pose.position().distance(next) <= reach + 0.25 {
         return false;
     }
@@ -129,16 +130,16 @@ pub(crate) fn blocked_ahead(cx: &mut Ctx) -> bool {
 
 /// Whether the front sensor (nearest reading) sees a wall before waypoint `w` ahead.
 pub(super) fn wall_between(cx: &Ctx, w: Point) -> bool {
-    if !cx.c.blocked_path_guard {
+    if !cx.c.guards.blocked_path_guard {
         return false;
     }
     let pose = cx.b.pose.pose;
     let Some(front) = cx.p.nearest[FRONT] else {
         return false;
     };
-    front < cx.c.obstacle_limit
+    front < cx.c.guards.obstacle_limit
         && heading_error_deg(pose, w).abs() <= AHEAD_DEG
-        && pose.position().distance(w) > cx.c.sensor_offset + front + 0.25
+        && pose.position().distance(w) > cx.c.sensing.sensor_offset + front + 0.25
 }
 
 /// Replans the waypoints to `goal` over known cells (else optimistic ones) from the robot.

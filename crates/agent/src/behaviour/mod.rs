@@ -158,9 +158,9 @@ impl Ctx<'_> {
     }
 
     /// The state changes: the PD memory is reset where the profile says so
-    /// ([`AgentConfig::reset_derivative`]).
+    /// ([`crate::config::ControlConfig::reset_derivative`]).
     pub fn state_changed(&mut self) {
-        if self.c.reset_derivative {
+        if self.c.control.reset_derivative {
             self.d.pd.reset();
         }
     }
@@ -182,8 +182,8 @@ impl Ctx<'_> {
             &self.b.grid,
             cells,
             robot,
-            self.c.square_size,
-            self.c.corner_clearance,
+            self.c.mapping.square_size,
+            self.c.control.corner_clearance,
         )
     }
 }

@@ -1,11 +1,11 @@
 //! The legs over known cells: RETURN_TO_OBJECTIVE, PREPARE_TO_RETURN and RETURN_TO_START.
 //!
-//! With [`AgentConfig::pursuit`] (profile `swift`) a leg is an any-angle path pulled taut over
+//! With [`crate::config::ControlConfig::pursuit`] (profile `swift`) a leg is an any-angle path pulled taut over
 //! the known map ([`crate::smooth`]) driven by pure pursuit ([`crate::pursuit`]), replanned after
 //! a contact and dropped for cell-centre waypoints after [`LEG_CONTACT_LIMIT`] of them; without
 //! it the legs follow cell-centre waypoints with the PD follower, as in the paper.
 //!
-//! [`AgentConfig::pursuit`]: crate::config::AgentConfig::pursuit
+//! [`crate::config::ControlConfig::pursuit`]: crate::config::AgentConfig::pursuit
 
 use rato_types::Point;
 
@@ -43,7 +43,7 @@ enum Towards {
 pub(super) fn go_to_objective(cx: &mut Ctx, reason: &str) -> (Mode, Cmd) {
     cx.replanned(reason);
     let mut leg = Leg::default();
-    if let (Some(obj), Some(_)) = (cx.b.objective, cx.c.pursuit) {
+    if let (Some(obj), Some(_)) = (cx.b.objective, cx.c.control.pursuit) {
         let end = cx.b.objective_point;
         cx.d.waypoints.clear();
         leg.pursuit = Some(pursue(cx, obj, end));
@@ -59,7 +59,7 @@ pub(super) fn go_to_objective(cx: &mut Ctx, reason: &str) -> (Mode, Cmd) {
 
 /// RETURN_TO_OBJECTIVE.
 pub(super) fn to_objective(cx: &mut Ctx, mut leg: Leg) -> (Mode, Cmd) {
-    let pursuing = cx.c.pursuit.is_some();
+    let pursuing = cx.c.control.pursuit.is_some();
     if cx.p.on_target() && pursuing {
         // Brake first: at speed the robot would coast out of the target area, and the
         // simulator counts a return only if the ReturningLed comes on inside it.
@@ -110,13 +110,13 @@ pub(super) fn to_objective(cx: &mut Ctx, mut leg: Leg) -> (Mode, Cmd) {
 
 /// PREPARE_TO_RETURN: on the target, turn toward the way home, then the ReturningLed.
 pub(super) fn prepare(cx: &mut Ctx, mut leg: Leg) -> (Mode, Cmd) {
-    if cx.c.pursuit.is_some() && !cx.p.on_target() {
+    if cx.c.control.pursuit.is_some() && !cx.p.on_target() {
         // Drifted off the target while turning: back to it before the ReturningLed.
         cx.replanned("off target: back to it");
         leg.pursuit = None;
         return (cx.enter(Mode::ReturnToObjective(leg)), STOP);
     }
-    let pc = cx.c.pursuit.unwrap_or_default();
+    let pc = cx.c.control.pursuit.unwrap_or_default();
     let robot = cx.robot();
     let aim = match leg.pursuit.as_mut() {
         Some(p) => p.goal(robot, &pc),
@@ -129,7 +129,7 @@ pub(super) fn prepare(cx: &mut Ctx, mut leg: Leg) -> (Mode, Cmd) {
     let (l, r, done) = rotate_toward(cx.b.pose.pose, first, cx.c);
     // swift: the ground sensor must have fired in the last two Measures too (a real-time
     // client may act on a stale one while the robot still drifts).
-    let settled = cx.c.pursuit.is_none() || cx.p.ground_streak >= 2;
+    let settled = cx.c.control.pursuit.is_none() || cx.p.ground_streak >= 2;
     if done && settled {
         cx.leds.returning = Some(true);
         return (cx.enter(Mode::ReturnToStart(leg)), (l, r));
@@ -141,12 +141,12 @@ pub(super) fn prepare(cx: &mut Ctx, mut leg: Leg) -> (Mode, Cmd) {
 pub(super) fn to_start(cx: &mut Ctx, mut leg: Leg) -> (Mode, Cmd) {
     cx.leds.returning = Some(true);
     let home = Point::new(0.0, 0.0);
-    if cx.robot().distance(home) < cx.c.home_reached {
+    if cx.robot().distance(home) < cx.c.control.home_reached {
         cx.d.waypoints.clear();
         cx.leds.end = Some(true);
         return (cx.enter(Mode::Finished), STOP);
     }
-    if cx.c.pursuit.is_some() && leg.contacts < LEG_CONTACT_LIMIT {
+    if cx.c.control.pursuit.is_some() && leg.contacts < LEG_CONTACT_LIMIT {
         let out = pursue_leg(cx, &mut leg, cx.b.start_cell, Some(home), Towards::Home);
         return (Mode::ReturnToStart(leg), out);
     }
@@ -165,7 +165,7 @@ pub(super) fn to_start(cx: &mut Ctx, mut leg: Leg) -> (Mode, Cmd) {
 fn pursue(cx: &mut Ctx, goal: usize, end: Option<Point>) -> Pursuit {
     let cells = cx.plan.known_else_optimistic_to(cx.b, cx.c, goal);
     let robot = cx.robot();
-    let points = if cx.c.wall_lines_only {
+    let points = if cx.c.mapping.wall_lines_only {
         cx.path_waypoints(&cells, robot)
     } else {
         crate::path::centres(&cx.b.grid, &cells)
@@ -184,13 +184,16 @@ fn pursue(cx: &mut Ctx, goal: usize, end: Option<Point>) -> Pursuit {
 /// The any-angle path from the robot through `points` (maze-cell centres in a lattice maze,
 /// else grid-cell centres), pulled taut ([`crate::smooth::pull`]).
 fn pulled(cx: &Ctx, points: &[Point]) -> Vec<Point> {
-    let pc = cx.c.pursuit.unwrap_or_default();
+    let pc = cx.c.control.pursuit.unwrap_or_default();
     let robot = cx.robot();
-    let square = cx.c.square_size;
-    let posts = cx.c.wall_lines_only.then_some(crate::smooth::Posts {
-        square,
-        clearance: pc.post_clearance,
-    });
+    let square = cx.c.mapping.square_size;
+    let posts =
+        cx.c.mapping
+            .wall_lines_only
+            .then_some(crate::smooth::Posts {
+                square,
+                clearance: pc.post_clearance,
+            });
     let grid = &cx.b.grid;
     // In a lattice maze the fallback points are maze-cell centres joined by lattice moves
     // (safe to drive between, whatever the evidence grid says about wall ends).
@@ -234,7 +237,7 @@ fn pursue_leg(
     end: Option<Point>,
     towards: Towards,
 ) -> Cmd {
-    let pc = cx.c.pursuit.unwrap_or_default();
+    let pc = cx.c.control.pursuit.unwrap_or_default();
     let contact = cx.p.bumped && cx.p.time >= cx.d.contact_replan + CONTACT_REPLAN_CYCLES;
     if leg.pursuit.is_none() || contact || stuck_returning(cx) {
         if contact {
