@@ -25,5 +25,17 @@ for (const seed of [1, 7]) {
     const d1 = await page.evaluate(() => ({ cycle: window.__rato!.cycle(), digest: window.__rato!.digest() }));
     console.log(`seed ${seed}: native ${JSON.stringify(native)} wasm ${JSON.stringify([d0, d1])}`);
     expect(d1).toEqual(native[1]);
+    // Checkpoints in WASM (issue 14): back to cycle c (a keyframe restored, the rest
+    // re-simulated), then k cycles on: the uninterrupted native run's digest at c + k.
+    const c = 150;
+    await page.getByTestId("timeline").evaluate((el, v) => {
+      (el as HTMLInputElement).value = String(v);
+      el.dispatchEvent(new Event("input", { bubbles: true }));
+    }, c);
+    await page.waitForFunction((n) => window.__rato!.cycle() === n, c);
+    await page.getByTestId("step-count").fill(String(CYCLES - c));
+    await page.getByTestId("step-n").click();
+    await page.waitForFunction((n) => window.__rato!.cycle() === n, CYCLES);
+    expect(await page.evaluate(() => ({ cycle: window.__rato!.cycle(), digest: window.__rato!.digest() }))).toEqual(native[1]);
   });
 }

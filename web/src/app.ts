@@ -14,11 +14,14 @@ import { catalogue, findMaze } from "./sim/mazes";
 import type { Snapshot } from "./sim/protocol";
 import { RemoteSim } from "./sim/remote";
 import type { Speed } from "./sim/scheduler";
+import { adjacent, markedEvents } from "./timeline/markers";
+import { TimelineBar } from "./timeline/bar";
+import { download, runFileName, shareLink } from "./timeline/runfile";
 import { Banner } from "./ui/banner";
 import { Controller, type Mode } from "./ui/controller";
 import { byId, observeCssSize, setText } from "./ui/dom";
 import { bindKeys } from "./ui/keyboard";
-import { readParams, writeParams } from "./ui/params";
+import { readParams, SHARED_RUN, writeParams } from "./ui/params";
 import { Toolbar } from "./ui/toolbar";
 
 /** What Playwright and the console can read (never a way to change the run). */
@@ -40,6 +43,14 @@ export interface TestHandle {
   /** The cycles the live plot holds, oldest first. */
   plotCycles(): number[];
   palette(name: string): number[];
+  /** The furthest cycle computed (the timeline's end). */
+  horizon(): number;
+  /** The timeline's keyframes (interval, count, bytes, copies, live heap bytes). */
+  keyframes(): Snapshot["keyframes"];
+  /** Events of the run so far (the timeline's markers come from these). */
+  eventCount(): number;
+  /** Cycles of the events that have a timeline marker, in run order. */
+  markedCycles(): number[];
 }
 
 declare global {
@@ -59,6 +70,10 @@ export class App implements EditorHost {
   private readonly stats = new Stats(byId("stats"));
   private readonly toolbar: Toolbar;
   private readonly layers: LayerToggles;
+  private readonly timeline = new TimelineBar((c) => this.seek(c));
+  /** The cycle the user asked for last while a seek was on its way (jumps coalesce). */
+  private seekTarget: number | null = null;
+  private seeking = false;
   private dirty = true;
   private last = 0;
   private draws = 0;
@@ -99,7 +114,28 @@ export class App implements EditorHost {
         this.stats.flush();
       }
     });
-    bindKeys({ togglePlay: () => this.togglePlay(), step: () => this.step(1), reset: () => this.reset() });
+    bindKeys({
+      togglePlay: () => this.togglePlay(),
+      step: () => this.step(1),
+      reset: () => this.reset(),
+      back: () => this.seek(this.shownCycle() - 1),
+      toEvent: (dir) => {
+        const c = adjacent(this.sim.events, this.shownCycle(), dir);
+        if (c !== null) this.seek(c);
+      },
+    });
+    byId("save-run").addEventListener("click", () => void this.saveRun());
+    byId("share-run").addEventListener("click", () => void this.shareRun());
+    // A replay file (or maze files) dropped anywhere on the page opens like Open….
+    window.addEventListener("dragover", (e) => {
+      if (e.dataTransfer?.types.includes("Files")) e.preventDefault();
+    });
+    window.addEventListener("drop", (e) => {
+      const files = Array.from(e.dataTransfer?.files ?? []);
+      if (files.length === 0) return;
+      e.preventDefault();
+      void this.toolbar.openList(files);
+    });
     observeCssSize(renderer.canvas, (w, h) => (this.cssSize = { w, h }));
     setText(byId("backend"), renderer.backend);
     byId("backend").title = renderer.adapter;
@@ -180,6 +216,105 @@ export class App implements EditorHost {
       },
       (e: unknown) => this.fail(e),
     );
+  }
+
+  /**
+   * Shows cycle `cycle` of the run so far (the timeline, ←, Shift+← / →, a marker): the worker
+   * restores the last keyframe before it and re-simulates the rest. A jump asked for while one
+   * is on its way replaces the waiting one, so dragging never queues up.
+   */
+  seek(cycle: number): void {
+    if (this.controller.mode === "Editing" || !Number.isFinite(cycle)) return;
+    const target = Math.max(0, Math.min(Math.floor(cycle), this.sim.latest.horizon));
+    if (!this.controller.send("seek")) return;
+    this.seekTarget = target;
+    if (!this.seeking) void this.runSeeks();
+  }
+
+  private async runSeeks(): Promise<void> {
+    this.seeking = true;
+    try {
+      while (this.seekTarget !== null) {
+        const c = this.seekTarget;
+        this.seekTarget = null;
+        const s = await this.sim.seek(c);
+        this.dirty = true;
+        if (s.over && this.controller.mode === "Paused") this.controller.send("finish");
+      }
+    } catch (e) {
+      this.fail(e);
+    } finally {
+      this.seeking = false;
+    }
+  }
+
+  private shownCycle(): number {
+    return this.sim.latest.cycle;
+  }
+
+  /** The noise setting's name in a replay file. */
+  private noiseName(): string {
+    return ["none", "maze", "×2"][this.sim.config.noise] ?? `×${this.sim.config.noise}`;
+  }
+
+  /** Downloads the run so far as a `.ratorun` replay file. */
+  async saveRun(): Promise<void> {
+    try {
+      const text = await this.sim.runFile(this.noiseName());
+      const c = this.sim.config;
+      download(runFileName(this.sim.source.name, c.seed, c.agent), text);
+    } catch (e) {
+      this.fail(e);
+    }
+  }
+
+  /** Puts a link that carries the run so far in the share field (and the clipboard). */
+  async shareRun(): Promise<void> {
+    const field = byId<HTMLInputElement>("share-run-link");
+    try {
+      const link = await shareLink(await this.sim.runFile(this.noiseName()));
+      field.value = link;
+      field.hidden = false;
+      field.select();
+      await navigator.clipboard?.writeText(link).catch(() => undefined);
+    } catch (e) {
+      this.fail(e);
+    }
+  }
+
+  /**
+   * Opens a `.ratorun` replay file: the worker re-simulates and checks it, then shows its last
+   * cycle with the whole timeline. A bad file is reported in the banner and the current run,
+   * maze and settings stay as they were.
+   */
+  async openRun(file: string, text: string, name?: string): Promise<boolean> {
+    if (this.controller.mode === "Editing") {
+      this.banner.show("finish editing the maze before opening a replay file");
+      return false;
+    }
+    try {
+      await this.sim.openRun(file, text);
+    } catch (e) {
+      this.fail(e);
+      return false;
+    }
+    if (name) this.sim.source = { ...this.sim.source, name };
+    this.banner.clear();
+    this.controller.send("load");
+    this.stats.clearRun();
+    this.sim.take();
+    this.plot.clear();
+    this.toolbar.remember(this.sim.source);
+    this.toolbar.show(this.sim.source.name, this.sim.config, this.speed);
+    this.share();
+    this.dirty = true;
+    if (this.sim.latest.over) this.controller.send("finish");
+    return true;
+  }
+
+  /** Opens the run a share link carries (`#run=…`). */
+  openSharedRun(text: string): Promise<boolean> {
+    return this.openRun("shared link", text, SHARED_RUN);
   }
 
   setSpeed(s: Speed): void {
@@ -324,6 +459,7 @@ export class App implements EditorHost {
       this.lastPanels = now;
       this.readout.update(s);
       this.sensors.update(s);
+      this.timeline.update(snap, this.sim.events);
       this.plot.setHistory(snap.history);
       this.plot.draw();
     }
@@ -370,6 +506,10 @@ export class App implements EditorHost {
       summary: () => this.sim.latest.summary,
       plotCycles: () => this.plot.cycles(),
       palette: (name) => client.paletteColor(name),
+      horizon: () => this.sim.latest.horizon,
+      keyframes: () => this.sim.latest.keyframes,
+      eventCount: () => this.sim.events.length,
+      markedCycles: () => markedEvents(this.sim.events).map((e) => e.cycle),
     };
   }
 }

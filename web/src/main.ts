@@ -6,6 +6,7 @@ import { load } from "./sim/client";
 import { RemoteSim } from "./sim/remote";
 import { mountEditor } from "./editor";
 import { startSource } from "./library/share";
+import { runFromHash } from "./timeline/runfile";
 
 async function boot(): Promise<void> {
   try {
@@ -18,6 +19,18 @@ async function boot(): Promise<void> {
     const start = startSource(new URLSearchParams(location.search).get("maze"));
     if (start.source) await app.loadSource(start.source);
     else if (start.error) app.banner.show(start.error);
+    // A shared run (#run=…) opens with its maze, settings and whole timeline (also when a
+    // link is pasted into this tab: only the fragment changes then).
+    const openLinkedRun = async () => {
+      try {
+        const run = await runFromHash();
+        if (run !== null) await app.openSharedRun(run);
+      } catch (e) {
+        app.banner.show(e instanceof Error ? e.message : String(e));
+      }
+    };
+    await openLinkedRun();
+    window.addEventListener("hashchange", () => void openLinkedRun());
   } catch (e) {
     const box = document.getElementById("error");
     const text = document.getElementById("error-text");

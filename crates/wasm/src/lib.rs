@@ -21,6 +21,15 @@ use wasm_bindgen::prelude::*;
 
 static PANICKED: AtomicBool = AtomicBool::new(false);
 
+/// The allocator, counting live bytes (the timeline's keyframe budget reads it).
+#[global_allocator]
+static ALLOC: cap::Cap<std::alloc::System> = cap::Cap::new(std::alloc::System, usize::MAX);
+
+/// Live heap bytes of this module instance.
+pub(crate) fn live_bytes() -> usize {
+    ALLOC.allocated()
+}
+
 /// Installs the panic hook (logs to the console and records the panic). Runs on module start.
 #[wasm_bindgen(start)]
 pub fn start() {

@@ -1,23 +1,49 @@
 //! The simulation handle: a `rato-session` run plus what is needed to restart it.
 
 use js_sys::Float64Array;
-use rato_session::Session;
+use rato_session::timeline::TimelineOptions;
+use rato_session::{RunFile, Session, SessionOptions, Timeline};
 use rato_sim::format::{load_maze, Maze};
 use wasm_bindgen::prelude::*;
 
-/// An opaque simulation: one maze, one seed, one agent profile (robot 1 only).
+/// An opaque simulation: one maze, one seed, one agent profile (robot 1 only), on a timeline
+/// (keyframes in this module: any cycle of the run so far can be shown again).
 #[wasm_bindgen]
 pub struct Sim {
-    session: Session,
+    timeline: Timeline,
     maze: Maze,
     seed: u64,
     agent: String,
+    max_cycles: Option<u32>,
     warnings: Vec<String>,
 }
 
-fn session(maze: &Maze, seed: u64, agent: &str) -> Result<Session, JsError> {
-    let a = rato_session::by_name(agent).map_err(|e| JsError::new(&e.to_string()))?;
-    Session::new(maze.clone(), seed, vec![a]).map_err(|e| JsError::new(&e.to_string()))
+fn js(e: impl std::fmt::Display) -> JsError {
+    JsError::new(&e.to_string())
+}
+
+/// The run's timeline: the session rebuilt from the maze, seed and agent name when needed.
+fn timeline(
+    maze: &Maze,
+    seed: u64,
+    agent: &str,
+    max_cycles: Option<u32>,
+) -> Result<Timeline, JsError> {
+    rato_session::by_name(agent).map_err(js)?;
+    let (maze, agent) = (maze.clone(), agent.to_string());
+    let build = move || {
+        let options = SessionOptions {
+            max_cycles,
+            ..SessionOptions::default()
+        };
+        Session::from_names(maze.clone(), seed, &[agent.as_str()], options)
+    };
+    Timeline::new(
+        Box::new(build),
+        TimelineOptions::default(),
+        Some(crate::live_bytes),
+    )
+    .map_err(js)
 }
 
 #[wasm_bindgen]
@@ -48,36 +74,144 @@ impl Sim {
         let mut maze = parsed.value;
         maze.params = maze.params.with_noise_scale(noise_scale);
         let warnings = parsed.warnings.iter().map(|w| w.to_string()).collect();
-        let session = session(&maze, seed, agent)?;
         Ok(Sim {
-            session,
+            timeline: timeline(&maze, seed, agent, None)?,
             maze,
             seed,
             agent: agent.to_string(),
+            max_cycles: None,
             warnings,
         })
     }
 
-    /// Runs up to `n` cycles (fewer once the run is over); returns how many ran.
-    pub fn step(&mut self, n: u32) -> u32 {
-        self.session.step_n(n)
+    /// Opens a `.ratorun` replay file: parses it (errors name the file and what is wrong),
+    /// re-simulates the whole run and checks every keyframe digest; the run is then shown at
+    /// its last cycle with the whole timeline available.
+    #[wasm_bindgen(js_name = fromRunFile)]
+    pub fn from_run_file(file: &str, text: &str) -> Result<Sim, JsError> {
+        let run = RunFile::parse(file, text).map_err(js)?;
+        let maze = run.maze(file).map_err(js)?;
+        let mut sim = Sim {
+            timeline: timeline(&maze, run.seed, &run.agent.profile, run.max_cycles)?,
+            maze,
+            seed: run.seed,
+            agent: run.agent.profile.clone(),
+            max_cycles: run.max_cycles,
+            warnings: Vec::new(),
+        };
+        for k in &run.keyframes {
+            let t = &mut sim.timeline;
+            t.step_n(k.cycle.saturating_sub(t.session().time()));
+            let actual = rato_session::runfile::digest_hex(t.session().digest());
+            if t.session().time() != k.cycle || actual != k.digest {
+                return Err(JsError::new(&format!(
+                    "{file}: error: this build does not reproduce the run: at keyframe cycle {} \
+                     the file has digest {}, this build {} at cycle {} (the agent or the \
+                     simulator changed since RatoLab {} wrote it, or the file was edited)",
+                    k.cycle,
+                    k.digest,
+                    actual,
+                    t.session().time(),
+                    run.ratolab
+                )));
+            }
+        }
+        Ok(sim)
     }
 
-    /// Restarts the same maze, seed and agent from cycle 0.
+    /// The replay file of the run so far (up to the furthest cycle computed), pretty JSON;
+    /// `noise` names the noise setting. The shown cycle stays.
+    #[wasm_bindgen(js_name = runFile)]
+    pub fn run_file(&mut self, noise: &str) -> Result<String, JsError> {
+        let shown = self.timeline.session().time();
+        let horizon = self.timeline.horizon();
+        self.timeline.seek(horizon).map_err(js)?;
+        let run = self.timeline.recorder().clone().finish(
+            self.timeline.session(),
+            noise,
+            self.max_cycles,
+        );
+        self.timeline.seek(shown).map_err(js)?;
+        Ok(run.to_json())
+    }
+
+    /// The embedded maze as `[name, lab XML, grid XML, parameters XML]` (what a replay file
+    /// holds: the app shows it as the current maze).
+    #[wasm_bindgen(js_name = mazeXml)]
+    pub fn maze_xml(&self) -> Vec<String> {
+        use rato_sim::format::{write_grid, write_lab, write_params};
+        vec![
+            self.maze.lab.name.clone(),
+            write_lab(&self.maze.lab),
+            write_grid(&self.maze.grid),
+            write_params(&self.maze.params),
+        ]
+    }
+
+    /// Runs up to `n` cycles from the shown one (fewer once the run is over); returns how many
+    /// ran. From an earlier cycle this recomputes the (same) future.
+    pub fn step(&mut self, n: u32) -> u32 {
+        self.timeline.step_n(n)
+    }
+
+    /// Shows cycle `cycle` of the run so far (clamped to the furthest cycle computed):
+    /// restores the last keyframe before it and re-simulates the rest. Returns the cycle.
+    pub fn seek(&mut self, cycle: u32) -> Result<u32, JsError> {
+        self.timeline.seek(cycle).map_err(js)
+    }
+
+    /// The furthest cycle computed.
+    pub fn horizon(&self) -> u32 {
+        self.timeline.horizon()
+    }
+
+    /// Number of events of the run so far.
+    #[wasm_bindgen(js_name = eventCount)]
+    pub fn event_count(&self) -> usize {
+        self.timeline.events().len()
+    }
+
+    /// The run's events from index `start` on, as plain objects (`{cycle, robot, event, …}`).
+    #[wasm_bindgen(js_name = eventsFrom)]
+    pub fn events_from(&self, start: usize) -> Result<JsValue, JsError> {
+        let events = self.timeline.events();
+        let tail = events.get(start.min(events.len())..).unwrap_or_default();
+        // Plain objects (an event's kind is flattened into it, which serde-wasm-bindgen would
+        // otherwise give as an ES Map).
+        use serde::Serialize;
+        tail.serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+            .map_err(js)
+    }
+
+    /// `[interval, keyframes, keyframe bytes, copies (1: keyframes; 0: jumps back re-simulate
+    /// from cycle 0), live heap bytes]`.
+    #[wasm_bindgen(js_name = timelineInfo)]
+    pub fn timeline_info(&self) -> Vec<f64> {
+        let t = &self.timeline;
+        vec![
+            f64::from(t.interval()),
+            t.keyframe_count() as f64,
+            t.keyframe_bytes() as f64,
+            f64::from(u8::from(t.keyframes_available())),
+            crate::live_bytes() as f64,
+        ]
+    }
+
+    /// Restarts the same maze, seed and agent from cycle 0 (a new timeline).
     pub fn reset(&mut self) -> Result<(), JsError> {
-        self.session = session(&self.maze, self.seed, &self.agent)?;
+        self.timeline = timeline(&self.maze, self.seed, &self.agent, self.max_cycles)?;
         Ok(())
     }
 
     /// The current cycle.
     pub fn cycle(&self) -> u32 {
-        self.session.time()
+        self.timeline.session().time()
     }
 
     /// Whether the run is over (SimTime reached or the robot finished).
     #[wasm_bindgen(js_name = isOver)]
     pub fn is_over(&self) -> bool {
-        self.session.is_over()
+        self.timeline.session().is_over()
     }
 
     /// The seed (as a BigInt).
@@ -122,14 +256,14 @@ impl Sim {
     /// The panel summary (cycle, SimTime, per robot: state, LEDs, score, collisions, sensors,
     /// estimated and true pose, errors, success) as a plain object.
     pub fn summary(&self) -> Result<JsValue, JsError> {
-        serde_wasm_bindgen::to_value(&self.session.summary())
+        serde_wasm_bindgen::to_value(&self.timeline.session().summary())
             .map_err(|e| JsError::new(&e.to_string()))
     }
 
     /// Robot 1's poses, copied: `[x, y, heading, est_x, est_y, est_heading]` (NaN when no
     /// estimate), lab units and radians.
     pub fn poses(&self) -> Float64Array {
-        let f = self.session.frame();
+        let f = self.timeline.session().frame();
         let mut v = [f64::NAN; 6];
         if let Some(r) = f.robots.first() {
             v[..3].copy_from_slice(&[r.pose.x, r.pose.y, r.pose.heading]);
@@ -143,7 +277,7 @@ impl Sim {
     /// Robot 1's last IR readings, copied (NaN where not sent).
     #[wasm_bindgen(js_name = irValues)]
     pub fn ir_values(&self) -> Float64Array {
-        let s = self.session.summary();
+        let s = self.timeline.session().summary();
         let v: Vec<f64> = s
             .robots
             .first()
@@ -154,7 +288,7 @@ impl Sim {
 
     /// The state digest (FNV-1a, 16 hex digits) for native/WASM parity checks.
     pub fn digest(&self) -> String {
-        format!("{:016x}", self.session.digest())
+        format!("{:016x}", self.timeline.session().digest())
     }
 
     /// Robot 1's last cycles for the live plot, oldest first: six numbers per cycle (cycle, the
@@ -162,7 +296,8 @@ impl Sim {
     #[wasm_bindgen(js_name = plotHistory)]
     pub fn plot_history(&self) -> Vec<f32> {
         let nan = |v: Option<f64>| v.map_or(f32::NAN, |x| x as f32);
-        self.session
+        self.timeline
+            .session()
             .history(0)
             .flat_map(|h| {
                 let [a, b, c, d] = h.ir.map(nan);
@@ -175,6 +310,7 @@ impl Sim {
     /// which may live in another module instance (the simulation runs in a Web Worker).
     #[wasm_bindgen(js_name = frameBytes)]
     pub fn frame_bytes(&self) -> Result<Vec<u8>, JsError> {
-        postcard::to_allocvec(&self.session.frame()).map_err(|e| JsError::new(&e.to_string()))
+        postcard::to_allocvec(&self.timeline.session().frame())
+            .map_err(|e| JsError::new(&e.to_string()))
     }
 }

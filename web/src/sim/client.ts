@@ -110,8 +110,47 @@ export class SimHandle {
     return new SimHandle(inner, source, config);
   }
 
+  /**
+   * Opens a `.ratorun` replay file: the run re-simulated to its end, every keyframe digest
+   * checked; throws an Error naming the file and what is wrong.
+   */
+  static fromRunFile(file: string, text: string): SimHandle {
+    const inner = wasm.Sim.fromRunFile(file, text);
+    const [name, lab, grid, params] = inner.mazeXml();
+    const source: MazeSource = {
+      name: `run:${file}`,
+      lab: { file: `${name ?? "run"}-lab.xml`, text: lab ?? "" },
+      grid: { file: `${name ?? "run"}-grid.xml`, text: grid ?? "" },
+      params: { file: `${name ?? "run"}-params.xml`, text: params ?? "" },
+    };
+    // The parameters hold the run's noise: the file's own noise (1) rebuilds the same run.
+    const seed = Number(inner.seed());
+    return new SimHandle(inner, source, { seed, agent: inner.agent(), noise: 1 });
+  }
+
   step(n: number): number {
     return this.inner.step(n);
+  }
+  /** Shows cycle `cycle` of the run so far (clamped to the horizon); returns the cycle shown. */
+  seek(cycle: number): number {
+    return this.inner.seek(Math.max(0, Math.floor(cycle)));
+  }
+  get horizon(): number {
+    return this.inner.horizon();
+  }
+  get eventCount(): number {
+    return this.inner.eventCount();
+  }
+  eventsFrom(start: number): unknown[] {
+    return this.inner.eventsFrom(start) as unknown[];
+  }
+  /** `[interval, keyframes, bytes, copies 1/0, live heap bytes]`. */
+  timelineInfo(): Float64Array {
+    return Float64Array.from(this.inner.timelineInfo());
+  }
+  /** The run so far as a `.ratorun` replay file (JSON text). */
+  runFile(noise: string): string {
+    return this.inner.runFile(noise);
   }
   reset(): void {
     this.inner.reset();

@@ -20,6 +20,35 @@ export interface Snapshot {
   /** Cycles run and ms spent simulating since the previous snapshot (the stats line). */
   ran: number;
   simMs: number;
+  /** The furthest cycle of the run computed so far (the timeline's end). */
+  horizon: number;
+  /** The run's events from index `eventsFrom` on that the app has not had yet. */
+  eventsFrom: number;
+  events: TimelineEvent[];
+  /** Keyframes: interval, count, bytes, whether the agent can be copied, live heap bytes. */
+  keyframes: KeyframeInfo;
+}
+
+/** One event of the run (mirrors rato_session::Event, its kind flattened). */
+export interface TimelineEvent {
+  cycle: number;
+  robot: number;
+  event: "state" | "target_found" | "collision" | "led" | "replan" | "finished";
+  from?: string;
+  to?: string;
+  target?: number;
+  led?: string;
+  on?: boolean;
+  reason?: string;
+}
+
+export interface KeyframeInfo {
+  interval: number;
+  count: number;
+  bytes: number;
+  /** False: the agent cannot be copied and jumps back re-simulate from cycle 0. */
+  copies: boolean;
+  heapBytes: number;
 }
 
 /** What does not change during a run. */
@@ -28,6 +57,8 @@ export interface RunInfo {
   warnings: string[];
   /** Flattened walls: `[height, n, x0, y0, …]` per wall. */
   walls: Float64Array;
+  /** A run opened from a replay file: its maze and settings (the app shows them). */
+  opened?: { source: MazeSource; config: RunConfig };
 }
 
 /** App → worker. Requests with an `id` get exactly one `Reply` with that id. */
@@ -37,13 +68,16 @@ export type Request =
   | { type: "reset"; id: number }
   | { type: "step"; id: number; n: number }
   | { type: "pause"; id: number }
+  | { type: "seek"; id: number; cycle: number }
+  | { type: "openRun"; id: number; file: string; text: string }
+  | { type: "runFile"; id: number; noise: string }
   | { type: "play"; speed: Speed }
   | { type: "speed"; speed: Speed }
   | { type: "snapshot" };
 
 /** Worker → app. */
 export type Reply =
-  | { type: "reply"; id: number; ok: true; info?: RunInfo; snapshot?: Snapshot }
+  | { type: "reply"; id: number; ok: true; info?: RunInfo; snapshot?: Snapshot; text?: string }
   | { type: "reply"; id: number; ok: false; error: string }
   | { type: "snapshot"; snapshot: Snapshot }
   | { type: "panic"; error: string };

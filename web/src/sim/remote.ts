@@ -2,7 +2,7 @@
 // replies, keeps the latest snapshot and the current run's fixed facts, and asks for at most one
 // snapshot at a time. Everything the panels and tests read comes from here, synchronously.
 import type { MazeSource, RunConfig } from "./client";
-import type { Reply, Request, RunInfo, Snapshot } from "./protocol";
+import type { Reply, Request, RunInfo, Snapshot, TimelineEvent } from "./protocol";
 import type { Speed } from "./scheduler";
 
 type Pending = { resolve(r: Extract<Reply, { ok: true }>): void; reject(e: Error): void };
@@ -30,6 +30,8 @@ export class RemoteSim {
   info!: RunInfo;
   source!: MazeSource;
   config!: RunConfig;
+  /** Every event of the current run up to its horizon, from the snapshots (the timeline's markers). */
+  readonly events: TimelineEvent[] = [];
   /** Called after each snapshot that arrives (the app may draw it at once). */
   onSnapshot: () => void = () => {};
   /** Called once when the worker panics or dies (the app stops and reports it). */
@@ -57,6 +59,30 @@ export class RemoteSim {
     this.info = r.info;
     this.source = source;
     this.config = config;
+  }
+
+  /**
+   * Opens a `.ratorun` replay file as the run (at its last cycle); rejects with the reason
+   * (truncated, edited, future version, not reproduced) and keeps the old run.
+   */
+  async openRun(file: string, text: string): Promise<void> {
+    const r = await this.request({ type: "openRun", file, text });
+    if (!r.info?.opened) throw new Error("the worker sent no run info");
+    this.info = r.info;
+    this.source = r.info.opened.source;
+    this.config = r.info.opened.config;
+  }
+
+  /** Shows cycle `cycle` of the run so far (the worker stops running); resolves with its snapshot. */
+  async seek(cycle: number): Promise<Snapshot> {
+    await this.request({ type: "seek", cycle });
+    return this.latest;
+  }
+
+  /** The run so far as a `.ratorun` replay file. */
+  async runFile(noise: string): Promise<string> {
+    const r = await this.request({ type: "runFile", noise });
+    return r.text ?? "";
   }
 
   /** Restarts the run from cycle 0 (the worker stops running). */
@@ -139,6 +165,8 @@ export class RemoteSim {
 
   private accept(s: Snapshot): void {
     this.latest = s;
+    this.events.length = Math.min(this.events.length, s.eventsFrom);
+    for (const e of s.events) this.events.push(e);
     this.ranSinceTake += s.ran;
     this.simMsSinceTake += s.simMs;
     this.onSnapshot();

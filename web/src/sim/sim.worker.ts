@@ -3,7 +3,7 @@
 // requests (sim/protocol.ts) with snapshots. It never draws; the main thread renders the
 // latest snapshot, so simulating and drawing overlap on two cores.
 import { hasPanicked, loadCompiled, SimHandle, type MazeSource, type RunConfig } from "./client";
-import type { Reply, Request, RunInfo, Snapshot } from "./protocol";
+import type { KeyframeInfo, Reply, Request, RunInfo, Snapshot, TimelineEvent } from "./protocol";
 import { Scheduler } from "./scheduler";
 
 /** The worker's side of the channel (the DOM typings do not describe worker scopes). */
@@ -23,6 +23,8 @@ let epoch = 0;
 /** Cycles run and ms simulated since the last snapshot. */
 let ran = 0;
 let simMs = 0;
+/** Events of the run already sent to the app (a new run starts again at 0). */
+let eventsSent = 0;
 /** Wakes the loop right after pending messages at "max" (setTimeout(0) would be clamped). */
 const wake = new MessageChannel();
 wake.port1.onmessage = () => loop();
@@ -66,8 +68,16 @@ function current(): SimHandle {
   return sim;
 }
 
+function keyframeInfo(s: SimHandle): KeyframeInfo {
+  const [interval = 0, count = 0, bytes = 0, copies = 0, heapBytes = 0] = s.timelineInfo();
+  return { interval, count, bytes, copies: copies === 1, heapBytes };
+}
+
 function snapshot(): Snapshot {
   const s = current();
+  const eventsFrom = Math.min(eventsSent, s.eventCount);
+  const events = s.eventsFrom(eventsFrom) as TimelineEvent[];
+  eventsSent = eventsFrom + events.length;
   const snap: Snapshot = {
     epoch,
     cycle: s.cycle,
@@ -78,6 +88,10 @@ function snapshot(): Snapshot {
     summary: s.summary(),
     ran,
     simMs,
+    horizon: s.horizon,
+    eventsFrom,
+    events,
+    keyframes: keyframeInfo(s),
   };
   ran = 0;
   simMs = 0;
@@ -121,7 +135,19 @@ function schedule(): void {
 }
 
 /** Handles one request; returns the reply's payload for requests that carry an id. */
-async function handle(req: Request): Promise<{ info?: RunInfo; snapshot?: Snapshot } | undefined> {
+/** Makes `next` the run (the old one is freed). */
+function install(next: SimHandle): RunInfo {
+  sim?.free();
+  sim = next;
+  running = false;
+  ran = 0;
+  simMs = 0;
+  eventsSent = 0;
+  scheduler.clear();
+  return { labName: next.labName, warnings: next.warnings, walls: next.walls() };
+}
+
+async function handle(req: Request): Promise<{ info?: RunInfo; snapshot?: Snapshot; text?: string } | undefined> {
   if (req.type !== "snapshot") epoch += 1;
   if (req.type !== "snapshot" && req.type !== "speed") stopWarmUp();
   switch (req.type) {
@@ -130,13 +156,7 @@ async function handle(req: Request): Promise<{ info?: RunInfo; snapshot?: Snapsh
       return {};
     case "create": {
       const next = SimHandle.create(req.source, req.config); // throws the located error
-      sim?.free();
-      sim = next;
-      running = false;
-      ran = 0;
-      simMs = 0;
-      scheduler.clear();
-      const info: RunInfo = { labName: next.labName, warnings: next.warnings, walls: next.walls() };
+      const info = install(next);
       if (!warmedUp) {
         warmedUp = true;
         startWarmUp(req.source, req.config);
@@ -148,7 +168,27 @@ async function handle(req: Request): Promise<{ info?: RunInfo; snapshot?: Snapsh
       current().reset();
       ran = 0;
       simMs = 0;
+      eventsSent = 0;
       return { snapshot: snapshot() };
+    case "seek": {
+      running = false;
+      const s = current();
+      simulate(() => {
+        s.seek(req.cycle);
+        return 0;
+      });
+      return { snapshot: snapshot() };
+    }
+    case "openRun": {
+      // Parsed, re-simulated and checked before the current run is touched: on an error the
+      // old run stays as it was.
+      const next = SimHandle.fromRunFile(req.file, req.text);
+      const info = install(next);
+      info.opened = { source: next.source, config: next.config };
+      return { info, snapshot: snapshot() };
+    }
+    case "runFile":
+      return { text: current().runFile(req.noise) };
     case "step": {
       running = false;
       const s = current();

@@ -6,13 +6,13 @@
 //   any ──reset / load──▶ Idle            Idle/Paused/Finished ──edit──▶ Editing ──done──▶ Idle
 
 export type Mode = "Idle" | "Running" | "Paused" | "Editing" | "Finished";
-export type Command = "play" | "pause" | "step" | "reset" | "load" | "finish" | "edit" | "done";
+export type Command = "play" | "pause" | "step" | "reset" | "load" | "finish" | "edit" | "done" | "seek";
 
 const TABLE: Record<Mode, Partial<Record<Command, Mode>>> = {
-  Idle: { play: "Running", step: "Paused", reset: "Idle", load: "Idle", edit: "Editing", finish: "Finished" },
-  Running: { pause: "Paused", finish: "Finished", reset: "Idle", load: "Idle" },
-  Paused: { play: "Running", step: "Paused", finish: "Finished", reset: "Idle", load: "Idle", edit: "Editing" },
-  Finished: { reset: "Idle", load: "Idle", edit: "Editing" },
+  Idle: { play: "Running", step: "Paused", reset: "Idle", load: "Idle", edit: "Editing", finish: "Finished", seek: "Paused" },
+  Running: { pause: "Paused", finish: "Finished", reset: "Idle", load: "Idle", seek: "Paused" },
+  Paused: { play: "Running", step: "Paused", finish: "Finished", reset: "Idle", load: "Idle", edit: "Editing", seek: "Paused" },
+  Finished: { reset: "Idle", load: "Idle", edit: "Editing", seek: "Paused" },
   Editing: { done: "Idle", load: "Idle" },
 };
 

@@ -12,6 +12,9 @@ export interface UrlParams {
   autoplay: boolean;
 }
 
+/** The maze name of a run opened from a share link's fragment (`#run=…`). */
+export const SHARED_RUN = "run:shared-link";
+
 export function readParams(search: string = location.search): UrlParams {
   const q = new URLSearchParams(search);
   const seed = q.get("seed");
@@ -39,7 +42,8 @@ export function writeParams(p: { maze: string; seed: number; speed: Speed; agent
   q.set("agent", p.agent);
   q.set("noise", String(p.noise));
   q.delete("autoplay");
-  // A shared maze (issue 5) lives in the fragment: keep it while that maze is loaded.
-  const hash = p.maze === "shared" ? location.hash : "";
+  // A shared maze (issue 5) or run (issue 14) lives in the fragment: keep it while it is loaded.
+  const sharedRun = p.maze === SHARED_RUN && location.hash.startsWith("#run=");
+  const hash = p.maze === "shared" || sharedRun ? location.hash : "";
   history.replaceState(null, "", `${location.pathname}?${q.toString()}${hash}`);
 }

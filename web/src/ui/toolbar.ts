@@ -1,6 +1,7 @@
 // The run controls: buttons, speed, seed, agent, noise, maze picker and "open from disk".
 import type { MazeSource, RunConfig } from "../sim/client";
 import { classify } from "../sim/mazes";
+import { isRunFile } from "../timeline/runfile";
 import { parseSpeed, type Speed } from "../sim/scheduler";
 import type { Mode } from "./controller";
 import { byId, h, setText } from "./dom";
@@ -14,6 +15,8 @@ export interface ToolbarTarget {
   setSpeed(s: Speed): void;
   configure(c: RunConfig): Promise<boolean>;
   loadSource(s: MazeSource): Promise<boolean>;
+  /** Opens a `.ratorun` replay file (its maze, settings and whole timeline). */
+  openRun(file: string, text: string): Promise<boolean>;
   currentSource(): MazeSource;
   readonly banner: { show(m: string): void };
 }
@@ -62,7 +65,11 @@ export class Toolbar {
       const m = [...this.opened, ...this.mazes].find((x) => x.name === this.maze.value);
       if (m) void app.loadSource(m);
     });
-    this.file.addEventListener("change", () => void this.openFiles());
+    this.file.addEventListener("change", () => {
+      const list = Array.from(this.file.files ?? []);
+      this.file.value = "";
+      void this.openList(list);
+    });
   }
 
   private config(): RunConfig {
@@ -93,12 +100,19 @@ export class Toolbar {
     document.body.dataset.mode = mode;
   }
 
-  /** A CiberRato lab (+ grid, + parameters) or a micromouse file from disk. */
-  private async openFiles(): Promise<void> {
-    const list = Array.from(this.file.files ?? []);
-    this.file.value = "";
+  /**
+   * Files opened or dropped: a `.ratorun` replay file, or a CiberRato lab (+ grid,
+   * + parameters) or a micromouse file.
+   */
+  async openList(list: File[]): Promise<void> {
     if (list.length === 0) return;
     const texts = await Promise.all(list.map(async (f) => ({ file: f.name, text: await f.text() })));
+    const run = texts.find((t) => isRunFile(t.file, t.text));
+    if (run) {
+      if (texts.length > 1) this.app.banner.show(`opening the replay file ${run.file} alone (a replay file holds its maze)`);
+      await this.app.openRun(run.file, run.text);
+      return;
+    }
     const pick = (kinds: string[]) => texts.find((t) => kinds.includes(classify(t.text)));
     const lab = pick(["lab", "micromouse"]) ?? texts.find((t) => !["grid", "params"].includes(classify(t.text)));
     if (!lab) {
@@ -106,12 +120,15 @@ export class Toolbar {
       return;
     }
     const source: MazeSource = { name: `file:${lab.file}`, lab, grid: pick(["grid"]), params: pick(["params"]) };
-    if (await this.app.loadSource(source)) {
-      this.opened = [source, ...this.opened.filter((o) => o.name !== source.name)];
-      if (![...this.maze.options].some((o) => o.value === source.name)) {
-        this.maze.prepend(h("option", { value: source.name }, source.name));
-      }
-      this.maze.value = source.name;
+    if (await this.app.loadSource(source)) this.remember(source);
+  }
+
+  /** Lists an opened maze in the maze picker (first) and selects it. */
+  remember(source: MazeSource): void {
+    this.opened = [source, ...this.opened.filter((o) => o.name !== source.name)];
+    if (![...this.maze.options].some((o) => o.value === source.name)) {
+      this.maze.prepend(h("option", { value: source.name }, source.name));
     }
+    this.maze.value = source.name;
   }
 }

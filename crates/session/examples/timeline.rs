@@ -1,0 +1,133 @@
+//! Measures the time-travel figures of issue 14 natively: keyframe size (live heap bytes each
+//! checkpoint adds, counted by a `cap` allocator as the browser's module does), the keyframes
+//! and bytes kept under the budget, and the time of random jumps.
+//!
+//! `cargo run --release -p rato-session --example timeline -- LAB [GRID] [--agent NAME]
+//! [--seed N] [--interval N] [--budget-mb M] [--jumps N] [--max-cycles N]`
+//! (LAB: Lab XML or micromouse text, e.g. `../shared/micromouse/halfsize/japan2010hef.txt`).
+
+use std::alloc::System;
+use std::process::ExitCode;
+use std::time::Instant;
+
+use cap::Cap;
+use rato_session::timeline::TimelineOptions;
+use rato_session::{Session, SessionOptions, Timeline};
+use rato_sim::format;
+
+#[global_allocator]
+static ALLOC: Cap<System> = Cap::new(System, usize::MAX);
+
+fn live() -> usize {
+    ALLOC.allocated()
+}
+
+fn main() -> ExitCode {
+    match run() {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn run() -> Result<(), String> {
+    let mut files = Vec::new();
+    let (mut agent, mut seed, mut interval, mut budget_mb, mut jumps) =
+        (rato_session::agents::DEFAULT_AGENT.to_string(), 1u64, 100u32, 64usize, 200u32);
+    let mut max_cycles = None;
+    let mut it = std::env::args().skip(1);
+    while let Some(a) = it.next() {
+        let mut value = || it.next().ok_or(format!("{a} needs a value"));
+        let num = |v: String| v.parse::<u64>().map_err(|e| format!("{a} {v}: {e}"));
+        match a.as_str() {
+            "--agent" => agent = value()?,
+            "--seed" => seed = num(value()?)?,
+            "--interval" => interval = num(value()?)? as u32,
+            "--budget-mb" => budget_mb = num(value()?)? as usize,
+            "--jumps" => jumps = num(value()?)? as u32,
+            "--max-cycles" => max_cycles = Some(num(value()?)? as u32),
+            f if f.starts_with("--") => return Err(format!("unknown option {f}")),
+            f => files.push(f.to_string()),
+        }
+    }
+    let lab = files.first().ok_or("usage: timeline LAB [GRID] [options]")?;
+    let read = |p: &String| std::fs::read_to_string(p).map_err(|e| format!("{p}: {e}"));
+    let (lab_text, grid_text) = (read(lab)?, files.get(1).map(read).transpose()?);
+    let grid = files.get(1).zip(grid_text.as_deref()).map(|(f, t)| (f.as_str(), t));
+    let maze = format::load_maze(lab, &lab_text, grid, None)
+        .map_err(|e| e.to_string())?
+        .value;
+    let options = TimelineOptions {
+        interval,
+        budget_bytes: budget_mb * 1024 * 1024,
+        ..TimelineOptions::default()
+    };
+    let name = agent.clone();
+    let build = move || {
+        let opts = SessionOptions {
+            max_cycles,
+            ..SessionOptions::default()
+        };
+        Session::from_names(maze.clone(), seed, &[name.as_str()], opts)
+    };
+    let before = live();
+    let t0 = Instant::now();
+    let mut t = Timeline::new(Box::new(build), options, Some(live)).map_err(|e| e.to_string())?;
+    let first = t.keyframe_bytes();
+    let mut sizes = vec![first];
+    let mut last = (t.keyframe_count(), t.keyframe_bytes());
+    while !t.session().is_over() {
+        t.step();
+        let now = (t.keyframe_count(), t.keyframe_bytes());
+        if now.0 == last.0 + 1 {
+            sizes.push(now.1 - last.1);
+        }
+        last = now;
+    }
+    let run_ms = t0.elapsed().as_secs_f64() * 1e3;
+    let end = t.horizon();
+    sizes.sort_unstable();
+    let mb = |b: usize| b as f64 / (1024.0 * 1024.0);
+    println!("run            {lab} agent {agent} seed {seed}: {end} cycles in {run_ms:.0} ms");
+    println!(
+        "keyframe bytes first {:.2} MB, median {:.2} MB, max {:.2} MB ({} taken)",
+        mb(first),
+        mb(sizes[sizes.len() / 2]),
+        mb(sizes[sizes.len() - 1]),
+        sizes.len()
+    );
+    println!(
+        "kept           {} keyframes, {:.1} MB (budget {budget_mb} MB), interval {} (from {interval})",
+        t.keyframe_count(),
+        mb(t.keyframe_bytes()),
+        t.interval()
+    );
+    println!(
+        "heap           {:.1} MB live in all (timeline, session, maze)",
+        mb(live().saturating_sub(before))
+    );
+    // Deterministic pseudo-random jump targets (SplitMix64).
+    let mut state = 0x9E37_79B9_7F4A_7C15u64;
+    let mut times = Vec::new();
+    for _ in 0..jumps {
+        state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = state;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        let target = ((z ^ (z >> 31)) % (u64::from(end) + 1)) as u32;
+        let j0 = Instant::now();
+        t.seek(target).map_err(|e| e.to_string())?;
+        times.push(j0.elapsed().as_secs_f64() * 1e3);
+    }
+    times.sort_by(f64::total_cmp);
+    if !times.is_empty() {
+        println!(
+            "jumps          {jumps}: median {:.1} ms, max {:.1} ms (native)",
+            times[times.len() / 2],
+            times[times.len() - 1]
+        );
+    }
+    Ok(())
+}

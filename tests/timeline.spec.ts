@@ -1,0 +1,222 @@
+// Issue 14 in the browser: the timeline (scrub to a marker = a run stepped there: cycle, digest,
+// pixels; ← / → / Shift+→), replay files (Save run → reload → open, a CLI replay opens with the
+// same digests and a saved one verifies with the CLI, share links, bad files reported with the
+// old run kept) and the jump latency on the longest built-in run (logged, not a timed test).
+import { execFileSync } from "node:child_process";
+import { mkdirSync, readFileSync, writeFileSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { join } from "node:path";
+import { expect, test, type Page } from "@playwright/test";
+import { assertNoErrors, boot, labPixels } from "./helpers";
+
+/** The native CLI (built on first use; the parity test builds with cargo the same way). */
+function ratolab(args: string[]): string {
+  return execFileSync("cargo", ["run", "-q", "-p", "rato-cli", "--", ...args], { encoding: "utf8", timeout: 600_000 });
+}
+
+async function state(page: Page): Promise<{ cycle: number; digest: string }> {
+  return page.evaluate(() => ({ cycle: window.__rato!.cycle(), digest: window.__rato!.digest() }));
+}
+
+async function waitCycle(page: Page, c: number): Promise<void> {
+  await page.waitForFunction((n) => window.__rato!.cycle() === n, c);
+}
+
+async function playToEnd(page: Page): Promise<void> {
+  await page.getByTestId("speed").selectOption("max");
+  await page.getByTestId("play").click();
+  await expect(page.getByTestId("mode")).toHaveText("Finished", { timeout: 60_000 });
+}
+
+/** Moves the timeline as a drag does: sets its value and fires `input`. */
+async function scrub(page: Page, c: number): Promise<void> {
+  await page.getByTestId("timeline").evaluate((el, v) => {
+    const r = el as HTMLInputElement;
+    r.value = String(v);
+    r.dispatchEvent(new Event("input", { bubbles: true }));
+  }, c);
+  await waitCycle(page, c);
+}
+
+/** A grid of lab points over the default lab (28 × 14): map, walls, robot, trail. */
+const POINTS: [number, number][] = [];
+for (let x = 1; x < 28; x += 2.5) for (let y = 1; y < 14; y += 2.5) POINTS.push([x, y]);
+
+test("scrubbing to a marker shows exactly the run stepped to that cycle", async ({ page }) => {
+  const b = await boot(page, "/?maze=default&seed=3&agent=swift&noise=1");
+  await playToEnd(page);
+  const end = await state(page);
+  await expect(page.getByTestId("timeline")).toHaveAttribute("max", String(end.cycle));
+  const marker = page.locator('[data-testid="timeline-marker"][data-kind="state change"]').nth(1);
+  const c = Number(await marker.getAttribute("data-cycle"));
+  expect(c).toBeGreaterThan(0);
+  expect(c).toBeLessThan(end.cycle);
+  expect(await marker.getAttribute("title")).toContain(`cycle ${c}: state`);
+  await marker.click();
+  await waitCycle(page, c);
+  await expect(page.getByTestId("mode")).toHaveText("Paused");
+  const there = await state(page);
+  await expect(page.getByTestId("cycle")).toHaveText(String(c));
+  const pixels = await labPixels(page, POINTS);
+  // The same run from cycle 0, stepped to c.
+  await page.getByTestId("reset").click();
+  await waitCycle(page, 0);
+  await page.getByTestId("step-count").fill(String(c));
+  await page.getByTestId("step-n").click();
+  await waitCycle(page, c);
+  expect(await state(page)).toEqual(there);
+  expect(await labPixels(page, POINTS)).toEqual(pixels);
+  // Play resumes from a scrubbed cycle and ends where the run ended.
+  await scrub(page, Math.floor(c / 2));
+  await page.getByTestId("play").click();
+  await expect(page.getByTestId("mode")).toHaveText("Finished", { timeout: 60_000 });
+  expect(await state(page)).toEqual(end);
+  assertNoErrors(b);
+});
+
+test("← steps back, → forward, Shift+→ / Shift+← jump to the next / previous event", async ({ page }) => {
+  const b = await boot(page, "/?maze=default&seed=1&agent=swift&noise=1");
+  const seen: string[] = [(await state(page)).digest];
+  for (let i = 1; i <= 40; i++) {
+    await page.keyboard.press("ArrowRight");
+    await waitCycle(page, i);
+    seen.push((await state(page)).digest);
+  }
+  for (const c of [39, 38, 37, 36, 35]) {
+    await page.keyboard.press("ArrowLeft");
+    await waitCycle(page, c);
+    expect((await state(page)).digest).toBe(seen[c]);
+  }
+  await page.keyboard.press("ArrowRight");
+  await waitCycle(page, 36);
+  expect((await state(page)).digest).toBe(seen[36]);
+  const marked = await page.evaluate(() => window.__rato!.markedCycles());
+  const next = marked.find((m) => m > 36);
+  const prev = [...marked].reverse().find((m) => m < 36);
+  expect(prev, `events ${marked}`).toBeDefined();
+  await page.keyboard.press("Shift+ArrowLeft");
+  await waitCycle(page, prev!);
+  expect((await state(page)).digest).toBe(seen[prev!]);
+  if (next !== undefined) {
+    await page.keyboard.press("Shift+ArrowRight");
+    await page.keyboard.press("Shift+ArrowRight");
+    const after = marked.find((m) => m > prev!)!;
+    const second = marked.find((m) => m > after) ?? after;
+    await waitCycle(page, second);
+  }
+  assertNoErrors(b);
+});
+
+test("Save run → reload → open gives the same run; CLI and browser replay files agree", async ({ page }) => {
+  test.setTimeout(600_000); // cargo may build the CLI first
+  const dir = join(tmpdir(), `ratolab-timeline-${process.pid}`);
+  mkdirSync(dir, { recursive: true });
+  const b = await boot(page, "/?maze=default&seed=2&agent=swift&noise=1");
+  await playToEnd(page);
+  const end = await state(page);
+  const [dl] = await Promise.all([page.waitForEvent("download"), page.getByTestId("save-run").click()]);
+  expect(dl.suggestedFilename()).toBe("default-seed2-swift.ratorun");
+  const saved = join(dir, "browser.ratorun");
+  await dl.saveAs(saved);
+  const file = JSON.parse(readFileSync(saved, "utf8")) as { cycles: number; keyframes: { cycle: number; digest: string }[] };
+  expect(file.cycles).toBe(end.cycle);
+  expect(file.keyframes.at(-1)).toEqual({ cycle: end.cycle, digest: end.digest });
+  // The browser's file verifies with the native build.
+  expect(ratolab(["replay", "--verify", saved])).toContain("reproduced");
+
+  await page.reload();
+  await page.waitForFunction(() => window.__rato?.firstFrameMs() != null);
+  await page.getByTestId("file-open").setInputFiles(saved);
+  await expect(page.getByTestId("mode")).toHaveText("Finished", { timeout: 60_000 });
+  expect(await state(page)).toEqual(end);
+  expect(await page.evaluate(() => window.__rato!.horizon())).toBe(end.cycle);
+  await scrub(page, 200);
+  expect((await state(page)).digest).toBe(file.keyframes.find((k) => k.cycle === 200)!.digest);
+
+  // A CLI recording opens in the browser with the CLI's digests.
+  const cli = join(dir, "cli.ratorun");
+  ratolab(["run", "--lab", "mazes/loops-lab.xml", "--grid", "mazes/loops-grid.xml", "--params", "mazes/loops-params.xml", "--seed", "5", "--agent", "paper", "--max-cycles", "700", "--record", cli]);
+  const cliFile = JSON.parse(readFileSync(cli, "utf8")) as { cycles: number; keyframes: { cycle: number; digest: string }[] };
+  await page.getByTestId("file-open").setInputFiles(cli);
+  await page.waitForFunction((n) => window.__rato!.horizon() === n, cliFile.cycles);
+  expect(await state(page)).toEqual({ cycle: cliFile.cycles, digest: cliFile.keyframes.at(-1)!.digest });
+  await expect(page.getByTestId("agent-select")).toHaveValue("paper");
+  for (const k of cliFile.keyframes) {
+    await scrub(page, k.cycle);
+    expect((await state(page)).digest, `keyframe ${k.cycle}`).toBe(k.digest);
+  }
+  assertNoErrors(b);
+});
+
+test("a share link carries the run; bad replay files are reported and the run stays", async ({ page }) => {
+  const b = await boot(page, "/?maze=default&seed=4&agent=swift&noise=2");
+  await page.getByTestId("step-count").fill("120");
+  await page.getByTestId("step-n").click();
+  await waitCycle(page, 120);
+  const at120 = await state(page);
+  const [dl] = await Promise.all([page.waitForEvent("download"), page.getByTestId("save-run").click()]);
+  const text = readFileSync((await dl.path())!, "utf8");
+  const open = (name: string, body: string) =>
+    page.getByTestId("file-open").setInputFiles({ name, mimeType: "application/json", buffer: Buffer.from(body) });
+
+  await open("cut.ratorun", text.slice(0, Math.floor(text.length / 2)));
+  await expect(page.getByTestId("error")).toContainText("cut.ratorun");
+  await expect(page.getByTestId("error")).toContainText("truncated");
+  expect(await state(page)).toEqual(at120);
+  await open("future.ratorun", text.replace('"version": 1', '"version": 99'));
+  await expect(page.getByTestId("error")).toContainText("newer than this build");
+  const edited = text.replace(/"digest": "[0-9a-f]{16}"\n(\s*)\}\n(\s*)\]/, '"digest": "0123456789abcdef"\n$1}\n$2]');
+  expect(edited).not.toBe(text);
+  await open("edited.ratorun", edited);
+  await expect(page.getByTestId("error")).toContainText("does not reproduce the run");
+  expect(await state(page)).toEqual(at120);
+
+  await page.getByTestId("share-run").click();
+  const link = await page.getByTestId("share-run-link").inputValue();
+  expect(link).toContain("#run=");
+  // A fresh tab opens the link.
+  const other = await page.context().newPage();
+  const b2 = await boot(other, link);
+  await other.waitForFunction(() => window.__rato?.horizon() === 120);
+  expect(await state(other)).toEqual(at120);
+  await expect(other.getByTestId("noise")).toHaveValue("1"); // the file's own (doubled) noise
+  assertNoErrors(b2);
+  const errors = b.errors.filter((e) => !e.includes("cut.ratorun") && !e.includes("future.ratorun") && !e.includes("edited.ratorun"));
+  expect(errors, errors.join("\n")).toEqual([]);
+});
+
+test("jumps on the longest built-in run: latency and keyframe memory (logged)", async ({ page }, info) => {
+  test.setTimeout(180_000);
+  const b = await boot(page, "/?maze=unreachable-target&seed=1&agent=swift&noise=1");
+  await playToEnd(page);
+  const end = await state(page);
+  expect(end.cycle).toBeGreaterThan(3500);
+  // Jumps to pseudo-random cycles, each timed from the input event to the snapshot that shows it.
+  const times = await page.evaluate(async (horizon) => {
+    const range = document.querySelector<HTMLInputElement>('[data-testid="timeline"]')!;
+    const out: number[] = [];
+    let x = 12345;
+    for (let i = 0; i < 30; i++) {
+      x = (x * 1103515245 + 12345) % 2147483648;
+      let target = x % (horizon + 1);
+      if (target === window.__rato!.cycle()) target = (target + 1) % (horizon + 1);
+      const t0 = performance.now();
+      range.value = String(target);
+      range.dispatchEvent(new Event("input", { bubbles: true }));
+      while (window.__rato!.cycle() !== target) await new Promise((r) => setTimeout(r, 0));
+      out.push(performance.now() - t0);
+    }
+    return out;
+  }, end.cycle);
+  const sorted = [...times].sort((a, b) => a - b);
+  const median = sorted[Math.floor(sorted.length / 2)]!;
+  const max = sorted[sorted.length - 1]!;
+  const k = await page.evaluate(() => window.__rato!.keyframes());
+  const figures = { project: info.project.name, cycles: end.cycle, jumps: times.length, medianMs: median, maxMs: max, keyframes: k };
+  console.log(`[${info.project.name}] timeline jumps on unreachable-target (${end.cycle} cycles): ${JSON.stringify(figures)}`);
+  mkdirSync("test-results/perf", { recursive: true });
+  writeFileSync(`test-results/perf/timeline-${info.project.name}.json`, JSON.stringify(figures, null, 2));
+  expect(k.bytes).toBeLessThanOrEqual(64 * 1024 * 1024);
+  expect(max).toBeLessThan(5000); // a sanity bound; the figure itself is machine-dependent
+  assertNoErrors(b);
+});
