@@ -2,7 +2,7 @@
 //! checkpoint adds, counted by a `cap` allocator as the browser's module does), the keyframes
 //! and bytes kept under the budget, and the time of random jumps.
 //!
-//! `cargo run --release -p rato-session --example timeline -- LAB [GRID] [--agent NAME]
+//! `cargo run --release -p rato-session --example timeline -- LAB [GRID [PARAMS]] [--agent NAME]
 //! [--seed N] [--interval N] [--budget-mb M] [--jumps N] [--max-cycles N]`
 //! (LAB: Lab XML or micromouse text, e.g. `../shared/micromouse/halfsize/japan2010hef.txt`).
 
@@ -34,8 +34,13 @@ fn main() -> ExitCode {
 
 fn run() -> Result<(), String> {
     let mut files = Vec::new();
-    let (mut agent, mut seed, mut interval, mut budget_mb, mut jumps) =
-        (rato_session::agents::DEFAULT_AGENT.to_string(), 1u64, 100u32, 64usize, 200u32);
+    let (mut agent, mut seed, mut interval, mut budget_mb, mut jumps) = (
+        rato_session::agents::DEFAULT_AGENT.to_string(),
+        1u64,
+        100u32,
+        64usize,
+        200u32,
+    );
     let mut max_cycles = None;
     let mut it = std::env::args().skip(1);
     while let Some(a) = it.next() {
@@ -52,11 +57,24 @@ fn run() -> Result<(), String> {
             f => files.push(f.to_string()),
         }
     }
-    let lab = files.first().ok_or("usage: timeline LAB [GRID] [options]")?;
+    let lab = files
+        .first()
+        .ok_or("usage: timeline LAB [GRID [PARAMS]] [options]")?;
     let read = |p: &String| std::fs::read_to_string(p).map_err(|e| format!("{p}: {e}"));
-    let (lab_text, grid_text) = (read(lab)?, files.get(1).map(read).transpose()?);
-    let grid = files.get(1).zip(grid_text.as_deref()).map(|(f, t)| (f.as_str(), t));
-    let maze = format::load_maze(lab, &lab_text, grid, None)
+    let lab_text = read(lab)?;
+    let (grid_text, params_text) = (
+        files.get(1).map(read).transpose()?,
+        files.get(2).map(read).transpose()?,
+    );
+    let grid = files
+        .get(1)
+        .zip(grid_text.as_deref())
+        .map(|(f, t)| (f.as_str(), t));
+    let params = files
+        .get(2)
+        .zip(params_text.as_deref())
+        .map(|(f, t)| (f.as_str(), t));
+    let maze = format::load_maze(lab, &lab_text, grid, params)
         .map_err(|e| e.to_string())?
         .value;
     let options = TimelineOptions {
