@@ -220,3 +220,61 @@ test("jumps on the longest built-in run: latency and keyframe memory (logged)", 
   expect(max).toBeLessThan(5000); // a sanity bound; the figure itself is machine-dependent
   assertNoErrors(b);
 });
+
+/** Alpha of the ghost overlay at a lab point (0: nothing drawn there). */
+async function ghostAlpha(page: Page, x: number, y: number): Promise<number> {
+  return page.evaluate(
+    ([lx, ly]) => {
+      const c = document.querySelector<HTMLCanvasElement>('[data-testid="ghost-canvas"]')!;
+      const p = window.__rato!.labToCss(lx!, ly!)!;
+      const k = c.width / c.clientWidth;
+      return c.getContext("2d")!.getImageData(Math.round(p[0] * k), Math.round(p[1] * k), 1, 1).data[3]!;
+    },
+    [x, y],
+  );
+}
+
+async function truePose(page: Page): Promise<{ x: number; y: number }> {
+  return page.evaluate(() => window.__rato!.summary().robots[0]!.true_pose);
+}
+
+test("ghosts: a pinned cycle, a second replay of the same maze, both runs' statistics", async ({ page }) => {
+  const b = await boot(page, "/?maze=default&seed=2&agent=swift&noise=1");
+  await playToEnd(page);
+  const [dl] = await Promise.all([page.waitForEvent("download"), page.getByTestId("save-run").click()]);
+  const swiftRun = readFileSync((await dl.path())!, "utf8");
+  await scrub(page, 150);
+  const swiftAt150 = await truePose(page);
+  await scrub(page, 60);
+  const at60 = await truePose(page);
+  await page.getByTestId("pin-ghost").click();
+  await expect(page.getByTestId("pin-ghost")).toHaveAttribute("aria-pressed", "true");
+  await scrub(page, 300);
+  expect(await ghostAlpha(page, at60.x, at60.y), "the pinned robot is drawn").toBeGreaterThan(0);
+  await page.getByTestId("pin-ghost").click();
+  await scrub(page, 301);
+  expect(await ghostAlpha(page, at60.x, at60.y), "unpinned: nothing drawn").toBe(0);
+
+  // Another agent on the same maze and seed, compared with the swift replay.
+  await page.getByTestId("agent-select").selectOption("paper");
+  await page.waitForFunction(() => window.__rato!.summary().robots[0]!.agent === "paper");
+  await playToEnd(page);
+  await page.getByTestId("compare-open").setInputFiles({ name: "swift.ratorun", mimeType: "application/json", buffer: Buffer.from(swiftRun) });
+  const table = page.getByTestId("compare-stats");
+  await expect(table).toBeVisible();
+  await expect(table).toContainText("paper");
+  await expect(table).toContainText("swift");
+  await scrub(page, 150);
+  await expect.poll(() => ghostAlpha(page, swiftAt150.x, swiftAt150.y)).toBeGreaterThan(0);
+  await page.getByTestId("compare-clear").click();
+  await expect(table).toBeHidden();
+  // A replay of another maze is refused; the run stays.
+  await page.getByTestId("maze-select").selectOption("long-corridor");
+  await page.waitForFunction(() => window.__rato!.cycle() === 0);
+  const before = await state(page);
+  await page.getByTestId("compare-open").setInputFiles({ name: "other.ratorun", mimeType: "application/json", buffer: Buffer.from(swiftRun) });
+  await expect(page.getByTestId("error")).toContainText("other.ratorun: error: this replay is of another maze");
+  expect(await state(page)).toEqual(before);
+  const errors = b.errors.filter((e) => !e.includes("other.ratorun"));
+  expect(errors, errors.join("\n")).toEqual([]);
+});

@@ -16,6 +16,7 @@ import { RemoteSim } from "./sim/remote";
 import type { Speed } from "./sim/scheduler";
 import { adjacent, markedEvents } from "./timeline/markers";
 import { TimelineBar } from "./timeline/bar";
+import { GhostOverlay, parseGhost, showCompareStats } from "./timeline/ghost";
 import { download, runFileName, shareLink } from "./timeline/runfile";
 import { Banner } from "./ui/banner";
 import { Controller, type Mode } from "./ui/controller";
@@ -74,6 +75,9 @@ export class App implements EditorHost {
   /** The cycle the user asked for last while a seek was on its way (jumps coalesce). */
   private seekTarget: number | null = null;
   private seeking = false;
+  private readonly ghosts = new GhostOverlay();
+  /** A second replay of the same maze is loaded (its ghost comes with each snapshot). */
+  private comparing = false;
   private dirty = true;
   private last = 0;
   private draws = 0;
@@ -125,6 +129,17 @@ export class App implements EditorHost {
       },
     });
     byId("save-run").addEventListener("click", () => void this.saveRun());
+    byId("pin-ghost").addEventListener("click", () => void this.togglePin());
+    const compare = byId<HTMLInputElement>("compare-open");
+    compare.addEventListener("change", () => {
+      const f = compare.files?.[0];
+      compare.value = "";
+      if (f) void f.text().then((t) => this.compareRun(f.name, t));
+    });
+    byId("compare-clear").addEventListener("click", () => void this.clearCompare());
+    this.controller.onChange((to) => {
+      if (to === "Finished" && this.comparing) void this.sim.compareStats().then(showCompareStats, (e: unknown) => this.fail(e));
+    });
     byId("share-run").addEventListener("click", () => void this.shareRun());
     // A replay file (or maze files) dropped anywhere on the page opens like Open….
     window.addEventListener("dragover", (e) => {
@@ -299,6 +314,7 @@ export class App implements EditorHost {
       return false;
     }
     if (name) this.sim.source = { ...this.sim.source, name };
+    this.forgetGhosts();
     this.banner.clear();
     this.controller.send("load");
     this.stats.clearRun();
@@ -310,6 +326,57 @@ export class App implements EditorHost {
     this.dirty = true;
     if (this.sim.latest.over) this.controller.send("finish");
     return true;
+  }
+
+  /** Pins the shown cycle's robot, trail and paths as a ghost (or unpins it). */
+  async togglePin(): Promise<void> {
+    const button = byId<HTMLButtonElement>("pin-ghost");
+    if (this.ghosts.pinned) {
+      this.ghosts.pinned = null;
+    } else {
+      const ghost = parseGhost(await this.sim.ghost());
+      if (ghost) this.ghosts.pinned = { cycle: this.shownCycle(), ghost };
+    }
+    const pinned = this.ghosts.pinned;
+    button.setAttribute("aria-pressed", String(pinned !== null));
+    button.textContent = pinned ? `Unpin ghost (cycle ${pinned.cycle})` : "Pin ghost";
+    this.dirty = true;
+  }
+
+  /** Loads a second replay of the same maze, drawn as a ghost at the shown cycle. */
+  async compareRun(file: string, text: string): Promise<boolean> {
+    try {
+      showCompareStats(await this.sim.compare(file, text));
+    } catch (e) {
+      this.fail(e);
+      return false;
+    }
+    this.comparing = true;
+    byId("compare-clear").hidden = false;
+    this.dirty = true;
+    return true;
+  }
+
+  async clearCompare(): Promise<void> {
+    await this.sim.uncompare().catch((e: unknown) => this.fail(e));
+    this.forgetCompare();
+    this.dirty = true;
+  }
+
+  /** A new run drops the ghosts (the worker drops the compared run with the old run). */
+  private forgetGhosts(): void {
+    this.ghosts.pinned = null;
+    const button = byId<HTMLButtonElement>("pin-ghost");
+    button.setAttribute("aria-pressed", "false");
+    button.textContent = "Pin ghost";
+    this.forgetCompare();
+  }
+
+  private forgetCompare(): void {
+    this.comparing = false;
+    this.ghosts.compared = null;
+    byId("compare-clear").hidden = true;
+    showCompareStats(null);
   }
 
   /** Opens the run a share link carries (`#run=…`). */
@@ -367,6 +434,7 @@ export class App implements EditorHost {
       this.toolbar.show(this.sim.source.name, this.sim.config, this.speed);
       return false;
     }
+    this.forgetGhosts();
     this.banner.clear();
     const w = this.sim.info.warnings;
     if (w.length > 0) console.info(`maze warnings:\n${w.join("\n")}`);
@@ -447,6 +515,8 @@ export class App implements EditorHost {
       this.fail(e);
       return false;
     }
+    this.ghosts.compared = snap.compare ? parseGhost(snap.compare.ghost) : null;
+    this.ghosts.draw((x, y) => this.renderer.labToCss(x, y));
     const t1 = performance.now();
     this.stats.run.drawMs += t1 - t0;
     this.draws += 1;

@@ -93,8 +93,7 @@ fn run() -> Result<(), String> {
     let before = live();
     let t0 = Instant::now();
     let mut t = Timeline::new(Box::new(build), options, Some(live)).map_err(|e| e.to_string())?;
-    let first = t.keyframe_bytes();
-    let mut sizes = vec![first];
+    let mut sizes = Vec::new();
     let mut last = (t.keyframe_count(), t.keyframe_bytes());
     while !t.session().is_over() {
         t.step();
@@ -106,11 +105,15 @@ fn run() -> Result<(), String> {
     }
     let run_ms = t0.elapsed().as_secs_f64() * 1e3;
     let end = t.horizon();
+    let first = sizes.first().copied().unwrap_or(0);
     sizes.sort_unstable();
+    if sizes.is_empty() {
+        sizes.push(0);
+    }
     let mb = |b: usize| b as f64 / (1024.0 * 1024.0);
     println!("run            {lab} agent {agent} seed {seed}: {end} cycles in {run_ms:.0} ms");
     println!(
-        "keyframe bytes first {:.2} MB, median {:.2} MB, max {:.2} MB ({} taken)",
+        "keyframe bytes first {:.2} MB, median {:.2} MB, max {:.2} MB ({} measured: those that did not thin the store)",
         mb(first),
         mb(sizes[sizes.len() / 2]),
         mb(sizes[sizes.len() - 1]),

@@ -10,10 +10,11 @@
 //! Memory: the keyframes' bytes are measured with a probe of the allocator's live bytes
 //! (before and after each checkpoint; the browser's module counts them) and kept under a
 //! budget: when a new keyframe would pass it, the interval doubles and the keyframes off the
-//! new interval are dropped (cycle 0 always stays), so a run of any length fits and the
-//! farthest re-simulation is one (doubled) interval. An agent that cannot be copied
-//! ([`rato_types::Agent::snapshot`] `None`) gets no keyframes: a jump back rebuilds the run
-//! and re-simulates from cycle 0 ([`Timeline::keyframes_available`] says so).
+//! new interval are dropped, so a run of any length fits and the farthest re-simulation is one
+//! (doubled) interval. Cycle 0 needs no keyframe: the run is rebuilt. An agent that cannot be
+//! copied ([`rato_types::Agent::snapshot`] `None`, found at the first keyframe) gets no
+//! keyframes: a jump back rebuilds the run and re-simulates from cycle 0
+//! ([`Timeline::keyframes_available`] says so).
 
 use crate::checkpoint::Checkpoint;
 use crate::event::Event;
@@ -75,7 +76,8 @@ impl Timeline {
         let mut session = rebuild()?;
         let recorder = Recorder::new(&session, options.digest_interval);
         let events = session.take_events();
-        let mut t = Timeline {
+        // No keyframe at cycle 0: `rebuild` gives that state as cheaply as a copy would.
+        Ok(Timeline {
             horizon: session.time(),
             session,
             rebuild,
@@ -87,9 +89,7 @@ impl Timeline {
             snapshots: true,
             events,
             recorder,
-        };
-        t.take_keyframe();
-        Ok(t)
+        })
     }
 
     /// The session at the shown cycle.
@@ -117,7 +117,8 @@ impl Timeline {
         &self.recorder
     }
 
-    /// Whether the agents can be copied (otherwise jumps back re-simulate from cycle 0).
+    /// Whether the agents can be copied (otherwise jumps back re-simulate from cycle 0); true
+    /// until the first keyframe was tried.
     pub fn keyframes_available(&self) -> bool {
         self.snapshots
     }
@@ -135,6 +136,13 @@ impl Timeline {
     /// The current keyframe interval (the initial one, doubled at each thinning).
     pub fn interval(&self) -> u32 {
         self.interval
+    }
+
+    /// Changes the keyframe budget (thinning at once if the keyframes held pass it); 0 keeps
+    /// none (a throwaway run that is never scrubbed).
+    pub fn set_budget(&mut self, bytes: usize) {
+        self.options.budget_bytes = bytes;
+        self.thin();
     }
 
     /// One cycle from the shown one (no-op once the run is over).
@@ -208,11 +216,16 @@ impl Timeline {
         let bytes = self.probe.map_or(0, |p| p().saturating_sub(before));
         self.bytes += bytes;
         self.keyframes.push(Keyframe { checkpoint, bytes });
-        while self.bytes > self.options.budget_bytes && self.keyframes.len() > 1 {
+        self.thin();
+    }
+
+    /// Doubles the interval and drops the keyframes off it while over the budget.
+    fn thin(&mut self) {
+        while self.bytes > self.options.budget_bytes && !self.keyframes.is_empty() {
             self.interval = self.interval.saturating_mul(2);
             let interval = self.interval;
             self.keyframes
-                .retain(|k| k.checkpoint.time() == 0 || k.checkpoint.time() % interval == 0);
+                .retain(|k| k.checkpoint.time().is_multiple_of(interval));
             self.bytes = self.keyframes.iter().map(|k| k.bytes).sum();
         }
     }

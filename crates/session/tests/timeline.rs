@@ -117,8 +117,8 @@ fn exercise(
     let end = (seen.len() - 1) as u32;
     let mut t =
         Timeline::new(rebuild(maze, copyable), options, probe).unwrap_or_else(|e| panic!("{e}"));
-    assert_eq!(t.keyframes_available(), copyable);
     t.step_n(end / 2);
+    assert_eq!(t.keyframes_available(), copyable);
     // Jumps back and forth inside the computed part, then past it (clamped to the horizon).
     for target in [10, 0, 433, 12, 200, 201, 199, 300, 1, end / 2, 5_000] {
         let shown = t.seek(target).unwrap_or_else(|e| panic!("{e}"));
@@ -168,7 +168,11 @@ fn timeline_seeks_exactly_within_budget_and_without_copies() {
         digest_interval: 50,
     };
     let (bytes, count) = exercise(&maze, true, base, Some(live));
-    assert_eq!(count, 900 / 40 + 1, "a keyframe at 0 and every 40 cycles");
+    assert_eq!(
+        count,
+        900 / 40,
+        "a keyframe every 40 cycles (cycle 0 is rebuilt)"
+    );
     // A budget of a fifth of that: thinned at least twice.
     let one = bytes / count;
     assert!(one > 1000, "a keyframe measured {one} bytes");

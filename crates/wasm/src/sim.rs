@@ -160,6 +160,62 @@ impl Sim {
         self.timeline.seek(cycle).map_err(js)
     }
 
+    /// Sets the keyframe budget in bytes (default 64 MB); 0 keeps none (the worker's
+    /// throwaway warm-up run).
+    #[wasm_bindgen(js_name = setKeyframeBudget)]
+    pub fn set_keyframe_budget(&mut self, bytes: f64) {
+        let bytes = if bytes.is_finite() && bytes > 0.0 {
+            bytes as usize
+        } else {
+            0
+        };
+        self.timeline.set_budget(bytes);
+    }
+
+    /// Robot 1 as a ghost overlay draws it, flattened: `[x, y, heading, n, x0, y0, …]` (the
+    /// true pose, then the trail's n points), then `m` and per planned path `[kind, k, x0, y0,
+    /// …]` (kind: 0 exploration, 1 known, 2 unknown, 3 return, 4 shortest); lab units.
+    pub fn ghost(&self) -> Float64Array {
+        use rato_types::PathKind;
+        let f = self.timeline.session().frame();
+        let mut v = Vec::new();
+        if let Some(r) = f.robots.first() {
+            v.extend([r.pose.x, r.pose.y, r.pose.heading, r.trail.len() as f64]);
+            r.trail.iter().for_each(|p| v.extend([p.x, p.y]));
+        } else {
+            v.extend([f64::NAN, f64::NAN, f64::NAN, 0.0]);
+        }
+        v.push(f.paths.len() as f64);
+        for p in &f.paths {
+            let kind = match p.kind {
+                PathKind::Exploration => 0.0,
+                PathKind::Known => 1.0,
+                PathKind::Unknown => 2.0,
+                PathKind::Return => 3.0,
+                PathKind::Shortest => 4.0,
+            };
+            v.extend([kind, p.points.len() as f64]);
+            p.points.iter().for_each(|q| v.extend([q.x, q.y]));
+        }
+        Float64Array::from(&v[..])
+    }
+
+    /// The statistics of robot 1 at the furthest cycle computed, as `ratolab run --json` gives
+    /// them (a plain object); the shown cycle stays.
+    #[wasm_bindgen(js_name = finalStats)]
+    pub fn final_stats(&mut self) -> Result<JsValue, JsError> {
+        let shown = self.timeline.session().time();
+        let horizon = self.timeline.horizon();
+        self.timeline.seek(horizon).map_err(js)?;
+        let stats = self.timeline.session().run_stats();
+        self.timeline.seek(shown).map_err(js)?;
+        use serde::Serialize;
+        stats
+            .first()
+            .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+            .map_err(js)
+    }
+
     /// The furthest cycle computed.
     pub fn horizon(&self) -> u32 {
         self.timeline.horizon()

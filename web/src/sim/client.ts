@@ -45,6 +45,23 @@ export interface Summary {
   robots: RobotSummary[];
 }
 
+/** A run's statistics (mirrors rato_session::RunStats, the `ratolab run --json` fields). */
+export interface RunStats {
+  lab: string;
+  seed: number;
+  agent: string;
+  visited: boolean;
+  returned: boolean;
+  success: boolean;
+  collisions: number;
+  arrival_cycle: number | null;
+  return_start_cycle: number | null;
+  finish_cycle: number | null;
+  score: number;
+  final_state: string;
+  cycles_simulated: number;
+}
+
 /** The text files a maze is made of. */
 export interface MazeSource {
   /** Display / URL name. */
@@ -134,6 +151,22 @@ export class SimHandle {
   /** Shows cycle `cycle` of the run so far (clamped to the horizon); returns the cycle shown. */
   seek(cycle: number): number {
     return this.inner.seek(Math.max(0, Math.floor(cycle)));
+  }
+  /** Robot 1's pose, trail and planned paths, flattened for the ghost overlay (`Sim.ghost`). */
+  ghost(): Float64Array {
+    return this.inner.ghost();
+  }
+  /** Robot 1's statistics at the furthest cycle computed (`ratolab run --json`'s fields). */
+  finalStats(): RunStats {
+    return this.inner.finalStats() as RunStats;
+  }
+  /** `[name, lab XML, grid XML, parameters XML]` of the run's maze. */
+  mazeXml(): string[] {
+    return this.inner.mazeXml();
+  }
+  /** The keyframe budget in bytes (0: none, for a run that is never scrubbed). */
+  setKeyframeBudget(bytes: number): void {
+    this.inner.setKeyframeBudget(bytes);
   }
   get horizon(): number {
     return this.inner.horizon();

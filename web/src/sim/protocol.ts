@@ -1,7 +1,7 @@
 // The messages between the app (main thread) and the simulation worker (sim.worker.ts). The
 // worker owns the run; the app sends commands and asks for at most one snapshot per animation
 // frame, so no message ever queues up unboundedly. Typed arrays travel as transferables.
-import type { MazeSource, RunConfig, Summary } from "./client";
+import type { MazeSource, RunConfig, RunStats, Summary } from "./client";
 import type { Speed } from "./scheduler";
 
 /** Everything the app shows of a run at one moment (the latest one the worker had). */
@@ -27,6 +27,14 @@ export interface Snapshot {
   events: TimelineEvent[];
   /** Keyframes: interval, count, bytes, whether the agent can be copied, live heap bytes. */
   keyframes: KeyframeInfo;
+  /** The compared run (a second replay of the same maze) at the same cycle, if one is loaded. */
+  compare?: { cycle: number; ghost: Float64Array };
+}
+
+/** Both runs' statistics for the side-by-side table. */
+export interface CompareStats {
+  current: RunStats;
+  compared: RunStats | null;
 }
 
 /** One event of the run (mirrors rato_session::Event, its kind flattened). */
@@ -71,13 +79,17 @@ export type Request =
   | { type: "seek"; id: number; cycle: number }
   | { type: "openRun"; id: number; file: string; text: string }
   | { type: "runFile"; id: number; noise: string }
+  | { type: "ghost"; id: number }
+  | { type: "compare"; id: number; file: string; text: string }
+  | { type: "uncompare"; id: number }
+  | { type: "stats"; id: number }
   | { type: "play"; speed: Speed }
   | { type: "speed"; speed: Speed }
   | { type: "snapshot" };
 
 /** Worker → app. */
 export type Reply =
-  | { type: "reply"; id: number; ok: true; info?: RunInfo; snapshot?: Snapshot; text?: string }
+  | { type: "reply"; id: number; ok: true; info?: RunInfo; snapshot?: Snapshot; text?: string; ghost?: Float64Array; stats?: CompareStats }
   | { type: "reply"; id: number; ok: false; error: string }
   | { type: "snapshot"; snapshot: Snapshot }
   | { type: "panic"; error: string };

@@ -2,7 +2,7 @@
 // replies, keeps the latest snapshot and the current run's fixed facts, and asks for at most one
 // snapshot at a time. Everything the panels and tests read comes from here, synchronously.
 import type { MazeSource, RunConfig } from "./client";
-import type { Reply, Request, RunInfo, Snapshot, TimelineEvent } from "./protocol";
+import type { CompareStats, Reply, Request, RunInfo, Snapshot, TimelineEvent } from "./protocol";
 import type { Speed } from "./scheduler";
 
 type Pending = { resolve(r: Extract<Reply, { ok: true }>): void; reject(e: Error): void };
@@ -83,6 +83,27 @@ export class RemoteSim {
   async runFile(noise: string): Promise<string> {
     const r = await this.request({ type: "runFile", noise });
     return r.text ?? "";
+  }
+
+  /** Robot 1's pose, trail and paths at the shown cycle (the pinned ghost). */
+  async ghost(): Promise<Float64Array> {
+    const r = await this.request({ type: "ghost" });
+    return r.ghost ?? new Float64Array();
+  }
+
+  /** Loads a second replay of the same maze to draw as a ghost; rejects with the reason. */
+  async compare(file: string, text: string): Promise<CompareStats | null> {
+    return (await this.request({ type: "compare", file, text })).stats ?? null;
+  }
+
+  /** Drops the compared run. */
+  async uncompare(): Promise<void> {
+    await this.request({ type: "uncompare" });
+  }
+
+  /** Both runs' statistics at their furthest cycles. */
+  async compareStats(): Promise<CompareStats | null> {
+    return (await this.request({ type: "stats" })).stats ?? null;
   }
 
   /** Restarts the run from cycle 0 (the worker stops running). */

@@ -3,7 +3,7 @@
 // requests (sim/protocol.ts) with snapshots. It never draws; the main thread renders the
 // latest snapshot, so simulating and drawing overlap on two cores.
 import { hasPanicked, loadCompiled, SimHandle, type MazeSource, type RunConfig } from "./client";
-import type { KeyframeInfo, Reply, Request, RunInfo, Snapshot, TimelineEvent } from "./protocol";
+import type { CompareStats, KeyframeInfo, Reply, Request, RunInfo, Snapshot, TimelineEvent } from "./protocol";
 import { Scheduler } from "./scheduler";
 
 /** The worker's side of the channel (the DOM typings do not describe worker scopes). */
@@ -25,6 +25,8 @@ let ran = 0;
 let simMs = 0;
 /** Events of the run already sent to the app (a new run starts again at 0). */
 let eventsSent = 0;
+/** A second replay of the same maze, drawn as a ghost at the shown cycle (issue 14 item 4). */
+let compared: SimHandle | null = null;
 /** Wakes the loop right after pending messages at "max" (setTimeout(0) would be clamped). */
 const wake = new MessageChannel();
 wake.port1.onmessage = () => loop();
@@ -43,6 +45,7 @@ const WARM_UP_SLICE_MS = 8;
 function startWarmUp(source: MazeSource, config: RunConfig): void {
   try {
     warmUp = SimHandle.create(source, config);
+    warmUp.setKeyframeBudget(0); // never scrubbed: no keyframes
   } catch {
     return; // the real run was built from the same input; nothing to warm if this fails
   }
@@ -93,6 +96,10 @@ function snapshot(): Snapshot {
     events,
     keyframes: keyframeInfo(s),
   };
+  if (compared) {
+    compared.seek(s.cycle);
+    snap.compare = { cycle: compared.cycle, ghost: compared.ghost() };
+  }
   ran = 0;
   simMs = 0;
   return snap;
@@ -100,8 +107,12 @@ function snapshot(): Snapshot {
 
 function post(reply: Reply): void {
   const transfer: Transferable[] = [];
-  if ("snapshot" in reply && reply.snapshot) transfer.push(reply.snapshot.frame.buffer, reply.snapshot.history.buffer);
+  if ("snapshot" in reply && reply.snapshot) {
+    transfer.push(reply.snapshot.frame.buffer, reply.snapshot.history.buffer);
+    if (reply.snapshot.compare) transfer.push(reply.snapshot.compare.ghost.buffer);
+  }
   if ("info" in reply && reply.info) transfer.push(reply.info.walls.buffer);
+  if ("ghost" in reply && reply.ghost) transfer.push(reply.ghost.buffer);
   port.postMessage(reply, { transfer });
 }
 
@@ -135,8 +146,14 @@ function schedule(): void {
 }
 
 /** Handles one request; returns the reply's payload for requests that carry an id. */
-/** Makes `next` the run (the old one is freed). */
+function compareStats(): CompareStats {
+  return { current: current().finalStats(), compared: compared?.finalStats() ?? null };
+}
+
+/** Makes `next` the run (the old one is freed, and a compared run with it). */
 function install(next: SimHandle): RunInfo {
+  compared?.free();
+  compared = null;
   sim?.free();
   sim = next;
   running = false;
@@ -147,7 +164,10 @@ function install(next: SimHandle): RunInfo {
   return { labName: next.labName, warnings: next.warnings, walls: next.walls() };
 }
 
-async function handle(req: Request): Promise<{ info?: RunInfo; snapshot?: Snapshot; text?: string } | undefined> {
+/** What a reply carries besides its id. */
+type Payload = Omit<Extract<Reply, { ok: true }>, "type" | "id" | "ok">;
+
+async function handle(req: Request): Promise<Payload | undefined> {
   if (req.type !== "snapshot") epoch += 1;
   if (req.type !== "snapshot" && req.type !== "speed") stopWarmUp();
   switch (req.type) {
@@ -189,6 +209,26 @@ async function handle(req: Request): Promise<{ info?: RunInfo; snapshot?: Snapsh
     }
     case "runFile":
       return { text: current().runFile(req.noise) };
+    case "ghost":
+      return { ghost: current().ghost() };
+    case "compare": {
+      const next = SimHandle.fromRunFile(req.file, req.text); // parsed, re-simulated, checked
+      const [, lab, grid] = next.mazeXml();
+      const [, myLab, myGrid] = current().mazeXml();
+      if (lab !== myLab || grid !== myGrid) {
+        next.free();
+        throw new Error(`${req.file}: error: this replay is of another maze (or start grid) than the current run; open it instead to watch it`);
+      }
+      compared?.free();
+      compared = next;
+      return { stats: compareStats(), snapshot: snapshot() };
+    }
+    case "uncompare":
+      compared?.free();
+      compared = null;
+      return { snapshot: snapshot() };
+    case "stats":
+      return { stats: compareStats() };
     case "step": {
       running = false;
       const s = current();
