@@ -102,7 +102,9 @@ impl Agent for PathfinderAgent {
         } else {
             0
         };
-        self.belief.update(&p, &self.config);
+        if let Some(shift) = self.belief.update(&p, &self.config) {
+            self.planner.remap(&shift);
+        }
         self.planner.begin_cycle(&self.belief, &self.config);
 
         let mut leds = Leds::default();

@@ -10,7 +10,7 @@ use rato_types::Point;
 use crate::config::AgentConfig;
 use crate::correction::Correction;
 use crate::mapping;
-use crate::occupancy::OccupancyGrid;
+use crate::occupancy::{GridShift, OccupancyGrid};
 use crate::pose::PoseEstimator;
 use crate::sensing::{Percept, LEFT, RIGHT};
 
@@ -40,12 +40,18 @@ pub struct Belief {
 impl Belief {
     /// Nothing known yet: an all-UNKNOWN grid round the start.
     pub fn new(c: &AgentConfig) -> Self {
-        let grid = OccupancyGrid::around_start(
-            c.mapping.grid_half_width_units,
-            c.mapping.grid_half_height_units,
-            c.mapping.cells_per_unit,
-            c.mapping.wall_margin,
-        );
+        let m = &c.mapping;
+        let (half_w, half_h) = match m.grow_margin_cells {
+            Some(cells) => {
+                let half = (2 * cells) as f64 / m.cells_per_unit.max(1) as f64;
+                (
+                    half.min(m.grid_half_width_units),
+                    half.min(m.grid_half_height_units),
+                )
+            }
+            None => (m.grid_half_width_units, m.grid_half_height_units),
+        };
+        let grid = OccupancyGrid::around_start(half_w, half_h, m.cells_per_unit, m.wall_margin);
         let start_cell = grid.index_of(Point::new(1e-9, 1e-9)).unwrap_or(0);
         Self {
             pose: PoseEstimator::new(),
@@ -62,8 +68,9 @@ impl Belief {
 
     /// One cycle's update: the pose filter over the cycles the Measures stands for, then the
     /// map (paper §VI) and the ground coverage.
-    pub fn update(&mut self, p: &Percept, c: &AgentConfig) {
+    pub fn update(&mut self, p: &Percept, c: &AgentConfig) -> Option<GridShift> {
         self.pose.update_over(p.cycles, p.bumped, p.compass);
+        let shift = self.make_room(c);
         let distances = if self.turning_fast(c) {
             p.latest
         } else {
@@ -71,6 +78,54 @@ impl Belief {
         };
         mapping::integrate(&mut self.grid, self.pose.pose, &distances, c);
         self.cover(c);
+        shift
+    }
+
+    /// Grows the grid ([`crate::config::MappingConfig::grow_margin_cells`]) so that it holds
+    /// the observed map and the robot plus the margin; the cell indices the belief keeps move
+    /// with it, and the shift is returned for the planner's.
+    fn make_room(&mut self, c: &AgentConfig) -> Option<GridShift> {
+        let m = c.mapping.grow_margin_cells? as isize;
+        let g = &self.grid;
+        let (ex0, ey0, ex1, ey1) = g.extent();
+        let cs = g.cell_size();
+        let p = self.robot();
+        // The robot's cell in grid columns and rows (it may lie outside the grid).
+        let rx = libm::floor(p.x / cs) as isize - ex0;
+        let ry = libm::floor(p.y / cs) as isize - ey0;
+        let (mut x0, mut y0, mut x1, mut y1) = (rx, ry, rx, ry);
+        if let Some((a, b, cc, d)) = g.observed() {
+            (x0, y0) = (x0.min(a as isize), y0.min(b as isize));
+            (x1, y1) = (x1.max(cc as isize), y1.max(d as isize));
+        }
+        let (w, h) = (g.width() as isize, g.height() as isize);
+        let cpu = c.mapping.cells_per_unit.max(1) as f64;
+        let max_x = (c.mapping.grid_half_width_units.max(1.0) * cpu).ceil() as isize;
+        let max_y = (c.mapping.grid_half_height_units.max(1.0) * cpu).ceil() as isize;
+        // Columns or rows to add on one side: none while the margin fits, else the shortfall
+        // plus a whole margin, never past the fixed extent (`room` cells left there).
+        let side = |short: isize, room: isize| {
+            if short <= 0 {
+                0
+            } else {
+                (short + 2 * m).min(room).max(0) as usize
+            }
+        };
+        let left = side(m - x0, ex0 + max_x);
+        let bottom = side(m - y0, ey0 + max_y);
+        let right = side(x1 + m - (w - 1), max_x - 1 - ex1);
+        let top = side(y1 + m - (h - 1), max_y - 1 - ey1);
+        if left + bottom + right + top == 0 {
+            return None;
+        }
+        let shift = self.grid.grow(left, bottom, right, top);
+        let n = self.grid.width() * self.grid.height();
+        if !self.covered.is_empty() {
+            self.covered = shift.relayout(&self.covered, n, false);
+        }
+        self.start_cell = shift.apply(self.start_cell);
+        self.objective = self.objective.map(|o| shift.apply(o));
+        Some(shift)
     }
 
     /// After the decision: side-wall centring and, while moving, lattice localisation.

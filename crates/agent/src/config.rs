@@ -122,6 +122,14 @@ pub struct MappingConfig {
     pub grid_half_width_units: f64,
     /// Half-height of the occupancy grid around the start, units. Default 132.
     pub grid_half_height_units: f64,
+    /// A grid that grows with what the robot has seen: it starts with twice this many cells
+    /// each side of the start and always holds the observed map and the robot plus this many
+    /// cells each side (more than the search margin, the clearance radius, the sensors' reach
+    /// and a burst of missed cycles), growing by twice it where it would not, up to the
+    /// `grid_half_*` extent. Planning, copies and checkpoints then cost what was seen.
+    /// `None` = the whole extent from the start (paper, tuned: the original's fixed grid).
+    /// `swift`: 48.
+    pub grow_margin_cells: Option<usize>,
     /// A cell is WALL if wall_counter > this × ground_counter. Default 0.15.
     pub wall_margin: f64,
     /// Sub-ray offsets per sensor, degrees. Default −30, 0, +30.
@@ -148,6 +156,7 @@ impl Default for MappingConfig {
             cells_per_unit: 4,
             grid_half_width_units: 132.0,
             grid_half_height_units: 132.0,
+            grow_margin_cells: None,
             wall_margin: 0.15,
             ray_offsets_deg: [-30.0, 0.0, 30.0],
             ray_points: 100,
@@ -438,6 +447,7 @@ impl AgentConfig {
     pub fn swift() -> Self {
         let mut c = Self::tuned();
         c.name = "swift".into();
+        c.mapping.grow_margin_cells = Some(48);
         c.planning.search_margin_cells = Some(24);
         c.planning.prefer_known_paths = true;
         c.control.pursuit = Some(crate::pursuit::PursuitConfig::default());

@@ -34,6 +34,43 @@ pub struct OccupancyGrid {
     wall_removals: u64,
 }
 
+/// How flat indices moved when the grid grew ([`OccupancyGrid::grow`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct GridShift {
+    /// Columns added on the left.
+    pub dx: usize,
+    /// Rows added at the bottom.
+    pub dy: usize,
+    /// Width before.
+    pub old_width: usize,
+    /// Width after.
+    pub new_width: usize,
+}
+
+impl GridShift {
+    /// The new index of the cell that had index `idx`.
+    pub fn apply(&self, idx: usize) -> usize {
+        let (x, y) = (idx % self.old_width, idx / self.old_width);
+        (y + self.dy) * self.new_width + x + self.dx
+    }
+
+    /// A per-cell array laid out for the grown grid of `new_len` cells (new cells `fill`).
+    pub fn relayout<T: Copy>(&self, v: &[T], new_len: usize, fill: T) -> Vec<T> {
+        let mut out = vec![fill; new_len];
+        for (i, &x) in v.iter().enumerate() {
+            out[self.apply(i)] = x;
+        }
+        out
+    }
+
+    /// [`Self::apply`] to every index of `cells`.
+    pub fn apply_all(&self, cells: &mut [usize]) {
+        for c in cells {
+            *c = self.apply(*c);
+        }
+    }
+}
+
 /// Clearance radii (cells) whose wall counts the grid keeps: 1, 2 and 3.
 pub const NEAR_RADII: usize = 3;
 
@@ -299,6 +336,108 @@ impl OccupancyGrid {
             None => (x, y, x, y),
             Some((a, b, c, d)) => (a.min(x), b.min(y), c.max(x), d.max(y)),
         });
+    }
+
+    /// Adds `left`, `bottom`, `right` and `top` columns and rows of UNKNOWN cells round the
+    /// grid (a grid that grows with what the robot has seen). Agent-frame positions keep their
+    /// cells; flat indices change as [`GridShift::apply`] says.
+    pub fn grow(&mut self, left: usize, bottom: usize, right: usize, top: usize) -> GridShift {
+        let (w, h) = (self.width, self.height);
+        let (nw, nh) = (w + left + right, h + bottom + top);
+        fn relayout<T: Copy>(
+            v: &[T],
+            w: usize,
+            nw: usize,
+            nh: usize,
+            at: (usize, usize),
+            fill: T,
+        ) -> Vec<T> {
+            let mut out = vec![fill; nw * nh];
+            for (y, row) in v.chunks_exact(w.max(1)).enumerate() {
+                let start = (y + at.1) * nw + at.0;
+                out[start..start + w].copy_from_slice(row);
+            }
+            out
+        }
+        let at = (left, bottom);
+        self.wall = relayout(&self.wall, w, nw, nh, at, 0);
+        self.ground = relayout(&self.ground, w, nw, nh, at, 0);
+        self.visited = relayout(&self.visited, w, nw, nh, at, 0);
+        self.state = relayout(&self.state, w, nw, nh, at, CellState::Unknown);
+        for near in &mut self.wall_near {
+            *near = relayout(near, w, nw, nh, at, 0);
+        }
+        self.width = nw;
+        self.height = nh;
+        self.origin = Point::new(
+            self.origin.x - left as f64 * self.cell_size,
+            self.origin.y - bottom as f64 * self.cell_size,
+        );
+        self.bbox = self
+            .bbox
+            .map(|(x0, y0, x1, y1)| (x0 + left, y0 + bottom, x1 + left, y1 + bottom));
+        // The new cells' wall counts: walls of the old grid within reach of its border.
+        let r = NEAR_RADII as isize;
+        let (ox0, oy0) = (left as isize, bottom as isize);
+        let (ox1, oy1) = (ox0 + w as isize - 1, oy0 + h as isize - 1);
+        for y in (oy0 - r).max(0)..=(oy1 + r).min(nh as isize - 1) {
+            for x in (ox0 - r).max(0)..=(ox1 + r).min(nw as isize - 1) {
+                let inside = x >= ox0 && x <= ox1 && y >= oy0 && y <= oy1;
+                if !inside {
+                    self.recount(x, y);
+                }
+            }
+        }
+        GridShift {
+            dx: left,
+            dy: bottom,
+            old_width: w,
+            new_width: nw,
+        }
+    }
+
+    /// Recomputes [`Self::wall_near`] of cell (`x`, `y`) from the states round it.
+    fn recount(&mut self, x: isize, y: isize) {
+        let (w, h) = (self.width as isize, self.height as isize);
+        let mut counts = [0u16; NEAR_RADII];
+        let r_max = NEAR_RADII as isize;
+        for dy in -r_max..=r_max {
+            for dx in -r_max..=r_max {
+                let (nx, ny) = (x + dx, y + dy);
+                if nx < 0 || ny < 0 || nx >= w || ny >= h {
+                    continue;
+                }
+                if self.state[(ny * w + nx) as usize] == CellState::Wall {
+                    let reach = dx.abs().max(dy.abs()) as usize;
+                    for c in counts.iter_mut().skip(reach.max(1) - 1) {
+                        *c += 1;
+                    }
+                }
+            }
+        }
+        let j = (y * w + x) as usize;
+        for (r, c) in counts.into_iter().enumerate() {
+            self.wall_near[r][j] = c;
+        }
+    }
+
+    /// The grid's extent in cells relative to the start's cell: `(x0, y0, x1, y1)`, inclusive,
+    /// where the start's cell is (0, 0).
+    pub fn extent(&self) -> (isize, isize, isize, isize) {
+        let ox = libm::round(self.origin.x / self.cell_size) as isize;
+        let oy = libm::round(self.origin.y / self.cell_size) as isize;
+        (
+            ox,
+            oy,
+            ox + self.width as isize - 1,
+            oy + self.height as isize - 1,
+        )
+    }
+
+    /// The observed bounding box in grid columns and rows, inclusive; `None` before the first
+    /// observation.
+    pub fn observed(&self) -> Option<(usize, usize, usize, usize)> {
+        self.bbox
     }
 
     /// The observed bounding box (every cell whose counters ever changed) grown by `margin`

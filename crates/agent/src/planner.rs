@@ -7,6 +7,7 @@ use crate::astar::astar_with_fallback;
 use crate::belief::Belief;
 use crate::config::AgentConfig;
 use crate::flood_fill::nearest_uncovered;
+use crate::occupancy::GridShift;
 use crate::search::{moves, passable, SearchScratch, Traverse};
 
 /// Cycles between refreshes of the robot → objective distance used by the time-left check.
@@ -48,6 +49,16 @@ impl Planner {
             .planning
             .search_margin_cells
             .and_then(|m| b.grid.observed_window(m));
+    }
+
+    /// The grid grew: the kept paths' cell indices move with it.
+    pub fn remap(&mut self, shift: &GridShift) {
+        shift.apply_all(&mut self.exploration_cells);
+        shift.apply_all(&mut self.known_cells);
+        shift.apply_all(&mut self.unknown_cells);
+        if let Some((path, _, _)) = self.final_path.as_mut() {
+            shift.apply_all(path);
+        }
     }
 
     /// Logs a replan.

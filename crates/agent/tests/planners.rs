@@ -8,7 +8,7 @@ use rato_agent::astar::{astar, astar_prefer_known};
 use rato_agent::flood_fill::{nearest_unknown, nearest_unknown_in, Preference};
 use rato_agent::search::moves;
 use rato_agent::{OccupancyGrid, SearchScratch, Traverse};
-use rato_types::CellState;
+use rato_types::{CellState, Point};
 
 /// Finds the (column, row) of the first `c` in `rows` (top row first) as a flat index.
 fn find(rows: &[&str], c: char) -> usize {
@@ -394,6 +394,68 @@ proptest! {
             if q.iter().all(|&c| s.in_window((c % w) as isize, (c / w) as isize)) {
                 prop_assert_eq!(inside.map(|p| moves(&p)), Some(moves(q)));
             }
+        }
+    }
+}
+
+proptest! {
+    /// A grid grown on the way answers every question as one allocated at full size from the
+    /// start: states, clearance counts, centres, and the cells of every point.
+    #[test]
+    fn a_grown_grid_matches_a_full_size_one(
+        marks in proptest::collection::vec((-40i32..40, -40i32..40, 0u8..3), 1..120),
+        grows in proptest::collection::vec((0usize..6, 0usize..6, 0usize..6, 0usize..6), 1..4),
+    ) {
+        let mut big = OccupancyGrid::around_start(30.0, 30.0, 4, 0.15);
+        let mut small = OccupancyGrid::around_start(2.0, 2.0, 4, 0.15);
+        let cs = 0.25;
+        let mark = |g: &mut OccupancyGrid, (x, y, k): (i32, i32, u8)| {
+            let p = Point::new((x as f64 + 0.5) * cs, (y as f64 + 0.5) * cs);
+            if let Some(i) = g.index_of(p) {
+                match k {
+                    0 => g.add_wall(i),
+                    1 => g.add_ground(i),
+                    _ => g.force_wall(i),
+                }
+            }
+        };
+        let chunk = marks.len().div_ceil(grows.len());
+        for (part, &(l, b, r, t)) in marks.chunks(chunk).zip(&grows) {
+            // Marks land where both grids have room (the small one grows first).
+            small.grow(l * 4, b * 4, r * 4, t * 4);
+            for &m in part {
+                let p = Point::new((m.0 as f64 + 0.5) * cs, (m.1 as f64 + 0.5) * cs);
+                if small.index_of(p).is_some() {
+                    mark(&mut big, m);
+                    mark(&mut small, m);
+                }
+            }
+        }
+        let (sx0, sy0, sx1, sy1) = small.extent();
+        let (bx0, by0, _, _) = big.extent();
+        for gy in sy0..=sy1 {
+            for gx in sx0..=sx1 {
+                let (x, y) = (gx - sx0, gy - sy0);
+                let (bx, by) = (gx - bx0, gy - by0);
+                prop_assert_eq!(small.state_xy(x, y), big.state_xy(bx, by));
+                let si = y as usize * small.width() + x as usize;
+                let bi = by as usize * big.width() + bx as usize;
+                prop_assert_eq!(small.center(si), big.center(bi));
+                // Clearance counts agree away from the small grid's border (outside reads WALL).
+                let r_ok = |r: isize| x >= r && y >= r && x + r < small.width() as isize && y + r < small.height() as isize;
+                for r in 1..=3usize {
+                    if r_ok(r as isize) {
+                        prop_assert_eq!(small.wall_within(x, y, r), big.wall_within(bx, by, r));
+                    }
+                }
+            }
+        }
+        // The debug view too, when its margin fits in the small grid (the agent keeps 48 cells).
+        let fits = small.observed().is_none_or(|(x0, y0, x1, y1)| {
+            x0 >= 4 && y0 >= 4 && x1 + 4 < small.width() && y1 + 4 < small.height()
+        });
+        if fits {
+            prop_assert_eq!(small.view(Point::default(), 4), big.view(Point::default(), 4));
         }
     }
 }

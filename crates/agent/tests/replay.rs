@@ -62,3 +62,27 @@ fn a_snapshot_steps_like_the_original() {
         }
     }
 }
+
+/// `swift`'s growing grid decides exactly as the fixed 1 056 × 1 056 one on the recorded run
+/// (it grows on the way and stays a fraction of the fixed size).
+#[test]
+fn a_growing_grid_decides_as_the_fixed_one() {
+    let measures: Vec<Measures> = serde_json::from_str(DEFAULT_LAB).expect("fixture parses");
+    let grown = AgentConfig::swift();
+    let mut fixed = grown.clone();
+    fixed.mapping.grow_margin_cells = None;
+    let (mut a, mut b) = (PathfinderAgent::new(grown), PathfinderAgent::new(fixed));
+    a.start(&SimParams::default());
+    b.start(&SimParams::default());
+    let initial = a.grid().width() * a.grid().height();
+    for (i, m) in measures.iter().enumerate() {
+        assert_eq!(a.step(m), b.step(m), "cycle {i}");
+    }
+    let (na, nb) = (
+        a.grid().width() * a.grid().height(),
+        b.grid().width() * b.grid().height(),
+    );
+    assert!(na > initial, "the grid grew ({initial} → {na} cells)");
+    assert!(na * 20 < nb, "{na} cells against the fixed {nb}");
+    assert_eq!(a.debug().unwrap().occupancy, b.debug().unwrap().occupancy);
+}
