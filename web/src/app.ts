@@ -24,6 +24,9 @@ import { byId, observeCssSize, setText } from "./ui/dom";
 import { bindKeys } from "./ui/keyboard";
 import { readParams, SHARED_RUN, writeParams } from "./ui/params";
 import { Toolbar } from "./ui/toolbar";
+import { Chrome } from "./ui/chrome";
+import { Zoom } from "./ui/zoom";
+import { isDeferred } from "./library/share";
 
 /** What Playwright and the console can read (never a way to change the run). */
 export interface TestHandle {
@@ -52,6 +55,8 @@ export interface TestHandle {
   eventCount(): number;
   /** Cycles of the events that have a timeline marker, in run order. */
   markedCycles(): number[];
+  /** Device px per lab unit in the last drawn frame (zoom included). */
+  viewScale(): number;
 }
 
 declare global {
@@ -67,9 +72,11 @@ export class App implements EditorHost {
   readonly slot = byId("editor-slot");
   private readonly readout = new Readout();
   private readonly sensors = new Sensors();
-  private readonly plot = new Plot(byId<HTMLCanvasElement>("plot"));
+  private readonly plot = new Plot(byId("plot"));
   private readonly stats = new Stats(byId("stats"));
   private readonly toolbar: Toolbar;
+  readonly chrome: Chrome;
+  readonly zoom: Zoom;
   private readonly layers: LayerToggles;
   private readonly timeline = new TimelineBar((c) => this.seek(c));
   /** The cycle the user asked for last while a seek was on its way (jumps coalesce). */
@@ -78,6 +85,8 @@ export class App implements EditorHost {
   private readonly ghosts = new GhostOverlay();
   /** A second replay of the same maze is loaded (its ghost comes with each snapshot). */
   private comparing = false;
+  /** What was announced last of the run (state, outcome). */
+  private said = { state: "", outcome: "" };
   private dirty = true;
   private last = 0;
   private draws = 0;
@@ -109,7 +118,16 @@ export class App implements EditorHost {
     this.layers = new LayerToggles(client.layers(), () => (this.dirty = true));
     fillLegend(client.legend());
     this.toolbar = new Toolbar(this, client.agentNames(), catalogue, client.agentSummaries());
+    this.chrome = new Chrome(client.agentNames(), client.agentSummaries());
+    this.zoom = new Zoom(() => this.renderer, byId("canvas-box"), () => (this.dirty = true));
     this.controller.onChange((to) => this.toolbar.reflect(to));
+    this.controller.onChange((to, _from, cmd) => {
+      const c = this.sim.latest.cycle;
+      if (to === "Running") this.chrome.announce(`Running at ${this.speed === "max" ? "maximum speed" : `${this.speed}×`}`);
+      else if (to === "Paused" && cmd === "pause") this.chrome.announce(`Paused at cycle ${c}`);
+      else if (to === "Idle" && (cmd === "reset" || cmd === "load")) this.chrome.announce(`Ready: ${this.sim.source.name}, cycle 0`);
+      else if (to === "Editing") this.chrome.announce("Editing the maze");
+    });
     // User-timing marks around each run, for profilers (DevTools, the perf test's frame count).
     this.controller.onChange((to, from) => {
       if (to === "Running") performance.mark("rato:run-start");
@@ -157,25 +175,35 @@ export class App implements EditorHost {
   }
 
   /** Builds the app from the URL parameters and starts the animation loop. */
-  static async start(module: WebAssembly.Module, remote: RemoteSim): Promise<App> {
+  static async start(module: WebAssembly.Module, remote: RemoteSim, initial: MazeSource | null = null): Promise<App> {
     const p = readParams();
     const agents = client.agentNames();
-    const source = (p.maze && findMaze(p.maze)) || findMaze("default") || catalogue[0];
+    // Shared, library and opened mazes (`shared`, `my:…`, `file:…`) come resolved from main.ts.
+    const source = initial ?? ((p.maze && findMaze(p.maze)) || findMaze("default") || catalogue[0]);
     if (!source) throw new Error("no built-in maze in the bundle");
     const config: RunConfig = {
       seed: p.seed ?? 1,
       agent: p.agent && agents.includes(p.agent) ? p.agent : (agents[0] ?? "paper"),
       noise: p.noise ?? 1,
     };
-    // The worker builds the run while the main thread binds the canvas.
+    // The worker builds the run while the main thread binds the canvas. A stored maze that no
+    // longer loads falls back to the default one, with the reason in the banner.
+    let refused: string | null = null;
+    const fallback = findMaze("default") ?? catalogue[0]!;
     const [sim, renderer] = await Promise.all([
-      remote.start(module, source, config),
+      remote.start(module, source, config).catch((e: unknown) => {
+        if (!initial) throw e;
+        refused = `'${initial.name}' cannot be opened: ${e instanceof Error ? e.message : String(e)}`;
+        return remote.start(module, fallback, config);
+      }),
       RendererHandle.create(byId<HTMLCanvasElement>("canvas"), p.backend),
     ]);
     const app = new App(sim, renderer);
-    if (p.maze && !findMaze(p.maze)) app.banner.show(`unknown maze '${p.maze}': showing '${source.name}'`);
+    if (refused) app.banner.show(refused);
+    if (!initial && p.maze && !findMaze(p.maze) && !isDeferred(p.maze)) app.banner.show(`unknown maze '${p.maze}': showing '${source.name}'`);
+    app.fitView();
     if (p.speed !== null) app.setSpeed(p.speed);
-    app.toolbar.show(source.name, config, app.speed);
+    app.toolbar.show(sim.source.name, config, app.speed);
     app.toolbar.reflect(app.controller.mode);
     requestAnimationFrame((t) => app.frame(t, p.autoplay));
     return app;
@@ -220,8 +248,7 @@ export class App implements EditorHost {
 
   reset(): void {
     if (!this.controller.send("reset")) return;
-    this.stats.clearRun();
-    this.plot.clear();
+    this.forgetRun();
     this.sim.reset().then(
       () => {
         // A snapshot of the old run may have landed (and been drawn) meanwhile: forget it.
@@ -439,13 +466,29 @@ export class App implements EditorHost {
     const w = this.sim.info.warnings;
     if (w.length > 0) console.info(`maze warnings:\n${w.join("\n")}`);
     if (this.controller.mode !== "Editing") this.controller.send("load");
-    this.stats.clearRun();
+    this.forgetRun();
     this.sim.take();
-    this.plot.clear();
+    this.fitView();
+    this.zoom.fit();
     this.toolbar.show(source.name, config, this.speed);
     this.share();
     this.dirty = true;
     return true;
+  }
+
+  /** Clears everything the panels show of the previous run (stats, plot, outcome). */
+  private forgetRun(): void {
+    this.stats.reset();
+    this.plot.clear();
+    this.readout.clear();
+    this.said = { state: "", outcome: "" };
+  }
+
+  /** Gives the view the lab's aspect ratio (square mazes get a square view). */
+  fitView(): void {
+    const [w, h] = this.sim.info.labSize;
+    const aspect = w > 0 && h > 0 ? Math.min(4, Math.max(0.25, w / h)) : 2;
+    byId("canvas-box").style.setProperty("--lab-aspect", aspect.toFixed(4));
   }
 
   private share(): void {
@@ -519,6 +562,7 @@ export class App implements EditorHost {
     this.ghosts.draw((x, y) => this.renderer.labToCss(x, y));
     const t1 = performance.now();
     this.stats.run.drawMs += t1 - t0;
+    if (this.draws === 0) this.chrome.loaded();
     this.draws += 1;
     this.dirty = false;
     this.drawn = snap;
@@ -530,6 +574,8 @@ export class App implements EditorHost {
       this.readout.update(s);
       this.sensors.update(s);
       this.timeline.update(snap, this.sim.events);
+      this.chrome.describe(this.sim.source.name, this.sim.info.labSize, s);
+      this.announceRun(s);
       this.plot.setHistory(snap.history);
       this.plot.draw();
     }
@@ -537,6 +583,23 @@ export class App implements EditorHost {
     else this.stats.drawn(now);
     this.stats.run.panelMs += performance.now() - t1;
     return true;
+  }
+
+  /** Announces agent state changes and the outcome through the live region. */
+  private announceRun(s: client.Summary): void {
+    const r = s.robots[0];
+    if (!r) return;
+    const o = this.readout.last;
+    if (o.text) {
+      // The outcome is the last word on a run: no state announcements after it.
+      if (o.text === this.said.outcome) return;
+      this.said.outcome = o.text;
+      this.said.state = r.state;
+      this.chrome.announce(o.text.replace(/^[✔✘⊘]\s*/, ""));
+    } else if (r.state && r.state !== this.said.state) {
+      this.said.state = r.state;
+      if (s.cycle > 0) this.chrome.announce(`State ${r.state.toLowerCase().replace(/_/g, " ")}`);
+    }
   }
 
   private resize(): void {
@@ -580,6 +643,7 @@ export class App implements EditorHost {
       keyframes: () => this.sim.latest.keyframes,
       eventCount: () => this.sim.events.length,
       markedCycles: () => markedEvents(this.sim.events).map((e) => e.cycle),
+      viewScale: () => this.renderer.viewScale()?.[1] ?? 0,
     };
   }
 }

@@ -5,20 +5,23 @@ import { App } from "./app";
 import { load } from "./sim/client";
 import { RemoteSim } from "./sim/remote";
 import { mountEditor } from "./editor";
-import { startSource } from "./library/share";
+import { keepShared, sharedCode, startSource } from "./library/share";
 import { runFromHash } from "./timeline/runfile";
 
 async function boot(): Promise<void> {
   try {
     const remote = new RemoteSim(); // the worker's script loads while the module compiles
     const module = await load();
-    const app = await App.start(module, remote);
-    window.__rato = app.testHandle();
-    mountEditor(app);
-    // A shared link (#maze=…) or a library maze (?maze=my:NAME) replaces the built-in start maze.
+    // A shared link (#maze=…), a library maze (?maze=my:NAME) or an opened file kept in this
+    // browser (?maze=file:NAME) is the first run's maze; read before anything rewrites the URL.
     const start = startSource(new URLSearchParams(location.search).get("maze"));
-    if (start.source) await app.loadSource(start.source);
-    else if (start.error) app.banner.show(start.error);
+    const code = sharedCode();
+    const app = await App.start(module, remote, start.source);
+    if (start.error) app.banner.show(start.error);
+    window.__rato = app.testHandle();
+    // A shared maze joins this browser's library (listed under "My mazes").
+    if (code && start.source) keepShared(code);
+    mountEditor(app);
     // A shared run (#run=…) opens with its maze, settings and whole timeline (also when a
     // link is pasted into this tab: only the fragment changes then).
     const openLinkedRun = async () => {

@@ -25,8 +25,10 @@ impl Layers {
     pub const ESTIMATE: u32 = 1 << 8;
     /// The simulator's shortest disc path.
     pub const SHORTEST_PATH: u32 = 1 << 9;
+    /// The agent's current goal marker.
+    pub const GOAL: u32 = 1 << 10;
     /// Every layer.
-    pub const ALL: u32 = (1 << 10) - 1;
+    pub const ALL: u32 = (1 << 11) - 1;
 
     /// Whether every bit of `flag` is set.
     pub fn has(self, flag: u32) -> bool {
@@ -34,7 +36,7 @@ impl Layers {
     }
 
     /// The layer names and bits in display order, for UIs.
-    pub const NAMES: [(&'static str, u32); 10] = [
+    pub const NAMES: [(&'static str, u32); 11] = [
         ("walls", Self::WALLS),
         ("occupancy", Self::OCCUPANCY),
         ("exploration", Self::EXPLORATION_PATH),
@@ -42,6 +44,7 @@ impl Layers {
         ("unknown", Self::UNKNOWN_PATH),
         ("return", Self::RETURN_PATH),
         ("shortest", Self::SHORTEST_PATH),
+        ("goal", Self::GOAL),
         ("trail", Self::TRAIL),
         ("ir", Self::IR_CONES),
         ("estimate", Self::ESTIMATE),

@@ -226,6 +226,44 @@ impl Mesh {
             }
         }
     }
+
+    /// A dashed polyline: dashes of `dash` lab units with gaps of `gap`, the pattern running on
+    /// across the corners (at most `MAX_DASHES` dashes; beyond that the rest is solid).
+    pub fn dashed(&mut self, pts: &[Point], width: f64, dash: f64, gap: f64, color: Rgba) {
+        const MAX_DASHES: usize = 20_000;
+        if !(dash > 1e-9 && gap > 1e-9) {
+            return self.polyline(pts, width, color);
+        }
+        let mut on = true; // drawing a dash (else in a gap)
+        let mut left = dash; // length left in the current dash or gap
+        let mut dashes = 0;
+        for w in pts.windows(2) {
+            let (a, b) = (w[0], w[1]);
+            let len = a.distance(b);
+            if len.is_nan() || len <= 1e-12 {
+                continue;
+            }
+            let at = |d: f64| Point::new(a.x + (b.x - a.x) * d / len, a.y + (b.y - a.y) * d / len);
+            let mut d = 0.0;
+            while d < len {
+                if dashes >= MAX_DASHES {
+                    self.segment(at(d), b, width, color);
+                    break;
+                }
+                let step = left.min(len - d);
+                if on {
+                    self.segment(at(d), at(d + step), width, color);
+                }
+                d += step;
+                left -= step;
+                if left <= 1e-12 {
+                    on = !on;
+                    left = if on { dash } else { gap };
+                    dashes += usize::from(on);
+                }
+            }
+        }
+    }
 }
 
 fn covers(t: &[[f32; 2]; 3], p: [f32; 2]) -> bool {

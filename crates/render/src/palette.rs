@@ -60,54 +60,84 @@ pub fn srgb_to_linear(c: f64) -> f64 {
     }
 }
 
+// One hue per layer (and lightness where two layers are related: the robot and its trail).
+// The legend (`LEGEND`) is generated from these constants, so it cannot drift from the view.
+
 /// Outside the lab.
 pub const BACKGROUND: Rgba = Rgba::rgb(0x22, 0x24, 0x2c);
 /// The lab floor.
 pub const FLOOR: Rgba = Rgba::rgb(0xf4, 0xf1, 0xe8);
 /// The lab's border line.
 pub const BORDER: Rgba = Rgba::rgb(0x10, 0x12, 0x18);
-/// A wall (height > 0).
-pub const WALL: Rgba = Rgba::rgb(0x2b, 0x4c, 0x7e);
+/// A wall (height > 0): neutral dark slate, no hue of its own.
+pub const WALL: Rgba = Rgba::rgb(0x34, 0x3a, 0x40);
 /// A zero-height floor line (iris labs): neither blocks nor reflects.
-pub const FLOOR_LINE: Rgba = Rgba::rgb(0x9a, 0xa8, 0xbd);
-/// Target areas.
-pub const TARGET: Rgba = Rgba::rgb(0xe8, 0xb9, 0x3a).with_alpha(200);
+pub const FLOOR_LINE: Rgba = Rgba::rgb(0xad, 0xa5, 0x96);
+/// Target areas (gold).
+pub const TARGET: Rgba = Rgba::rgb(0xf2, 0xc2, 0x30).with_alpha(200);
 /// A target area's rim.
-pub const TARGET_RIM: Rgba = Rgba::rgb(0xb0, 0x80, 0x10);
-/// Beacons.
-pub const BEACON: Rgba = Rgba::rgb(0xff, 0x6b, 0x00);
-/// Start positions.
-pub const START: Rgba = Rgba::rgb(0x2f, 0x9e, 0x44).with_alpha(170);
+pub const TARGET_RIM: Rgba = Rgba::rgb(0xa0, 0x7a, 0x00);
+/// Beacons (crimson).
+pub const BEACON: Rgba = Rgba::rgb(0xc2, 0x25, 0x5c);
+/// Start positions (green; the editor uses the same).
+pub const START: Rgba = Rgba::rgb(0x2f, 0x9e, 0x44).with_alpha(190);
 /// Occupancy map: unknown cell.
 pub const MAP_UNKNOWN: Rgba = Rgba::rgb(0x6c, 0x6f, 0x7a).with_alpha(90);
-/// Occupancy map: observed free cell.
-pub const MAP_GROUND: Rgba = Rgba::rgb(0xb8, 0xe9, 0xc4).with_alpha(110);
-/// Occupancy map: observed wall cell.
-pub const MAP_WALL: Rgba = Rgba::rgb(0xc9, 0x2a, 0x2a).with_alpha(150);
+/// Occupancy map: observed free cell (pale green-grey).
+pub const MAP_GROUND: Rgba = Rgba::rgb(0xc8, 0xe6, 0xc9).with_alpha(120);
+/// Occupancy map: observed wall cell (sienna brown).
+pub const MAP_WALL: Rgba = Rgba::rgb(0x9c, 0x5b, 0x2e).with_alpha(170);
 /// The flood-fill exploration path (red, as in the paper).
 pub const PATH_EXPLORATION: Rgba = Rgba::rgb(0xe0, 0x31, 0x31);
 /// The A* path over known cells (orange).
-pub const PATH_KNOWN: Rgba = Rgba::rgb(0xf0, 0x8c, 0x00);
+pub const PATH_KNOWN: Rgba = Rgba::rgb(0xf7, 0x67, 0x07);
 /// The A* path over known + unknown cells (purple).
-pub const PATH_UNKNOWN: Rgba = Rgba::rgb(0x9c, 0x36, 0xb5);
-/// The return path (green).
-pub const PATH_RETURN: Rgba = Rgba::rgb(0x2f, 0x9e, 0x44);
-/// The simulator's shortest disc path (cyan).
-pub const PATH_SHORTEST: Rgba = Rgba::rgb(0x10, 0x98, 0xad);
-/// The robot's trail.
-pub const TRAIL: Rgba = Rgba::rgb(0x1c, 0x7e, 0xd6).with_alpha(140);
-/// The robot body.
-pub const ROBOT: Rgba = Rgba::rgb(0x1c, 0x7e, 0xd6);
-/// Robots after the first.
-pub const ROBOT_OTHER: Rgba = Rgba::rgb(0x7a, 0x5a, 0xc8);
+pub const PATH_UNKNOWN: Rgba = Rgba::rgb(0x9c, 0x36, 0xb5).with_alpha(150);
+/// The return path (teal: the start markers have the green).
+pub const PATH_RETURN: Rgba = Rgba::rgb(0x0c, 0x85, 0x99);
+/// The ground-truth shortest disc path (near-black, dashed).
+pub const PATH_SHORTEST: Rgba = Rgba::rgb(0x21, 0x25, 0x29);
+/// The agent's current goal (crosshair ring).
+pub const GOAL: Rgba = Rgba::rgb(0xd9, 0x48, 0x0f);
+/// The robot's trail (light blue: the robot's own colour, lighter and translucent).
+pub const TRAIL: Rgba = Rgba::rgb(0x4d, 0xab, 0xf7).with_alpha(150);
+/// The robot body (blue).
+pub const ROBOT: Rgba = Rgba::rgb(0x18, 0x64, 0xab);
+/// Robots after the first (indigo).
+pub const ROBOT_OTHER: Rgba = Rgba::rgb(0x5f, 0x3d, 0xc4);
 /// The heading mark on the robot.
 pub const HEADING: Rgba = Rgba::rgb(0xff, 0xff, 0xff);
-/// IR sensor cones.
-pub const IR_CONE: Rgba = Rgba::rgb(0xff, 0xd4, 0x3b).with_alpha(90);
-/// The collision flash.
-pub const COLLISION: Rgba = Rgba::rgb(0xff, 0x1f, 0x1f);
+/// IR sensor cones (pale yellow).
+pub const IR_CONE: Rgba = Rgba::rgb(0xff, 0xe0, 0x66).with_alpha(100);
+/// The collision flash (magenta).
+pub const COLLISION: Rgba = Rgba::rgb(0xe0, 0x1e, 0xd8);
 /// The estimated robot (ghost outline).
 pub const GHOST: Rgba = Rgba::rgb(0x11, 0x11, 0x11).with_alpha(200);
+
+/// The legend: every colour the view draws, with its label, in display order (the web page
+/// builds its legend, and the editor its colours, from this table).
+pub const LEGEND: [(&str, Rgba); 20] = [
+    ("floor", FLOOR),
+    ("wall", WALL),
+    ("start", START),
+    ("target", TARGET),
+    ("beacon", BEACON),
+    ("map: unknown", MAP_UNKNOWN),
+    ("map: ground", MAP_GROUND),
+    ("map: wall", MAP_WALL),
+    ("exploration path", PATH_EXPLORATION),
+    ("known path", PATH_KNOWN),
+    ("unknown path", PATH_UNKNOWN),
+    ("return path", PATH_RETURN),
+    ("true shortest path", PATH_SHORTEST),
+    ("current goal", GOAL),
+    ("robot", ROBOT),
+    ("other robots", ROBOT_OTHER),
+    ("trail", TRAIL),
+    ("estimate", GHOST),
+    ("IR cone", IR_CONE),
+    ("collision", COLLISION),
+];
 
 #[cfg(test)]
 mod tests {
@@ -135,8 +165,20 @@ mod tests {
     }
 
     #[test]
+    fn legend_colours_are_distinct() {
+        for (i, (a, ca)) in LEGEND.iter().enumerate() {
+            for (b, cb) in &LEGEND[i + 1..] {
+                let d: i32 = (0..3)
+                    .map(|k| (i32::from(ca.0[k]) - i32::from(cb.0[k])).abs())
+                    .sum();
+                assert!(d >= 40, "{a} and {b} are too alike ({d})");
+            }
+        }
+    }
+
+    #[test]
     fn css_forms() {
-        assert_eq!(WALL.css(), "#2b4c7e");
+        assert_eq!(WALL.css(), "#343a40");
         assert_eq!(Rgba::rgb(1, 2, 3).with_alpha(51).css(), "rgba(1,2,3,0.20)");
     }
 }

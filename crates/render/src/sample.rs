@@ -93,5 +93,6 @@ pub fn frame() -> Frame {
                 points: pts(&[(3.0, 5.5), (8.0, 5.5)]),
             },
         ],
+        goal: Some(Point::new(11.0, 3.0)),
     }
 }

@@ -76,6 +76,8 @@ pub fn build(frame: &Frame, layers: Layers, viewport: Viewport) -> Mesh {
             );
         }
     }
+    // Bottom to top, widest first, so paths that overlap show as nested bands; the shortest
+    // path is dashed on top of them all.
     for kind in [
         PathKind::Unknown,
         PathKind::Known,
@@ -83,13 +85,26 @@ pub fn build(frame: &Frame, layers: Layers, viewport: Viewport) -> Mesh {
         PathKind::Exploration,
         PathKind::Shortest,
     ] {
-        let (bit, color) = path_style(kind);
-        if !layers.has(bit) {
+        let style = path_style(kind);
+        if !layers.has(style.bit) {
             continue;
         }
         for p in frame.paths.iter().filter(|p| p.kind == kind) {
-            m.polyline(&simplify(&p.points, px(SIMPLIFY_CSS_PX)), px(3.0), color);
+            let pts = simplify(&p.points, px(SIMPLIFY_CSS_PX));
+            match style.dash_css_px {
+                Some(d) => m.dashed(
+                    &pts,
+                    px(style.width_css_px),
+                    px(d),
+                    px(d * 0.8),
+                    style.color,
+                ),
+                None => m.polyline(&pts, px(style.width_css_px), style.color),
+            }
         }
+    }
+    if let Some(g) = frame.goal.filter(|_| layers.has(Layers::GOAL)) {
+        goal_marker(&mut m, g, px(1.0));
     }
     for b in &frame.lab.beacons {
         m.disc(b.position, 0.25, palette::BEACON);
@@ -123,14 +138,64 @@ pub fn decimate(pts: &[Point], min_step: f64) -> Vec<Point> {
     out
 }
 
-/// The bit and colour of a path kind.
-pub fn path_style(kind: PathKind) -> (u32, Rgba) {
-    match kind {
-        PathKind::Exploration => (Layers::EXPLORATION_PATH, palette::PATH_EXPLORATION),
-        PathKind::Known => (Layers::KNOWN_PATH, palette::PATH_KNOWN),
-        PathKind::Unknown => (Layers::UNKNOWN_PATH, palette::PATH_UNKNOWN),
-        PathKind::Return => (Layers::RETURN_PATH, palette::PATH_RETURN),
-        PathKind::Shortest => (Layers::SHORTEST_PATH, palette::PATH_SHORTEST),
+/// How a path kind is drawn: its layer bit, colour, line width and dash length (CSS px).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PathStyle {
+    /// The layer bit that shows it.
+    pub bit: u32,
+    /// Its colour.
+    pub color: Rgba,
+    /// Line width, CSS px.
+    pub width_css_px: f64,
+    /// Dash length, CSS px (the gap is 0.8 of it); `None` for a solid line.
+    pub dash_css_px: Option<f64>,
+}
+
+/// The style of a path kind.
+pub fn path_style(kind: PathKind) -> PathStyle {
+    let (bit, color, width_css_px, dash_css_px) = match kind {
+        PathKind::Exploration => (
+            Layers::EXPLORATION_PATH,
+            palette::PATH_EXPLORATION,
+            2.5,
+            None,
+        ),
+        PathKind::Known => (Layers::KNOWN_PATH, palette::PATH_KNOWN, 5.0, None),
+        PathKind::Unknown => (Layers::UNKNOWN_PATH, palette::PATH_UNKNOWN, 8.0, None),
+        PathKind::Return => (Layers::RETURN_PATH, palette::PATH_RETURN, 4.0, Some(9.0)),
+        PathKind::Shortest => (
+            Layers::SHORTEST_PATH,
+            palette::PATH_SHORTEST,
+            1.5,
+            Some(5.0),
+        ),
+    };
+    PathStyle {
+        bit,
+        color,
+        width_css_px,
+        dash_css_px,
+    }
+}
+
+/// The agent's current goal: a ring with a cross, sized to a maze cell's core.
+fn goal_marker(m: &mut Mesh, g: Point, px: f64) {
+    let r = 0.45;
+    m.ring(g, r, 2.5 * px, palette::GOAL);
+    let arm = r + 6.0 * px;
+    for (dx, dy) in [(1.0, 0.0), (0.0, 1.0)] {
+        m.segment(
+            Point::new(g.x - arm * dx, g.y - arm * dy),
+            Point::new(g.x - (r - 0.15) * dx, g.y - (r - 0.15) * dy),
+            2.0 * px,
+            palette::GOAL,
+        );
+        m.segment(
+            Point::new(g.x + (r - 0.15) * dx, g.y + (r - 0.15) * dy),
+            Point::new(g.x + arm * dx, g.y + arm * dy),
+            2.0 * px,
+            palette::GOAL,
+        );
     }
 }
 

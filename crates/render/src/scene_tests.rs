@@ -228,3 +228,55 @@ fn dominant_state_counts_cells_with_unknown_winning_ties() {
     assert_eq!(dominant_state(&occ(vec![G, W, U])), U);
     assert_eq!(dominant_state(&occ(vec![])), U);
 }
+
+#[test]
+fn goal_marker_is_drawn_and_toggled() {
+    let f = sample::frame();
+    let g = f.goal.expect("sample goal");
+    let on = build(&f, Layers::default(), vp());
+    // The ring passes 0.45 units east of the goal.
+    assert_eq!(on.color_at(Point::new(g.x + 0.45, g.y)), palette::GOAL);
+    let off = build(&f, Layers(Layers::ALL & !Layers::GOAL), vp());
+    assert_ne!(off.color_at(Point::new(g.x + 0.45, g.y)), palette::GOAL);
+}
+
+#[test]
+fn paths_differ_in_width_and_dash() {
+    let styles: Vec<_> = [PathKind::Unknown, PathKind::Known, PathKind::Exploration]
+        .map(path_style)
+        .to_vec();
+    assert!(styles
+        .windows(2)
+        .all(|w| w[0].width_css_px > w[1].width_css_px));
+    assert!(path_style(PathKind::Return).dash_css_px.is_some());
+    assert!(path_style(PathKind::Shortest).dash_css_px.is_some());
+    // A dashed line has gaps along it.
+    let mut f = sample::frame();
+    f.paths = vec![rato_types::PathView {
+        kind: PathKind::Shortest,
+        points: vec![Point::new(1.0, 6.5), Point::new(13.0, 6.5)],
+    }];
+    let m = build(&f, Layers(Layers::SHORTEST_PATH), vp());
+    let hits = (0..240)
+        .filter(|i| {
+            m.color_at(Point::new(1.0 + f64::from(*i) * 0.05, 6.5)) == palette::PATH_SHORTEST
+        })
+        .count();
+    assert!(
+        hits > 60 && hits < 200,
+        "{hits} of 240 samples on the dashes"
+    );
+}
+
+#[test]
+fn dashed_never_loops_on_degenerate_input() {
+    let mut m = Mesh::new(LabView::fit(vp(), 14.0, 7.0), palette::FLOOR);
+    let pts = [
+        Point::new(0.0, 0.0),
+        Point::new(0.0, 0.0),
+        Point::new(1e9, 0.0),
+    ];
+    m.dashed(&pts, 0.1, 1e-3, 1e-3, palette::PATH_SHORTEST);
+    assert!(m.triangle_count() <= 2 * 20_001 + 2);
+    m.dashed(&pts, 0.1, 0.0, 0.0, palette::PATH_SHORTEST);
+}

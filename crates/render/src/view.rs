@@ -13,7 +13,15 @@ pub struct Viewport {
     pub height: u32,
     /// Device pixels per CSS pixel (`window.devicePixelRatio`; 1 on a plain screen).
     pub pixel_ratio: f64,
+    /// Magnification over the fitted view (1 = the whole lab; at most [`MAX_ZOOM`]).
+    pub zoom: f64,
+    /// The lab point (units) shown at the viewport's centre when zoomed in; `None` = the lab's
+    /// centre.
+    pub center: Option<(f64, f64)>,
 }
+
+/// The largest magnification a viewport accepts.
+pub const MAX_ZOOM: f64 = 16.0;
 
 impl Viewport {
     /// A viewport of `width` × `height` device pixels at `pixel_ratio` (both clamped sane).
@@ -27,6 +35,24 @@ impl Viewport {
             width: width.max(1),
             height: height.max(1),
             pixel_ratio,
+            zoom: 1.0,
+            center: None,
+        }
+    }
+
+    /// The same viewport magnified `zoom` times (clamped to 1..=[`MAX_ZOOM`]) around lab point
+    /// `center` (non-finite coordinates mean the lab's centre).
+    pub fn zoomed(self, zoom: f64, center: (f64, f64)) -> Self {
+        let zoom = if zoom.is_finite() {
+            zoom.clamp(1.0, MAX_ZOOM)
+        } else {
+            1.0
+        };
+        let center = (center.0.is_finite() && center.1.is_finite()).then_some(center);
+        Self {
+            zoom,
+            center,
+            ..self
         }
     }
 }
@@ -66,9 +92,22 @@ impl LabView {
         let margin = (MARGIN_CSS_PX * viewport.pixel_ratio).min(vw.min(vh) * 0.1);
         let scale = ((vw - 2.0 * margin) / lw)
             .min((vh - 2.0 * margin) / lh)
-            .max(1e-6);
-        let left = (vw - lw * scale) / 2.0;
-        let top = (vh - lh * scale) / 2.0;
+            .max(1e-6)
+            * viewport.zoom.clamp(1.0, MAX_ZOOM);
+        // Each axis: centred when the lab fits, else the centre point in the middle with the
+        // lab's edges kept within the margin of the viewport's.
+        let place = |view: f64, len: f64, centre: f64| {
+            if len * scale <= view - 2.0 * margin {
+                (view - len * scale) / 2.0
+            } else {
+                (view / 2.0 - centre * scale).clamp(view - margin - len * scale, margin)
+            }
+        };
+        let (cx, cy) = viewport.center.map_or((lw / 2.0, lh / 2.0), |(x, y)| {
+            (x.clamp(0.0, lw), y.clamp(0.0, lh))
+        });
+        let left = place(vw, lw, cx);
+        let top = place(vh, lh, lh - cy);
         Self {
             viewport,
             scale,
@@ -163,6 +202,30 @@ mod tests {
             c[0].abs() < 1e-6 && c[1].abs() < 1e-6,
             "lab centre is clip centre: {c:?}"
         );
+    }
+
+    #[test]
+    fn zoom_magnifies_around_the_centre_point_and_keeps_the_lab_in_view() {
+        let base = Viewport::new(600, 300, 1.0);
+        let v1 = LabView::fit(base, 28.0, 14.0);
+        let v2 = LabView::fit(base.zoomed(2.0, (10.0, 5.0)), 28.0, 14.0);
+        assert!((v2.scale - 2.0 * v1.scale).abs() < 1e-9);
+        let (x, y) = v2.to_pixels(Point::new(10.0, 5.0));
+        assert!(
+            (x - 300.0).abs() < 1e-9 && (y - 150.0).abs() < 1e-9,
+            "{x} {y}"
+        );
+        // Asking for a corner keeps the lab's edge at the margin, no empty half screen.
+        let v3 = LabView::fit(base.zoomed(4.0, (0.0, 0.0)), 28.0, 14.0);
+        let (x0, y0) = v3.to_pixels(Point::new(0.0, 0.0));
+        assert!(
+            (x0 - 8.0).abs() < 1e-9 && (y0 - 292.0).abs() < 1e-9,
+            "{x0} {y0}"
+        );
+        // Out-of-range zooms are clamped; NaN means no zoom.
+        assert_eq!(base.zoomed(0.2, (1.0, 1.0)).zoom, 1.0);
+        assert_eq!(base.zoomed(1e9, (1.0, 1.0)).zoom, MAX_ZOOM);
+        assert_eq!(base.zoomed(f64::NAN, (f64::NAN, 0.0)), base);
     }
 
     #[test]

@@ -8,7 +8,8 @@
 
 use rato_sim::format::Maze;
 use rato_sim::world::{RobotState, SimState, Simulator};
-use rato_types::{Agent, AgentDebug, AgentStatus};
+use rato_types::{Agent, AgentDebug, AgentStatus, Point};
+use std::sync::OnceLock;
 
 use crate::agents;
 use crate::event::Event;
@@ -87,6 +88,9 @@ pub struct Session {
     pub(crate) seed: u64,
     pub(crate) options: SessionOptions,
     max_cycles: u32,
+    /// The ground-truth shortest disc path from start 1 to the first target (computed on the
+    /// first frame that needs it; empty when there is none).
+    pub(crate) shortest: OnceLock<Vec<Point>>,
 }
 
 impl Session {
@@ -163,6 +167,7 @@ impl Session {
             seed,
             options,
             max_cycles,
+            shortest: OnceLock::new(),
         };
         // Measures Time = 0, before the first running cycle: the agents' answers are consumed
         // by cycle 1 (§2.4: an action that arrives between step N and N+1 moves the robot in

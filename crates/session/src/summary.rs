@@ -10,6 +10,8 @@ pub struct Summary {
     pub cycle: u32,
     /// SimTime in cycles (0 = untimed).
     pub sim_time: u32,
+    /// The parameters' scoring mode (spec §9: 0 the 2016 competitive penalty, 1 RMI C1 control).
+    pub scoring_mode: u32,
     /// The session is over (see `Session::is_over`).
     pub over: bool,
     /// One entry per robot, robot 1 first.
@@ -57,4 +59,6 @@ pub struct RobotSummary {
     pub success: bool,
     /// The robot's run is over (simulator state FINISHED).
     pub finished: bool,
+    /// Return cycles over their physical lower bound (`RunStats::return_ratio`), once returned.
+    pub return_ratio: Option<f64>,
 }

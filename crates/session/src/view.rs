@@ -1,12 +1,12 @@
 //! Read-only views of a session: the render [`Frame`], the panel [`Summary`], the per-robot
 //! [`RunStats`] and the parity digest. Building a view never changes the session.
 
-use rato_types::{Frame, PathKind, PathView, Pose, RobotView};
+use rato_types::{AgentDebug, Frame, PathKind, PathView, Point, Pose, RobotView, ROBOT_RADIUS};
 
 use crate::digest::Fnv1a;
 use crate::session::Session;
 use crate::slot::Slot;
-use crate::stats::RunStats;
+use crate::stats::{cycles_lower_bound, RunStats};
 use crate::summary::{RobotSummary, Summary};
 
 impl Session {
@@ -21,9 +21,13 @@ impl Session {
             .map(|g| Pose::new(g.position.x, g.position.y, g.heading_deg.to_radians()))
             .collect();
         let robots = self.slots.iter().map(|s| self.robot_view(s)).collect();
-        let debug = self.slots.first().and_then(|s| s.debug());
-        let (occupancy, paths) = match debug {
+        let first = self.slots.first();
+        let debug = first.and_then(|s| s.debug());
+        // Once the first robot's run (or the session) is over, its plans are stale.
+        let live = first.is_some_and(|s| !s.finished) && !self.is_over();
+        let (occupancy, mut paths, goal) = match debug {
             Some(d) => {
+                let goal = if live { current_goal(&d) } else { None };
                 let paths = [
                     (PathKind::Exploration, d.exploration_path),
                     (PathKind::Known, d.known_path),
@@ -31,13 +35,20 @@ impl Session {
                     (PathKind::Return, d.return_path),
                 ]
                 .into_iter()
-                .filter(|(_, p)| !p.is_empty())
+                .filter(|(_, p)| live && !p.is_empty())
                 .map(|(kind, points)| PathView { kind, points })
                 .collect();
-                (d.occupancy, paths)
+                (d.occupancy, paths, goal)
             }
-            None => (None, Vec::new()),
+            None => (None, Vec::new(), None),
         };
+        let shortest = self.shortest_path();
+        if !shortest.is_empty() {
+            paths.push(PathView {
+                kind: PathKind::Shortest,
+                points: shortest.to_vec(),
+            });
+        }
         Frame {
             cycle: self.sim.time(),
             lab: maze.lab.clone(),
@@ -45,7 +56,25 @@ impl Session {
             robots,
             occupancy,
             paths,
+            goal,
         }
+    }
+
+    /// The ground-truth shortest path of the robot disc from grid position 1 to the first
+    /// target's centre (`rato_sim::validate::shortest_disc_path`), computed once per session;
+    /// empty when the lab has no start, no target, or no way there.
+    pub fn shortest_path(&self) -> &[Point] {
+        self.shortest.get_or_init(|| {
+            let lab = &self.maze.lab;
+            let (Some(start), Some(target)) =
+                (self.maze.grid.positions.first(), lab.targets.first())
+            else {
+                return Vec::new();
+            };
+            rato_sim::validate::shortest_disc_path(lab, start.position, target.center, ROBOT_RADIUS)
+                .map(|p| p.points)
+                .unwrap_or_default()
+        })
     }
 
     fn robot_view(&self, slot: &Slot) -> RobotView {
@@ -65,6 +94,7 @@ impl Session {
         Summary {
             cycle: self.sim.time(),
             sim_time: self.maze.params.sim_time,
+            scoring_mode: self.maze.params.scoring_mode,
             over: self.is_over(),
             robots: self.slots.iter().map(|s| self.robot_summary(s)).collect(),
         }
@@ -100,6 +130,12 @@ impl Session {
             visited: stats.visited,
             success: stats.success,
             finished: slot.finished,
+            return_ratio: match (stats.return_cycles, stats.return_distance_lower_bound) {
+                (Some(r), Some(d)) => cycles_lower_bound(d)
+                    .filter(|&lb| lb > 0)
+                    .map(|lb| f64::from(r) / f64::from(lb)),
+                _ => None,
+            },
         }
     }
 
@@ -151,4 +187,37 @@ fn wrap_deg(d: f64) -> f64 {
         d += 360.0;
     }
     d
+}
+
+/// The end of the path the agent is following: home while returning to the start, the target
+/// while heading back to it or exploring a final path, else the exploration goal (the nearest
+/// unknown cell); the paths are tried in that order of relevance for the agent's state.
+fn current_goal(d: &AgentDebug) -> Option<Point> {
+    let order = match d.state.as_str() {
+        "PREPARE_TO_RETURN" | "RETURN_TO_START" => [
+            &d.return_path,
+            &d.known_path,
+            &d.unknown_path,
+            &d.exploration_path,
+        ],
+        "RETURN_TO_OBJECTIVE" => [
+            &d.known_path,
+            &d.unknown_path,
+            &d.exploration_path,
+            &d.return_path,
+        ],
+        "EXPLORING_FINAL_PATH" => [
+            &d.unknown_path,
+            &d.known_path,
+            &d.exploration_path,
+            &d.return_path,
+        ],
+        _ => [
+            &d.exploration_path,
+            &d.unknown_path,
+            &d.known_path,
+            &d.return_path,
+        ],
+    };
+    order.into_iter().find_map(|p| p.last().copied())
 }

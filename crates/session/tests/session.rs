@@ -187,8 +187,12 @@ fn frame_and_summary_describe_the_run() {
     assert!((r.ir_angles[1] - 60f64.to_radians()).abs() < 1e-12);
     assert_eq!(r.ir_values.len(), 4);
     assert!(
-        f.occupancy.is_none() && f.paths.is_empty(),
-        "the reactive agent has no map"
+        f.occupancy.is_none()
+            && f.goal.is_none()
+            && f.paths
+                .iter()
+                .all(|p| p.kind == rato_types::PathKind::Shortest),
+        "the reactive agent has no map and no plans (only the true shortest path is drawn)"
     );
     let sum = s.summary();
     assert_eq!(sum.cycle, 40);
@@ -325,4 +329,44 @@ proptest::proptest! {
         let collisions = a.events().iter().filter(|e| e.kind == EventKind::Collision).count();
         proptest::prop_assert_eq!(collisions as u32, a.run_stats()[0].collisions);
     }
+}
+
+#[test]
+fn frame_marks_the_goal_and_the_true_shortest_path_and_drops_stale_plans() {
+    let maze = common::default_maze(short(3000));
+    let mut s = Session::from_names(maze, 1, &["swift"], SessionOptions::default())
+        .unwrap_or_else(|e| panic!("{e}"));
+    s.step_n(30);
+    let f = s.frame();
+    let shortest: Vec<_> = f
+        .paths
+        .iter()
+        .filter(|p| p.kind == rato_types::PathKind::Shortest)
+        .collect();
+    assert_eq!(shortest.len(), 1, "one ground-truth shortest path");
+    let target = s.maze().lab.targets[0].center;
+    let end = *shortest[0].points.last().expect("points");
+    assert!(end.distance(target) < 0.2, "it ends on the target: {end:?}");
+    let goal = f.goal.expect("an exploring agent has a goal");
+    let planned = f
+        .paths
+        .iter()
+        .filter(|p| p.kind != rato_types::PathKind::Shortest)
+        .any(|p| p.points.last() == Some(&goal));
+    assert!(planned, "the goal is the end of a planned path");
+    s.run_to_end();
+    let f = s.frame();
+    assert!(f.goal.is_none(), "no goal once over");
+    assert!(
+        f.paths
+            .iter()
+            .all(|p| p.kind == rato_types::PathKind::Shortest),
+        "no stale plans once over"
+    );
+    let r = &s.summary().robots[0];
+    assert_eq!(
+        r.return_ratio.is_some(),
+        r.success,
+        "a return ratio once returned"
+    );
 }

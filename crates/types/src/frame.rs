@@ -20,8 +20,12 @@ pub struct Frame {
     pub robots: Vec<RobotView>,
     /// The first agent's occupancy map, if it has one.
     pub occupancy: Option<OccupancyView>,
-    /// Planned paths of the first agent.
+    /// Planned paths of the first agent (none once its run is over: they would be stale), and
+    /// the ground-truth shortest disc path from start 1 to the first target.
     pub paths: Vec<PathView>,
+    /// The first agent's current goal: the end of the path it is following (the cell it is
+    /// exploring towards, the target, or home), while it has one.
+    pub goal: Option<Point>,
 }
 
 /// One robot as drawn.

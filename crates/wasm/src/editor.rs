@@ -208,6 +208,27 @@ impl MazeEditor {
         format::write_lab(&self.editor.maze().to_lab())
     }
 
+    /// The SimTime (cycles) an edited maze gets by default: the micromouse rule scaled by its
+    /// cell count (`rato_sim::format::scaled_params`; 14 × 7: 3800, 16 × 16: 12 000).
+    #[wasm_bindgen(js_name = defaultSimTime)]
+    pub fn default_sim_time(&self) -> u32 {
+        let l = &self.editor.maze().lattice;
+        format::scaled_params(l.cols() * l.rows()).sim_time
+    }
+
+    /// Parameters XML for the maze: the scaled defaults with SimTime `sim_time` (KeyTime 3/4
+    /// of it), or the scaled SimTime when `sim_time` is 0 or above `MAX_SIM_TIME`.
+    #[wasm_bindgen(js_name = paramsXml)]
+    pub fn params_xml(&self, sim_time: u32) -> String {
+        let l = &self.editor.maze().lattice;
+        let mut p = format::scaled_params(l.cols() * l.rows());
+        if sim_time > 0 && sim_time <= format::MAX_SIM_TIME {
+            p.sim_time = sim_time;
+            p.key_time = sim_time / 4 * 3;
+        }
+        format::write_params(&p)
+    }
+
     /// The start positions as CiberRato Grid XML.
     #[wasm_bindgen(js_name = gridXml)]
     pub fn grid_xml(&self) -> String {

@@ -82,35 +82,19 @@ pub fn layer_bits() -> Vec<u32> {
     rato_render::Layers::NAMES.iter().map(|(_, b)| *b).collect()
 }
 
-/// The legend: `[name, css colour, …]` pairs for the map and path colours.
+/// The legend: `[name, css colour, …]` pairs, every colour the view draws
+/// (`rato_render::palette::LEGEND`).
 #[wasm_bindgen]
 pub fn legend() -> Vec<String> {
-    use rato_render::palette as p;
-    let items = [
-        ("floor", p::FLOOR),
-        ("wall", p::WALL),
-        ("map: unknown", p::MAP_UNKNOWN),
-        ("map: ground", p::MAP_GROUND),
-        ("map: wall", p::MAP_WALL),
-        ("exploration path", p::PATH_EXPLORATION),
-        ("known path", p::PATH_KNOWN),
-        ("unknown path", p::PATH_UNKNOWN),
-        ("return path", p::PATH_RETURN),
-        ("target", p::TARGET),
-        ("beacon", p::BEACON),
-        ("robot", p::ROBOT),
-        ("estimate", p::GHOST),
-        ("trail", p::TRAIL),
-        ("IR cone", p::IR_CONE),
-        ("collision", p::COLLISION),
-    ];
-    items
+    rato_render::palette::LEGEND
         .iter()
         .flat_map(|(n, c)| [(*n).to_string(), c.css()])
         .collect()
 }
 
-/// Colours tests sample, as `[r, g, b, a]` sRGB bytes: `floor`, `wall`, `background`, `robot`.
+/// Palette colours as `[r, g, b, a]` sRGB bytes: `floor`, `wall`, `background`,
+/// `robot`, `map_unknown`, `target_rim` (tests sample them; the editor draws
+/// with them).
 #[wasm_bindgen(js_name = paletteColor)]
 pub fn palette_color(name: &str) -> Result<Vec<u8>, JsError> {
     use rato_render::palette as p;
@@ -118,6 +102,7 @@ pub fn palette_color(name: &str) -> Result<Vec<u8>, JsError> {
         "floor" => p::FLOOR,
         "wall" => p::WALL,
         "background" => p::BACKGROUND,
+        "target_rim" => p::TARGET_RIM,
         "robot" => p::ROBOT,
         "map_unknown" => p::MAP_UNKNOWN,
         _ => return Err(JsError::new(&format!("unknown palette colour '{name}'"))),

@@ -12,6 +12,8 @@ pub struct Renderer {
     _instance: wgpu::Instance,
     backend: String,
     pixel_ratio: f64,
+    /// Zoom factor and the lab point at the centre (NaN: the lab's centre).
+    zoom: (f64, f64, f64),
     view: Option<LabView>,
 }
 
@@ -59,6 +61,7 @@ impl Renderer {
             _instance: instance,
             backend: name.into(),
             pixel_ratio: 1.0,
+            zoom: (1.0, f64::NAN, f64::NAN),
             view: None,
         })
     }
@@ -79,6 +82,21 @@ impl Renderer {
         self.target.resize(&self.gpu, width, height);
     }
 
+    /// Magnifies the view `zoom` times (1 = the whole lab, at most 16) around lab point
+    /// (`x`, `y`) (NaN: the lab's centre), from the next draw on.
+    #[wasm_bindgen(js_name = setZoom)]
+    pub fn set_zoom(&mut self, zoom: f64, x: f64, y: f64) {
+        self.zoom = (zoom, x, y);
+    }
+
+    /// The zoom in effect in the last drawn frame: `[zoom, scale in device px per unit]`.
+    #[wasm_bindgen(js_name = viewScale)]
+    pub fn view_scale(&self) -> Vec<f64> {
+        self.view
+            .map(|v| vec![v.viewport.zoom, v.scale])
+            .unwrap_or_default()
+    }
+
     /// Draws a frame snapshot (the bytes of `Sim.frameBytes()`) with the layers in `layers`
     /// (bits of `layerBits()`). Returns false when the browser skipped the frame.
     pub fn draw(&mut self, frame: &[u8], layers: u32) -> Result<bool, JsError> {
@@ -88,7 +106,7 @@ impl Renderer {
         let mesh = scene::build(
             &frame,
             Layers(layers),
-            Viewport::new(w, h, self.pixel_ratio),
+            Viewport::new(w, h, self.pixel_ratio).zoomed(self.zoom.0, (self.zoom.1, self.zoom.2)),
         );
         self.view = Some(*mesh.view());
         self.target

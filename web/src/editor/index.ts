@@ -55,6 +55,8 @@ export class Editor {
   private view: View | null = null;
   private report: Report | null = null;
   private savedAs: string | null = null;
+  /** Whether the user typed a SimTime (else it follows the maze's size). */
+  private simTimeSet = false;
   /** Share code of the run's maze when the editor opened: edits away from it are a draft. */
   private runCode = "";
 
@@ -131,11 +133,11 @@ export class Editor {
       return;
     }
     const code = m.shareCode();
-    const f = m.files();
+    const f = m.files(this.simTime());
     const name = this.savedAs && library.find(this.savedAs)?.code === code ? `my:${this.savedAs}` : "shared";
     // The maze lives in the URL fragment, so a reload reopens it.
     history.replaceState(null, "", `${location.pathname}${location.search}#maze=${code}`);
-    const source: MazeSource = { name, lab: f.lab, grid: f.grid };
+    const source: MazeSource = { name, lab: f.lab, grid: f.grid, params: f.params };
     if (!(await this.host.loadSource(source))) {
       this.say("The simulator refused the maze (see the message above); it is still open here.");
       return;
@@ -151,12 +153,20 @@ export class Editor {
     if (!m) return;
     this.view = m.view();
     this.report = m.validate();
+    // SimTime follows the maze's size until the user sets it.
+    if (!this.simTimeSet) this.panel.simTime.value = String(m.defaultSimTime());
     this.overlay.update(this.view, this.report);
     this.show(this.view, this.report);
     // Unsaved work survives a reload; a maze equal to the run's maze is no draft.
     const code = m.shareCode();
     const draft = code === this.runCode ? (library.clearDraft(), { ok: true as const }) : library.saveDraft(code);
     this.say(error ?? (draft.ok ? "" : draft.error));
+  }
+
+  /** The SimTime the user set, or 0 for the size-scaled default. */
+  private simTime(): number {
+    const v = Math.floor(Number(this.panel.simTime.value));
+    return this.simTimeSet && Number.isFinite(v) && v > 0 ? v : 0;
   }
 
   private say(text: string): void {
@@ -267,7 +277,7 @@ export class Editor {
     try {
       m = EditorModel.fromShare(e.code);
       const f = m.files();
-      void this.host.loadSource({ name: v, lab: f.lab, grid: f.grid });
+      void this.host.loadSource({ name: v, lab: f.lab, grid: f.grid, params: f.params });
     } catch (err) {
       this.say(errorText(err));
     } finally {
@@ -349,6 +359,10 @@ export class Editor {
     p.generate.addEventListener("click", () =>
       this.act((m) => m.generate(size()[0], size()[1], Number(p.loops.value), Number(p.seed.value))),
     );
+    p.simTime.addEventListener("change", () => {
+      this.simTimeSet = p.simTime.value.trim() !== "";
+      if (!this.simTimeSet) this.refresh();
+    });
     p.run.addEventListener("click", () => void this.runMaze());
     p.close.addEventListener("click", () => this.close());
     p.fromRun.addEventListener("click", () => this.act((m) => m.loadFiles(this.host.currentSource())));
@@ -359,6 +373,12 @@ export class Editor {
     p.importFiles.addEventListener("change", () => void this.importFiles());
     p.share.addEventListener("click", () => this.share());
     window.addEventListener("keydown", (e) => {
+      // Escape leaves the editor (the maze stays as a draft), unless a dialog is open.
+      if (this.model && e.key === "Escape" && !document.querySelector("dialog[open]")) {
+        e.preventDefault();
+        this.close();
+        return;
+      }
       if (!this.model || !(e.ctrlKey || e.metaKey) || (e.target as HTMLElement).tagName === "INPUT") return;
       const k = e.key.toLowerCase();
       if (k === "z" && !e.shiftKey) this.act((m) => m.undo());
@@ -391,7 +411,7 @@ export class Editor {
 export function mountEditor(host: EditorHost): Editor {
   const box = document.getElementById("canvas-box");
   if (!box) throw new Error("page is missing #canvas-box");
-  const editor = new Editor(host, box, document.querySelector<HTMLElement>("header .controls"));
+  const editor = new Editor(host, box, document.querySelector<HTMLElement>("#maze-group") ?? document.querySelector<HTMLElement>("header .controls"));
   window.__ratoEditor = editor.testHandle();
   return editor;
 }

@@ -86,6 +86,7 @@ export type Op =
 export interface MazeFiles {
   lab: { file: string; text: string };
   grid?: { file: string; text: string } | undefined;
+  params?: { file: string; text: string } | undefined;
 }
 
 function message(e: unknown): string {
@@ -191,9 +192,20 @@ export class EditorModel {
   hasWall(e: Edge): boolean {
     return this.inner.hasWall(e.orient, e.i, e.j);
   }
-  /** The maze as the files a run is made of. */
-  files(): MazeFiles {
-    return { lab: { file: "edited_lab.xml", text: this.labXml() }, grid: { file: "edited_grid.xml", text: this.gridXml() } };
+  /** SimTime (cycles) by the micromouse rule for this maze's size (16 × 16: 12 000). */
+  defaultSimTime(): number {
+    return this.inner.defaultSimTime();
+  }
+  /**
+   * The maze as the files a run is made of; the parameters hold SimTime `simTime`, or the
+   * size-scaled default when it is 0.
+   */
+  files(simTime = 0): MazeFiles {
+    return {
+      lab: { file: "edited_lab.xml", text: this.labXml() },
+      grid: { file: "edited_grid.xml", text: this.gridXml() },
+      params: { file: "edited_params.xml", text: this.inner.paramsXml(simTime) },
+    };
   }
   free(): void {
     this.inner.free();

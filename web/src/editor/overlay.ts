@@ -1,25 +1,33 @@
 // The editing canvas: an opaque 2D canvas laid over the simulator canvas while editing. It
 // draws the edited maze (lattice, walls, target, starts, the validation paths and problem
 // markers) with its own lab ↔ CSS-pixel mapping, and turns pointer gestures into edits.
+import { legend, paletteColor } from "../sim/client";
 import type { EditorModel, Edge, Point, Report, View } from "./model";
 
 export type Tool = "wall" | "erase" | "target" | "start" | "remove-start";
 
 const MARGIN = 14;
-const COLORS = {
-  background: "#1d2230",
-  floor: "#f4f1e8",
-  lattice: "#d9d4c4",
-  wall: "#33363d",
-  extra: "#5b4a3a",
-  target: "rgba(46, 160, 67, 0.35)",
-  targetEdge: "#2ea043",
-  beacon: "#e3b341",
-  start: "#1f6feb",
-  path: "#d29922",
-  error: "#da3633",
-  hover: "rgba(31, 111, 235, 0.45)",
-};
+/** The renderer's palette (the legend's colours), so the editor looks like the run view. */
+function paletteColors() {
+  const by = new Map(legend());
+  const c = (name: string, fallback: string) => by.get(name) ?? fallback;
+  const rgb = (name: string) => `rgb(${paletteColor(name).slice(0, 3).join(",")})`;
+  return {
+    background: rgb("background"),
+    floor: c("floor", "#f4f1e8"),
+    lattice: "#d9d4c4",
+    wall: c("wall", "#343a40"),
+    extra: "#5b4a3a",
+    target: c("target", "#f2c230"),
+    targetEdge: rgb("target_rim"),
+    beacon: c("beacon", "#c2255c"),
+    start: c("start", "#2f9e44"),
+    path: c("true shortest path", "#212529"),
+    error: "#da3633",
+    hover: "rgba(24, 100, 171, 0.45)",
+  };
+}
+let COLORS: ReturnType<typeof paletteColors> | null = null;
 
 export class Overlay {
   readonly canvas: HTMLCanvasElement;
@@ -203,45 +211,46 @@ export class Overlay {
     const ctx = c.getContext("2d");
     if (!ctx) return;
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    ctx.fillStyle = COLORS.background;
+    const C = (COLORS ??= paletteColors());
+    ctx.fillStyle = C.background;
     ctx.fillRect(0, 0, c.clientWidth, c.clientHeight);
     const f = this.fit();
     const v = this.view;
     if (!f || !v) return;
     // Lab frame: x right, y up, 1 unit = s px.
     ctx.setTransform(dpr * f.s, 0, 0, -dpr * f.s, dpr * f.ox, dpr * f.oy);
-    ctx.fillStyle = COLORS.floor;
+    ctx.fillStyle = C.floor;
     ctx.fillRect(0, 0, v.width, v.height);
-    ctx.strokeStyle = COLORS.lattice;
+    ctx.strokeStyle = C.lattice;
     ctx.lineWidth = 0.03;
     ctx.beginPath();
     for (let i = 1; i < v.cols; i++) [ctx.moveTo(2 * i, 0), ctx.lineTo(2 * i, v.height)];
     for (let j = 1; j < v.rows; j++) [ctx.moveTo(0, 2 * j), ctx.lineTo(v.width, 2 * j)];
     ctx.stroke();
     for (const t of v.targets) {
-      ctx.fillStyle = COLORS.target;
-      ctx.strokeStyle = COLORS.targetEdge;
+      ctx.fillStyle = C.target;
+      ctx.strokeStyle = C.targetEdge;
       ctx.lineWidth = 0.06;
       disc(ctx, t.center, t.radius);
       ctx.fill();
       ctx.stroke();
     }
-    ctx.fillStyle = COLORS.beacon;
+    ctx.fillStyle = C.beacon;
     for (const b of v.beacons) [disc(ctx, b.position, 0.15), ctx.fill()];
-    ctx.fillStyle = COLORS.extra;
+    ctx.fillStyle = C.extra;
     for (const wall of v.extra_walls) {
       ctx.beginPath();
       wall.corners.forEach((p, k) => (k === 0 ? ctx.moveTo(p.x, p.y) : ctx.lineTo(p.x, p.y)));
       ctx.closePath();
       ctx.fill();
     }
-    ctx.fillStyle = COLORS.wall;
+    ctx.fillStyle = C.wall;
     for (const e of v.walls) segment(ctx, e);
-    ctx.strokeStyle = COLORS.wall;
+    ctx.strokeStyle = C.wall;
     ctx.lineWidth = 0.2;
     ctx.strokeRect(0, 0, v.width, v.height);
-    if (this.hover) [(ctx.fillStyle = COLORS.hover), segment(ctx, this.hover)];
-    ctx.strokeStyle = COLORS.path;
+    if (this.hover) [(ctx.fillStyle = C.hover), segment(ctx, this.hover)];
+    ctx.strokeStyle = C.path;
     ctx.lineWidth = 0.08;
     ctx.setLineDash([0.25, 0.15]);
     for (const p of this.report?.paths ?? []) {
@@ -251,7 +260,7 @@ export class Overlay {
     }
     ctx.setLineDash([]);
     v.starts.forEach((s, i) => {
-      ctx.fillStyle = COLORS.start;
+      ctx.fillStyle = C.start;
       disc(ctx, s.position, 0.5);
       ctx.fill();
       const a = (s.heading_deg * Math.PI) / 180;
@@ -263,7 +272,7 @@ export class Overlay {
       ctx.stroke();
       label(ctx, f, dpr, s.position, String(i + 1));
     });
-    ctx.strokeStyle = COLORS.error;
+    ctx.strokeStyle = C.error;
     ctx.lineWidth = 0.1;
     for (const issue of this.report?.issues ?? []) {
       if (issue.severity !== "error" || issue.subject.kind === "lab") continue;

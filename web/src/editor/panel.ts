@@ -37,6 +37,7 @@ export class Panel {
   readonly redo = button("editor-redo", "↷ Redo", "Redo (Ctrl+Shift+Z / Ctrl+Y)");
   readonly loops = number("gen-loops", "0.1", { min: "0", max: "1", step: "0.05" });
   readonly seed = number("gen-seed", "1", { min: "0", step: "1" });
+  readonly simTime = number("editor-simtime", "", { min: "1", max: "10000000", step: "100" });
   readonly generate = button("editor-generate", "Generate", "A random W × H maze: perfect maze plus this share of loops");
   readonly status = h("span", { "data-testid": "editor-status", class: "status" });
   readonly issues = h("ol", { "data-testid": "editor-issues", class: "issues" });
@@ -52,7 +53,7 @@ export class Panel {
   readonly exportMicromouse = button("export-micromouse", "Micromouse");
   readonly importFiles = h("input", { "data-testid": "editor-import", type: "file", multiple: "", accept: ".xml,.txt,text/xml,text/plain" });
   readonly share = button("editor-share", "Share link", "A link that opens this maze (the maze is in the link)");
-  readonly shareLink = h("input", { "data-testid": "share-link", class: "share", type: "text", readonly: "", hidden: "" });
+  readonly shareLink = h("input", { "data-testid": "share-link", class: "share", type: "text", readonly: "", hidden: "", "aria-label": "Share link" });
 
   constructor() {
     const toolRow = h("div", { class: "row tools", role: "radiogroup" });
@@ -71,6 +72,11 @@ export class Panel {
       h("div", { class: "row" }, h("label", {}, "W ", this.cols), h("label", {}, "× H ", this.rows), this.resize, this.clear),
       h("div", { class: "row" }, this.undo, this.redo),
       h("div", { class: "row" }, h("label", {}, "Loops ", this.loops), h("label", {}, "Seed ", this.seed), this.generate),
+      h(
+        "div",
+        { class: "row" },
+        h("label", { title: "Cycles the run may take. Follows the maze's size (the micromouse rule: 16 × 16 → 12 000) until you set it; clear it to follow again." }, "SimTime ", this.simTime, " cycles"),
+      ),
       h("div", { class: "row" }, h("b", {}, "Validation: "), this.status),
       this.issues,
       this.paths,

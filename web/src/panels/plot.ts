@@ -1,101 +1,116 @@
-// A live plot of the last few hundred cycles: the four IR readings and the pose error, drawn on
-// a canvas of its own (no charting dependency). Every cycle is plotted at any speed: each
-// snapshot carries the session's per-cycle history (`Sim.plotHistory`), x = cycle. The canvas
-// size comes from a ResizeObserver, so drawing never forces a layout mid-frame.
+// A live plot of the last few hundred cycles, drawn with uPlot: the four IR readings (1/d,
+// left axis) and the pose error (units, right axis), x = cycle. Every cycle is plotted at any
+// speed (each snapshot carries the session's per-cycle history, `Sim.plotHistory`). The y
+// ranges follow the data (nothing is clipped), the legend is uPlot's HTML one under the plot.
+import uPlot from "uplot";
+import "uplot/dist/uPlot.min.css";
 import { observeCssSize } from "../ui/dom";
 
 const WINDOW_CYCLES = 400;
-const COLORS = ["#e03131", "#1c7ed6", "#2f9e44", "#9c36b5", "#111111"];
-const LABELS = ["IR front", "IR left", "IR right", "IR back", "pose error ×10"];
-
-interface Sample {
-  cycle: number;
-  v: number[];
-}
+/** Series colours: distinct hues, each ≥ 3:1 against the plot's light and dark backgrounds. */
+const SERIES: { label: string; stroke: string; scale: string; dash?: number[] }[] = [
+  { label: "IR front", stroke: "#e03131", scale: "ir" },
+  { label: "IR left", stroke: "#1c7ed6", scale: "ir" },
+  { label: "IR right", stroke: "#2f9e44", scale: "ir" },
+  { label: "IR back", stroke: "#ae3ec9", scale: "ir" },
+  { label: "pose error (u)", stroke: "#e8590c", scale: "err", dash: [6, 3] },
+];
+const LEGEND_H = 26;
 
 export class Plot {
-  private samples: Sample[] = [];
-  private readonly ctx: CanvasRenderingContext2D | null;
-  /** CSS size of the canvas, kept up to date by a ResizeObserver. */
-  private css = { w: 0, h: 0 };
+  private cyc: number[] = [];
+  private series: number[][] = SERIES.map(() => []);
+  private readonly chart: uPlot;
+  private size = { w: 0, h: 0 };
 
-  constructor(private readonly canvas: HTMLCanvasElement) {
-    // A CPU-backed canvas: a few thousand short strokes rasterise faster on the CPU than through
-    // the GPU canvas path, and with a software GPU (SwiftShader) the GPU process is the one
-    // that also composites every frame of the maze view.
-    this.ctx = canvas.getContext("2d", { willReadFrequently: true });
-    this.css = { w: canvas.clientWidth, h: canvas.clientHeight };
-    observeCssSize(canvas, (w, h) => (this.css = { w, h }));
+  constructor(box: HTMLElement) {
+    const axis = (label: string, scale: string, side: 1 | 2 | 3): uPlot.Axis => ({
+      scale,
+      side,
+      label,
+      labelSize: 16,
+      labelFont: "12px system-ui, sans-serif",
+      font: "12px system-ui, sans-serif",
+      size: 42,
+      stroke: () => getComputedStyle(document.documentElement).getPropertyValue("--fg").trim() || "#1d1f27",
+      grid: { stroke: "rgba(128,128,128,0.22)", width: 1 },
+      ticks: { stroke: "rgba(128,128,128,0.4)", width: 1 },
+    });
+    const opts: uPlot.Options = {
+      width: Math.max(100, box.clientWidth),
+      height: Math.max(60, box.clientHeight - LEGEND_H),
+      pxAlign: 0,
+      cursor: { show: false },
+      legend: { show: true, live: false },
+      scales: {
+        x: { time: false },
+        // From 0 to at least 1 (the data's own maximum above that): nothing is clipped.
+        ir: { range: (_u, _min, max) => [0, niceCeil(Math.max(1, max))] },
+        err: { range: (_u, _min, max) => [0, niceCeil(Math.max(0.1, max))] },
+      },
+      axes: [
+        { ...axis("cycle", "x", 2), size: 34, labelSize: 14 },
+        axis("IR (1/distance)", "ir", 3),
+        { ...axis("pose error (u)", "err", 1), grid: { show: false } },
+      ],
+      series: [
+        { label: "cycle" },
+        ...SERIES.map((s) => ({ label: s.label, stroke: s.stroke, width: 1.25, scale: s.scale, points: { show: false }, ...(s.dash ? { dash: s.dash } : {}) })),
+      ],
+    };
+    this.chart = new uPlot(opts, this.data(), box);
+    this.chart.root.dataset.testid = "plot-chart";
+    observeCssSize(box, (w, h) => (this.size = { w, h }));
   }
 
   clear(): void {
-    this.samples = [];
+    this.cyc = [];
+    this.series = SERIES.map(() => []);
   }
 
   /** The cycles plotted, oldest first. */
   cycles(): number[] {
-    return this.samples.map((s) => s.cycle);
+    return this.cyc.slice();
   }
 
   /** Replaces the samples with a snapshot's history: six numbers a cycle (cycle, 4 IR, pose error). */
   setHistory(h: Float32Array): void {
-    const samples: Sample[] = [];
-    for (let i = 0; i + 6 <= h.length; i += 6) {
-      const err = h[i + 5]!;
-      samples.push({ cycle: h[i]!, v: [h[i + 1]!, h[i + 2]!, h[i + 3]!, h[i + 4]!, err * 10] });
+    const n = Math.floor(h.length / 6);
+    const last = n > 0 ? h[(n - 1) * 6]! : 0;
+    this.cyc = [];
+    this.series = SERIES.map(() => []);
+    for (let i = 0; i < n; i++) {
+      const o = i * 6;
+      const c = h[o]!;
+      if (c < last - WINDOW_CYCLES) continue;
+      this.cyc.push(c);
+      for (let k = 0; k < 5; k++) {
+        const v = h[o + 1 + k]!;
+        this.series[k]!.push(Number.isFinite(v) ? v : NaN);
+      }
     }
-    const last = samples[samples.length - 1];
-    this.samples = last ? samples.filter((s) => s.cycle >= last.cycle - WINDOW_CYCLES) : samples;
   }
 
   draw(): void {
-    const ctx = this.ctx;
-    if (!ctx) return;
-    const dpr = window.devicePixelRatio || 1;
-    const w = Math.max(1, Math.round(this.css.w * dpr));
-    const hgt = Math.max(1, Math.round(this.css.h * dpr));
-    if (this.canvas.width !== w || this.canvas.height !== hgt) {
-      this.canvas.width = w;
-      this.canvas.height = hgt;
-    }
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    const cw = w / dpr;
-    const ch = hgt / dpr;
-    ctx.clearRect(0, 0, cw, ch);
-    ctx.fillStyle = "#fafafa";
-    ctx.fillRect(0, 0, cw, ch);
-    const last = this.samples[this.samples.length - 1];
-    const x1 = last ? Math.max(last.cycle, WINDOW_CYCLES) : WINDOW_CYCLES;
-    const x0 = x1 - WINDOW_CYCLES;
-    const ymax = 5;
-    const top = 14;
-    const X = (c: number) => ((c - x0) / WINDOW_CYCLES) * cw;
-    const Y = (v: number) => top + (1 - Math.min(v, ymax) / ymax) * (ch - top - 2);
-    ctx.lineWidth = 1.25;
-    COLORS.forEach((color, k) => {
-      ctx.strokeStyle = color;
-      ctx.beginPath();
-      let pen = false;
-      for (const s of this.samples) {
-        const v = s.v[k];
-        if (v === undefined || !Number.isFinite(v)) {
-          pen = false;
-          continue;
-        }
-        if (pen) ctx.lineTo(X(s.cycle), Y(v));
-        else ctx.moveTo(X(s.cycle), Y(v));
-        pen = true;
-      }
-      ctx.stroke();
+    const w = Math.round(this.size.w);
+    const hgt = Math.round(this.size.h) - LEGEND_H;
+    if (w > 0 && hgt > 0 && (w !== this.chart.width || hgt !== this.chart.height)) this.chart.setSize({ width: w, height: hgt });
+    const last = this.cyc[this.cyc.length - 1] ?? 0;
+    const x1 = Math.max(last, WINDOW_CYCLES);
+    this.chart.batch(() => {
+      this.chart.setData(this.data(), false);
+      this.chart.setScale("x", { min: x1 - WINDOW_CYCLES, max: x1 });
     });
-    ctx.font = "10px system-ui, sans-serif";
-    let lx = 4;
-    LABELS.forEach((label, k) => {
-      ctx.fillStyle = COLORS[k]!;
-      ctx.fillText(label, lx, 10);
-      lx += ctx.measureText(label).width + 10;
-    });
-    ctx.fillStyle = "#666";
-    ctx.fillText(`cycles ${Math.max(0, x0)}–${x1}`, cw - 90, ch - 4);
   }
+
+  private data(): uPlot.AlignedData {
+    return [this.cyc, ...this.series.map((s) => s.map((v) => (Number.isNaN(v) ? null : v)))] as uPlot.AlignedData;
+  }
+}
+
+/** The smallest of 1, 2, 2.5, 5 × 10^k at or above `v`. */
+function niceCeil(v: number): number {
+  const p = Math.pow(10, Math.floor(Math.log10(v)));
+  for (const m of [1, 2, 2.5, 5, 10]) if (m * p >= v - 1e-12) return m * p;
+  return 10 * p;
 }

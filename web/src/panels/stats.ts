@@ -29,6 +29,17 @@ export class Stats {
     if (drew) this.run.frames += 1;
   }
 
+  /** Forgets the previous run: totals, rates and the line's text. */
+  reset(): void {
+    this.clearRun();
+    this.frames = [];
+    this.cycles = [];
+    this.lastCps = 0;
+    this.lastFps = 0;
+    this.lastShown = -Infinity;
+    setText(this.el, "– cycles/s · – fps");
+  }
+
   clearRun(): void {
     this.run.ms = 0;
     this.run.cycles = 0;
@@ -46,7 +57,10 @@ export class Stats {
 
   /** Accounts a drawn frame (at any time: the first one is the first-frame time). */
   drawn(now: number): void {
-    if (this.firstFrameMs === null) this.firstFrameMs = now;
+    if (this.firstFrameMs === null) {
+      this.firstFrameMs = now;
+      performance.mark("rato:first-frame");
+    }
   }
 
   /** Accounts a frame drawn while running, with the cycles run since the previous one. */

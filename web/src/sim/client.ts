@@ -28,6 +28,8 @@ export interface RobotSummary {
   visited: boolean;
   success: boolean;
   finished: boolean;
+  /** Return cycles over their physical lower bound, once returned. */
+  return_ratio: number | null | undefined;
 }
 
 /** A pose in the lab frame (units, radians). */
@@ -41,6 +43,8 @@ export interface Pose {
 export interface Summary {
   cycle: number;
   sim_time: number;
+  /** Spec §9 scoring mode (0 competitive penalty, 1 RMI C1 control). */
+  scoring_mode: number;
   over: boolean;
   robots: RobotSummary[];
 }
@@ -197,6 +201,11 @@ export class SimHandle {
   get labName(): string {
     return this.inner.labName();
   }
+  /** The lab's width and height, units. */
+  get labSize(): [number, number] {
+    const v = this.inner.labSize();
+    return [v[0] ?? 1, v[1] ?? 1];
+  }
   get warnings(): string[] {
     return this.inner.warnings();
   }
@@ -276,6 +285,15 @@ export class RendererHandle {
   draw(frame: Uint8Array, layers: number): boolean {
     return this.inner.draw(frame, layers);
   }
+  /** Magnifies the view `zoom` times around lab point (x, y) (NaN: the lab's centre). */
+  setZoom(zoom: number, x: number, y: number): void {
+    this.inner.setZoom(zoom, x, y);
+  }
+  /** `[zoom, device px per lab unit]` of the last drawn frame, or null before it. */
+  viewScale(): [number, number] | null {
+    const v = this.inner.viewScale();
+    return v.length === 2 ? [v[0]!, v[1]!] : null;
+  }
   /** CSS px (from the canvas' top-left) of a lab point, in the last drawn frame. */
   labToCss(x: number, y: number): [number, number] | null {
     const v = this.inner.labToCss(x, y);
@@ -327,7 +345,7 @@ export function legend(): [string, string][] {
   return out;
 }
 
-/** sRGB bytes of a palette colour (`floor`, `wall`, `background`, `robot`, `map_unknown`). */
+/** sRGB bytes of a palette colour (`floor`, `wall`, `background`, `robot`, `map_unknown`, `target_rim`). */
 export function paletteColor(name: string): number[] {
   return Array.from(wasm.paletteColor(name));
 }

@@ -62,6 +62,8 @@ export interface KeyframeInfo {
 /** What does not change during a run. */
 export interface RunInfo {
   labName: string;
+  /** The lab's width and height, units. */
+  labSize: [number, number];
   warnings: string[];
   /** Flattened walls: `[height, n, x0, y0, …]` per wall. */
   walls: Float64Array;

@@ -161,7 +161,7 @@ function install(next: SimHandle): RunInfo {
   simMs = 0;
   eventsSent = 0;
   scheduler.clear();
-  return { labName: next.labName, warnings: next.warnings, walls: next.walls() };
+  return { labName: next.labName, labSize: next.labSize, warnings: next.warnings, walls: next.walls() };
 }
 
 /** What a reply carries besides its id. */

@@ -5,6 +5,7 @@ import { isRunFile } from "../timeline/runfile";
 import { parseSpeed, type Speed } from "../sim/scheduler";
 import type { Mode } from "./controller";
 import { byId, h, setText } from "./dom";
+import { keepOpened, listOpened } from "../library/opened";
 
 /** What the toolbar drives (the App). */
 export interface ToolbarTarget {
@@ -35,7 +36,9 @@ export class Toolbar {
   private readonly maze = byId<HTMLSelectElement>("maze");
   private readonly file = byId<HTMLInputElement>("file");
   private readonly mode = byId("mode");
-  private opened: MazeSource[] = [];
+  private opened: MazeSource[] = listOpened();
+  /** Opened files and other mazes that are not built in (shared links, …). */
+  private readonly openedGroup = h("optgroup", { label: "Opened files", "data-testid": "opened-group" });
 
   constructor(
     private readonly app: ToolbarTarget,
@@ -48,6 +51,8 @@ export class Toolbar {
       ...agents.map((a, i) => h("option", { value: a, title: summaries[i] ?? "" }, a)),
     );
     this.maze.replaceChildren(...mazes.map((m) => h("option", { value: m.name }, m.name)));
+    this.openedGroup.replaceChildren(...this.opened.map((m) => h("option", { value: m.name }, m.name.replace(/^file:/, ""))));
+    this.maze.prepend(this.openedGroup);
     this.play.addEventListener("click", () => app.play());
     this.pause.addEventListener("click", () => app.pause());
     this.stepBtn.addEventListener("click", () => app.step(1));
@@ -79,6 +84,12 @@ export class Toolbar {
 
   /** Shows a run's settings in the controls. */
   show(maze: string, c: RunConfig, speed: Speed): void {
+    // A maze not in the list (a shared link, a library maze) gets an entry, so the picker is
+    // never blank.
+    if (![...this.maze.options].some((o) => o.value === maze)) {
+      const label = maze === "shared" ? "shared link" : maze.replace(/^(file|my):/, "");
+      this.openedGroup.prepend(h("option", { value: maze }, label));
+    }
     this.maze.value = maze;
     this.seed.value = String(c.seed);
     this.agent.value = c.agent;
@@ -120,14 +131,19 @@ export class Toolbar {
       return;
     }
     const source: MazeSource = { name: `file:${lab.file}`, lab, grid: pick(["grid"]), params: pick(["params"]) };
-    if (await this.app.loadSource(source)) this.remember(source);
+    if (await this.app.loadSource(source)) {
+      this.remember(source);
+      // Kept in this browser, so `?maze=file:NAME` reloads it (a refusal is only a warning).
+      const why = keepOpened(source);
+      if (why) this.app.banner.show(`${why}; it runs now but a reload will not find it`);
+    }
   }
 
-  /** Lists an opened maze in the maze picker (first) and selects it. */
+  /** Lists an opened maze in the maze picker (under "Opened files") and selects it. */
   remember(source: MazeSource): void {
     this.opened = [source, ...this.opened.filter((o) => o.name !== source.name)];
     if (![...this.maze.options].some((o) => o.value === source.name)) {
-      this.maze.prepend(h("option", { value: source.name }, source.name));
+      this.openedGroup.prepend(h("option", { value: source.name }, source.name.replace(/^file:/, "")));
     }
     this.maze.value = source.name;
   }
