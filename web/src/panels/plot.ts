@@ -15,6 +15,7 @@ const SERIES: { label: string; stroke: string; scale: string; dash?: number[] }[
   { label: "IR back", stroke: "#ae3ec9", scale: "ir" },
   { label: "pose error (u)", stroke: "#e8590c", scale: "err", dash: [6, 3] },
 ];
+/** Room for the legend under the chart until its real height is known. */
 const LEGEND_H = 26;
 
 export class Plot {
@@ -22,6 +23,8 @@ export class Plot {
   private series: number[][] = SERIES.map(() => []);
   private readonly chart: uPlot;
   private size = { w: 0, h: 0 };
+  /** The legend's height (measured when the box resizes: it wraps on narrow screens). */
+  private legendH = LEGEND_H;
 
   constructor(box: HTMLElement) {
     const axis = (label: string, scale: string, side: 1 | 2 | 3): uPlot.Axis => ({
@@ -60,7 +63,11 @@ export class Plot {
     };
     this.chart = new uPlot(opts, this.data(), box);
     this.chart.root.dataset.testid = "plot-chart";
-    observeCssSize(box, (w, h) => (this.size = { w, h }));
+    observeCssSize(box, (w, h) => {
+      this.size = { w, h };
+      const legend = this.chart.root.querySelector<HTMLElement>(".u-legend");
+      this.legendH = Math.max(LEGEND_H, (legend?.offsetHeight ?? 0) + 4);
+    });
   }
 
   clear(): void {
@@ -93,7 +100,7 @@ export class Plot {
 
   draw(): void {
     const w = Math.round(this.size.w);
-    const hgt = Math.round(this.size.h) - LEGEND_H;
+    const hgt = Math.round(this.size.h) - this.legendH;
     if (w > 0 && hgt > 0 && (w !== this.chart.width || hgt !== this.chart.height)) this.chart.setSize({ width: w, height: hgt });
     const last = this.cyc[this.cyc.length - 1] ?? 0;
     const x1 = Math.max(last, WINDOW_CYCLES);

@@ -34,8 +34,8 @@ export class Zoom {
       { class: "view-tools", role: "group", "aria-label": "View" },
       btn("+", "Zoom in (+)", "zoom-in", () => this.by(STEP)),
       btn("−", "Zoom out (−)", "zoom-out", () => this.by(1 / STEP)),
-      btn("⤢", "Fit the whole lab (0)", "zoom-fit", () => this.fit()),
-      btn("⛶", "Fullscreen", "fullscreen", () => void this.fullscreen(box)),
+      btn("Fit", "Fit the whole lab (0)", "zoom-fit", () => this.fit()),
+      btn("⤢", "Fullscreen", "fullscreen", () => void this.fullscreen(box)),
     );
     box.append(tools);
     box.addEventListener(
