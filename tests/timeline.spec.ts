@@ -171,6 +171,17 @@ test("a share link carries the run; bad replay files are reported and the run st
   await expect(page.getByTestId("error")).toContainText("does not reproduce the run");
   expect(await state(page)).toEqual(at120);
 
+  // Dropping the file on the page opens it (after a Reset, so only the drop can bring it back).
+  await page.getByTestId("reset").click();
+  await page.waitForFunction(() => window.__rato!.horizon() === 0);
+  await page.evaluate((body) => {
+    const dt = new DataTransfer();
+    dt.items.add(new File([body], "dropped.ratorun", { type: "application/json" }));
+    window.dispatchEvent(new DragEvent("drop", { dataTransfer: dt, bubbles: true, cancelable: true }));
+  }, text);
+  await page.waitForFunction(() => window.__rato!.horizon() === 120);
+  expect(await state(page)).toEqual(at120);
+
   await page.getByTestId("share-run").click();
   const link = await page.getByTestId("share-run-link").inputValue();
   expect(link).toContain("#run=");

@@ -9,6 +9,8 @@ import { keepShared, sharedCode, startSource } from "./library/share";
 import { runFromHash } from "./timeline/runfile";
 
 async function boot(): Promise<void> {
+  // Read before the app starts: writing the run's settings into the address bar drops it.
+  const linkedHash = location.hash;
   try {
     const remote = new RemoteSim(); // the worker's script loads while the module compiles
     const module = await load();
@@ -24,16 +26,16 @@ async function boot(): Promise<void> {
     mountEditor(app);
     // A shared run (#run=…) opens with its maze, settings and whole timeline (also when a
     // link is pasted into this tab: only the fragment changes then).
-    const openLinkedRun = async () => {
+    const openLinkedRun = async (hash: string) => {
       try {
-        const run = await runFromHash();
+        const run = await runFromHash(hash);
         if (run !== null) await app.openSharedRun(run);
       } catch (e) {
         app.banner.show(e instanceof Error ? e.message : String(e));
       }
     };
-    await openLinkedRun();
-    window.addEventListener("hashchange", () => void openLinkedRun());
+    await openLinkedRun(linkedHash);
+    window.addEventListener("hashchange", () => void openLinkedRun(location.hash));
   } catch (e) {
     const box = document.getElementById("error");
     const text = document.getElementById("error-text");
