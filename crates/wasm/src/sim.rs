@@ -316,32 +316,6 @@ impl Sim {
             .map_err(|e| JsError::new(&e.to_string()))
     }
 
-    /// Robot 1's poses, copied: `[x, y, heading, est_x, est_y, est_heading]` (NaN when no
-    /// estimate), lab units and radians.
-    pub fn poses(&self) -> Float64Array {
-        let f = self.timeline.session().frame();
-        let mut v = [f64::NAN; 6];
-        if let Some(r) = f.robots.first() {
-            v[..3].copy_from_slice(&[r.pose.x, r.pose.y, r.pose.heading]);
-            if let Some(e) = r.estimated {
-                v[3..].copy_from_slice(&[e.x, e.y, e.heading]);
-            }
-        }
-        Float64Array::from(&v[..])
-    }
-
-    /// Robot 1's last IR readings, copied (NaN where not sent).
-    #[wasm_bindgen(js_name = irValues)]
-    pub fn ir_values(&self) -> Float64Array {
-        let s = self.timeline.session().summary();
-        let v: Vec<f64> = s
-            .robots
-            .first()
-            .map(|r| r.ir.iter().map(|x| x.unwrap_or(f64::NAN)).collect())
-            .unwrap_or_default();
-        Float64Array::from(&v[..])
-    }
-
     /// The state digest (FNV-1a, 16 hex digits) for native/WASM parity checks.
     pub fn digest(&self) -> String {
         format!("{:016x}", self.timeline.session().digest())

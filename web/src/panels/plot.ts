@@ -61,7 +61,7 @@ export class Plot {
         ...SERIES.map((s) => ({ label: s.label, stroke: s.stroke, width: 1.25, scale: s.scale, points: { show: false }, ...(s.dash ? { dash: s.dash } : {}) })),
       ],
     };
-    this.chart = new uPlot(opts, this.data(), box);
+    this.chart = withCpuCanvas(() => new uPlot(opts, this.data(), box));
     this.chart.root.dataset.testid = "plot-chart";
     observeCssSize(box, (w, h) => {
       this.size = { w, h };
@@ -112,6 +112,25 @@ export class Plot {
 
   private data(): uPlot.AlignedData {
     return [this.cyc, ...this.series.map((s) => s.map((v) => (Number.isNaN(v) ? null : v)))] as uPlot.AlignedData;
+  }
+}
+
+/**
+ * Runs `make` with 2D canvases created CPU-backed (`willReadFrequently`), as the plot's canvas
+ * was before uPlot: through a software GPU (SwiftShader in headless Chromium) its strokes would
+ * cost the GPU process, which also composites every frame of the maze view. uPlot asks for its
+ * context once, synchronously, in its constructor.
+ */
+function withCpuCanvas<T>(make: () => T): T {
+  const proto = HTMLCanvasElement.prototype as unknown as { getContext: (type: string, o?: object) => unknown };
+  const original = proto.getContext;
+  proto.getContext = function (this: HTMLCanvasElement, type: string, o?: object) {
+    return original.call(this, type, type === "2d" ? { ...o, willReadFrequently: true } : o);
+  };
+  try {
+    return make();
+  } finally {
+    proto.getContext = original;
   }
 }
 

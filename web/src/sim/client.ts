@@ -212,13 +212,6 @@ export class SimHandle {
   summary(): Summary {
     return this.inner.summary() as Summary;
   }
-  /** `[x, y, heading, est_x, est_y, est_heading]`. */
-  poses(): Float64Array {
-    return this.inner.poses();
-  }
-  irValues(): Float64Array {
-    return this.inner.irValues();
-  }
   digest(): string {
     return this.inner.digest();
   }
