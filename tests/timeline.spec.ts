@@ -183,8 +183,8 @@ test("a share link carries the run; bad replay files are reported and the run st
   expect(await state(page)).toEqual(at120);
 
   await page.getByTestId("share-run").click();
+  await expect(page.getByTestId("share-run-link")).toHaveValue(/#run=/);
   const link = await page.getByTestId("share-run-link").inputValue();
-  expect(link).toContain("#run=");
   // A fresh tab opens the link.
   const other = await page.context().newPage();
   const b2 = await boot(other, link);
@@ -206,6 +206,7 @@ test("jumps on the longest built-in run: latency and keyframe memory (logged)", 
   const times = await page.evaluate(async (horizon) => {
     const range = document.querySelector<HTMLInputElement>('[data-testid="timeline"]')!;
     const out: number[] = [];
+    const worker: number[] = [];
     let x = 12345;
     for (let i = 0; i < 30; i++) {
       x = (x * 1103515245 + 12345) % 2147483648;
@@ -216,14 +217,21 @@ test("jumps on the longest built-in run: latency and keyframe memory (logged)", 
       range.dispatchEvent(new Event("input", { bubbles: true }));
       while (window.__rato!.cycle() !== target) await new Promise((r) => setTimeout(r, 0));
       out.push(performance.now() - t0);
+      worker.push(window.__rato!.lastSeekMs());
     }
-    return out;
+    return { out, worker };
   }, end.cycle);
-  const sorted = [...times].sort((a, b) => a - b);
-  const median = sorted[Math.floor(sorted.length / 2)]!;
-  const max = sorted[sorted.length - 1]!;
+  const stat = (xs: number[]) => {
+    const s = [...xs].sort((a, b) => a - b);
+    return { median: s[Math.floor(s.length / 2)]!, max: s[s.length - 1]! };
+  };
+  // "shown": from the input event to the snapshot on the main thread; "worker": the restore and
+  // re-simulation alone (the rest is the main thread's drawing and message latency).
+  const shown = stat(times.out);
+  const worker = stat(times.worker);
+  const max = shown.max;
   const k = await page.evaluate(() => window.__rato!.keyframes());
-  const figures = { project: info.project.name, cycles: end.cycle, jumps: times.length, medianMs: median, maxMs: max, keyframes: k };
+  const figures = { project: info.project.name, cycles: end.cycle, jumps: times.out.length, shownMs: shown, workerMs: worker, keyframes: k };
   console.log(`[${info.project.name}] timeline jumps on unreachable-target (${end.cycle} cycles): ${JSON.stringify(figures)}`);
   mkdirSync("test-results/perf", { recursive: true });
   writeFileSync(`test-results/perf/timeline-${info.project.name}.json`, JSON.stringify(figures, null, 2));

@@ -55,6 +55,8 @@ export interface TestHandle {
   eventCount(): number;
   /** Cycles of the events that have a timeline marker, in run order. */
   markedCycles(): number[];
+  /** The worker's ms for the last jump (restore + re-simulation). */
+  lastSeekMs(): number;
   /** Device px per lab unit in the last drawn frame (zoom included). */
   viewScale(): number;
 }
@@ -643,6 +645,7 @@ export class App implements EditorHost {
       keyframes: () => this.sim.latest.keyframes,
       eventCount: () => this.sim.events.length,
       markedCycles: () => markedEvents(this.sim.events).map((e) => e.cycle),
+      lastSeekMs: () => this.sim.latest.seekMs,
       viewScale: () => this.renderer.viewScale()?.[1] ?? 0,
     };
   }

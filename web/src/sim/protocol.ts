@@ -27,6 +27,8 @@ export interface Snapshot {
   events: TimelineEvent[];
   /** Keyframes: interval, count, bytes, whether the agent can be copied, live heap bytes. */
   keyframes: KeyframeInfo;
+  /** The worker's ms for the last jump (restore + re-simulation), 0 before one. */
+  seekMs: number;
   /** The compared run (a second replay of the same maze) at the same cycle, if one is loaded. */
   compare?: { cycle: number; ghost: Float64Array };
 }

@@ -27,6 +27,8 @@ let simMs = 0;
 let eventsSent = 0;
 /** A second replay of the same maze, drawn as a ghost at the shown cycle (issue 14 item 4). */
 let compared: SimHandle | null = null;
+/** The worker's ms for the last jump (the timeline's figure). */
+let lastSeekMs = 0;
 /** Wakes the loop right after pending messages at "max" (setTimeout(0) would be clamped). */
 const wake = new MessageChannel();
 wake.port1.onmessage = () => loop();
@@ -95,6 +97,7 @@ function snapshot(): Snapshot {
     eventsFrom,
     events,
     keyframes: keyframeInfo(s),
+    seekMs: lastSeekMs,
   };
   if (compared) {
     compared.seek(s.cycle);
@@ -193,10 +196,10 @@ async function handle(req: Request): Promise<Payload | undefined> {
     case "seek": {
       running = false;
       const s = current();
-      simulate(() => {
-        s.seek(req.cycle);
-        return 0;
-      });
+      const t0 = performance.now();
+      s.seek(req.cycle);
+      lastSeekMs = performance.now() - t0;
+      simMs += lastSeekMs;
       return { snapshot: snapshot() };
     }
     case "openRun": {
