@@ -3,6 +3,7 @@
 // animation frame draws the latest snapshot and asks for the next, and drawing never changes
 // the run.
 import type { EditorHost } from "./editor/host";
+import { CoursePanel } from "./panels/course";
 import { Plot } from "./panels/plot";
 import { LayerToggles, fillLegend } from "./panels/layers";
 import { Readout } from "./panels/readout";
@@ -10,6 +11,7 @@ import { Sensors } from "./panels/sensors";
 import { Stats } from "./panels/stats";
 import * as client from "./sim/client";
 import { RendererHandle, type MazeSource, type RunConfig } from "./sim/client";
+import { course } from "./sim/course";
 import { catalogue, findMaze } from "./sim/mazes";
 import type { Snapshot } from "./sim/protocol";
 import { RemoteSim } from "./sim/remote";
@@ -75,6 +77,7 @@ export class App implements EditorHost {
   private readonly readout = new Readout();
   private readonly sensors = new Sensors();
   private readonly plot = new Plot(byId("plot"));
+  private readonly course = new CoursePanel(this);
   private readonly stats = new Stats(byId("stats"));
   private readonly toolbar: Toolbar;
   readonly chrome: Chrome;
@@ -119,7 +122,7 @@ export class App implements EditorHost {
     };
     this.layers = new LayerToggles(client.layers(), () => (this.dirty = true));
     fillLegend(client.legend());
-    this.toolbar = new Toolbar(this, client.agentNames(), catalogue, client.agentSummaries());
+    this.toolbar = new Toolbar(this, client.agentNames(), [...catalogue, ...course], client.agentSummaries());
     this.chrome = new Chrome(client.agentNames(), client.agentSummaries());
     this.zoom = new Zoom(() => this.renderer, byId("canvas-box"), () => (this.dirty = true));
     this.controller.onChange((to) => this.toolbar.reflect(to));
@@ -430,8 +433,8 @@ export class App implements EditorHost {
     return this.sim.source;
   }
 
-  loadSource(source: MazeSource): Promise<boolean> {
-    return this.replace(source, this.sim.config);
+  loadSource(source: MazeSource, config?: RunConfig): Promise<boolean> {
+    return this.replace(source, config ?? this.sim.config);
   }
 
   beginEditing(): boolean {
@@ -578,6 +581,7 @@ export class App implements EditorHost {
       this.timeline.update(snap, this.sim.events);
       this.chrome.describe(this.sim.source.name, this.sim.info.labSize, s);
       this.announceRun(s);
+      this.course.update(snap.reference);
       this.plot.setHistory(snap.history);
       this.plot.draw();
     }

@@ -176,3 +176,47 @@ fn run_with_scoring_3_scores_competitively_from_zero_penalties() {
     // start from 100 + 100 · 3 and show 300.
     assert_eq!(v["score"], -100.0, "{v}");
 }
+
+#[test]
+fn run_course_out_writes_the_reference_and_says_when_the_agent_hands_in_nothing() {
+    let (lab, grid) = (
+        course("rmi-2425/C2-lab.xml"),
+        course("rmi-2425/C2-grid.xml"),
+    );
+    let dir = tmp("course-out");
+    let dir_s = dir.display().to_string();
+    let o = ratolab(&[
+        "run",
+        "--lab",
+        &lab,
+        "--grid",
+        &grid,
+        "--scoring",
+        "2",
+        "--max-cycles",
+        "3",
+        "--course-out",
+        &dir_s,
+    ]);
+    assert!(o.status.success(), "{}", err(&o));
+    let reference = ratolab(&[
+        "score",
+        "reference",
+        "--lab",
+        &lab,
+        "--grid",
+        &grid,
+        "--scoring",
+        "2",
+    ]);
+    assert_eq!(
+        std::fs::read_to_string(dir.join("mapping.out")).unwrap(),
+        out(&reference)
+    );
+    // The pathfinder has no course output yet (issue 15 item 4): said, not scored.
+    assert!(
+        err(&o).contains("the agent handed in no map"),
+        "{}",
+        err(&o)
+    );
+}

@@ -26,6 +26,19 @@ impl Default for RobotSpec {
     }
 }
 
+/// What an agent hands in for a course challenge (spec §9.4, §9.5): the files the official
+/// offline scorers read, built from the agent's own knowledge (never the simulator's).
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct CourseOutput {
+    /// C2 (scoring mode 2): its map in the `mapping.out` format — (4·cellsW − 1) ×
+    /// (4·cellsH − 1) characters (55 × 27 for the course labs), top row first, centred on its
+    /// start cell (`I`), `X` free cells and gaps, `|` / `-` walls, spaces unknown.
+    pub map: Option<String>,
+    /// C3/C4 (scoring mode 3): its path file — one `x y` per line in lab units relative to its
+    /// start (y up), steps of one cell (2 units), from `0 0` back to `0 0`.
+    pub path: Option<String>,
+}
+
 /// A robot brain. It sees only [`Measures`], never the simulator's truth.
 ///
 /// Implementations must be deterministic: the same sequence of `Measures` gives the same
@@ -60,5 +73,12 @@ pub trait Agent {
     /// large map should override it.
     fn status(&self) -> Option<AgentStatus> {
         self.debug().as_ref().map(AgentStatus::from)
+    }
+
+    /// The agent's course-challenge files so far ([`CourseOutput`]; the challenge is
+    /// `SimParams::scoring_mode`, given to [`Agent::start`]). `None` (the default): an agent
+    /// that does not take part in the course challenges.
+    fn course_output(&self) -> Option<CourseOutput> {
+        None
     }
 }

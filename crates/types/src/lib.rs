@@ -23,7 +23,7 @@ pub mod measures;
 pub mod params;
 
 pub use actions::Actions;
-pub use agent::{Agent, RobotSpec};
+pub use agent::{Agent, CourseOutput, RobotSpec};
 pub use debug::{AgentDebug, AgentStatus, CellState, OccupancyView};
 pub use frame::{Frame, PathKind, PathView, RobotView};
 pub use geometry::{Point, Pose};

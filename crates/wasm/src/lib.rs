@@ -3,7 +3,7 @@
 //! Two opaque handles: [`sim::Sim`] (a `rato-session` run created from lab / grid / parameters
 //! text, a seed, an agent profile and a noise scale; `step(n)`, `reset`, a serde summary, small
 //! copied typed arrays, the parity digest) and [`renderer::Renderer`] (a `rato-render` view on a
-//! canvas, WebGPU or WebGL2). Fallible exports return `Result<_, JsError>` with the located
+//! canvas, WebGPU or WebGL2), plus the course challenges' offline scorers ([`course`]). Fallible exports return `Result<_, JsError>` with the located
 //! message; a panic is recorded and reported by [`has_panicked`]. No logic beyond conversion:
 //! everything else lives in session and render.
 //!
@@ -11,6 +11,7 @@
 #![cfg(target_arch = "wasm32")]
 #![warn(missing_docs)]
 
+pub mod course;
 mod editor;
 pub mod renderer;
 pub mod sim;

@@ -259,6 +259,33 @@ impl Sim {
         Ok(())
     }
 
+    /// Sets the scoring mode (0 competitive, 1 C1 control, 2 C2 mapping, 3 C3/C4 planning) and
+    /// restarts the run from cycle 0 with it. Modes 4–7 (the iris line editions) are refused.
+    pub fn set_scoring(&mut self, mode: u32) -> Result<(), JsError> {
+        if mode > rato_sim::course::MAX_SCORING_MODE {
+            return Err(JsError::new(&format!(
+                "scoring mode {mode} is not implemented (0 to 3; the line modes 4–7 are missing)"
+            )));
+        }
+        self.maze.params.scoring_mode = mode;
+        self.reset()
+    }
+
+    /// The scoring mode in effect.
+    pub fn scoring(&self) -> u32 {
+        self.maze.params.scoring_mode
+    }
+
+    /// Robot 1's reference `mapping.out` (mode 2) or `planning.out` (mode 3), built when the
+    /// run started (Time 0), byte for byte as the official simulator writes it; `undefined`
+    /// in other modes and before the first cycle.
+    pub fn course_reference(&self) -> Option<String> {
+        self.session
+            .simulator()
+            .course_reference(1)
+            .map(|r| r.text())
+    }
+
     /// The current cycle.
     pub fn cycle(&self) -> u32 {
         self.timeline.session().time()

@@ -73,6 +73,12 @@ export interface MazeSource {
   lab: { file: string; text: string };
   grid?: { file: string; text: string } | undefined;
   params?: { file: string; text: string } | undefined;
+  /** A course challenge preset (listed under "Course challenges"). */
+  course?: boolean;
+  /** The preset's scoring mode (0–3), used unless the run's config overrides it. */
+  scoring?: number;
+  /** The preset's rules in one paragraph. */
+  summary?: string;
 }
 
 /** How a run is set up. */
@@ -81,6 +87,8 @@ export interface RunConfig {
   agent: string;
   /** 0 none, 1 the file's own noise, 2 double. */
   noise: number;
+  /** Scoring mode 0–3 over the maze's own (its preset's, else its parameters'); null: keep. */
+  scoring?: number | null;
 }
 
 export type BackendPref = "auto" | "webgpu" | "webgl";
@@ -106,6 +114,26 @@ export async function loadCompiled(module: WebAssembly.Module): Promise<void> {
   await ready;
 }
 
+/** A course score for the page (rato_wasm::course). */
+export interface CourseScore {
+  /** The official scorer's line, e.g. `mapping score:1305`. */
+  line: string;
+  score: number;
+  detail: string;
+  /** Mapping: the best shift (reference row offset, agent column offset). */
+  shift: [number, number] | null;
+}
+
+/** Scores an agent map against a reference (mapping_score.awk); throws the located error. */
+export function scoreMapping(reference: string, file: string, text: string): CourseScore {
+  return wasm.scoreMapping(reference, file, text) as CourseScore;
+}
+
+/** Scores a path file against a planning.out (planning_score.awk); throws the located error. */
+export function scorePlanning(reference: string, file: string, text: string, rules: string): CourseScore {
+  return wasm.scorePlanning(reference, file, text, rules) as CourseScore;
+}
+
 /** A simulation handle (wraps rato_wasm::Sim). */
 export class SimHandle {
   private constructor(
@@ -128,6 +156,15 @@ export class SimHandle {
       config.agent,
       config.noise,
     );
+    const scoring = config.scoring ?? source.scoring;
+    if (scoring !== undefined && scoring !== null) {
+      try {
+        inner.set_scoring(scoring);
+      } catch (e) {
+        inner.free();
+        throw e;
+      }
+    }
     return new SimHandle(inner, source, config);
   }
 
@@ -188,6 +225,14 @@ export class SimHandle {
   /** The run so far as a `.ratorun` replay file (JSON text). */
   runFile(noise: string): string {
     return this.inner.runFile(noise);
+  }
+  /** The scoring mode in effect. */
+  get scoring(): number {
+    return this.inner.scoring();
+  }
+  /** Robot 1's reference mapping.out / planning.out (modes 2, 3 once running), else null. */
+  courseReference(): string | null {
+    return this.inner.course_reference() ?? null;
   }
   reset(): void {
     this.inner.reset();

@@ -2,6 +2,7 @@
 // bundle at build time. Files are grouped by name (`foo-lab.xml`, `foo-grid.xml`,
 // `foo-params.xml`, or `foo.xml` / `foo.txt` alone) and classified by their content.
 import type { MazeSource } from "./client";
+import { course } from "./course";
 
 // The course challenges (`mazes/course/`) are left out: they are listed from their manifest.
 const files = import.meta.glob(
@@ -61,6 +62,7 @@ export const catalogue: MazeSource[] = group(
   Object.entries(files).map(([file, text]) => ({ file, text })),
 ).sort((a, b) => (a.name === "default" ? -1 : b.name === "default" ? 1 : a.name.localeCompare(b.name)));
 
+/** A built-in maze or course preset by name. */
 export function findMaze(name: string): MazeSource | undefined {
-  return catalogue.find((m) => m.name === name);
+  return catalogue.find((m) => m.name === name) ?? course.find((m) => m.name === name);
 }

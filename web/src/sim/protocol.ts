@@ -17,6 +17,8 @@ export interface Snapshot {
   /** Robot 1's last cycles for the plot (`Sim.plotHistory`: cycle, 4 IR, pose error per cycle). */
   history: Float32Array;
   summary: Summary;
+  /** Robot 1's reference mapping.out / planning.out (scoring modes 2 and 3, once running). */
+  reference: string | null;
   /** Cycles run and ms spent simulating since the previous snapshot (the stats line). */
   ran: number;
   simMs: number;

@@ -91,6 +91,7 @@ function snapshot(): Snapshot {
     frame: s.frameBytes(),
     history: s.plotHistory(),
     summary: s.summary(),
+    reference: s.courseReference(),
     ran,
     simMs,
     horizon: s.horizon,

@@ -1,5 +1,7 @@
-// The run controls: buttons, speed, seed, agent, noise, maze picker and "open from disk".
+// The run controls: buttons, speed, seed, agent, noise, scoring mode, maze picker (the
+// built-in mazes, then the course challenges with their rules summary) and "open from disk".
 import type { MazeSource, RunConfig } from "../sim/client";
+import { scoringNames } from "../sim/course";
 import { classify } from "../sim/mazes";
 import { isRunFile } from "../timeline/runfile";
 import { parseSpeed, type Speed } from "../sim/scheduler";
@@ -15,7 +17,7 @@ export interface ToolbarTarget {
   reset(): void;
   setSpeed(s: Speed): void;
   configure(c: RunConfig): Promise<boolean>;
-  loadSource(s: MazeSource): Promise<boolean>;
+  loadSource(s: MazeSource, config?: RunConfig): Promise<boolean>;
   /** Opens a `.ratorun` replay file (its maze, settings and whole timeline). */
   openRun(file: string, text: string): Promise<boolean>;
   currentSource(): MazeSource;
@@ -34,6 +36,8 @@ export class Toolbar {
   private readonly agent = byId<HTMLSelectElement>("agent");
   private readonly noise = byId<HTMLSelectElement>("noise");
   private readonly maze = byId<HTMLSelectElement>("maze");
+  private readonly scoring = byId<HTMLSelectElement>("scoring");
+  private readonly summary = byId("maze-summary");
   private readonly file = byId<HTMLInputElement>("file");
   private readonly mode = byId("mode");
   private opened: MazeSource[] = listOpened();
@@ -50,9 +54,24 @@ export class Toolbar {
     this.agent.replaceChildren(
       ...agents.map((a, i) => h("option", { value: a, title: summaries[i] ?? "" }, a)),
     );
-    this.maze.replaceChildren(...mazes.map((m) => h("option", { value: m.name }, m.name)));
+    const option = (m: MazeSource) => h("option", { value: m.name }, m.name);
+    const group = (label: string, list: MazeSource[]) => {
+      const g = h("optgroup", { label });
+      g.append(...list.map(option));
+      return g;
+    };
+    const course = mazes.filter((m) => m.course);
+    this.maze.replaceChildren(
+      ...(course.length > 0
+        ? [group("Mazes", mazes.filter((m) => !m.course)), group("Course challenges", course)]
+        : mazes.map(option)),
+    );
     this.openedGroup.replaceChildren(...this.opened.map((m) => h("option", { value: m.name }, m.name.replace(/^file:/, ""))));
     this.maze.prepend(this.openedGroup);
+    this.scoring.replaceChildren(
+      h("option", { value: "" }, "maze's own"),
+      ...scoringNames().map((n, i) => h("option", { value: String(i) }, n)),
+    );
     this.play.addEventListener("click", () => app.play());
     this.pause.addEventListener("click", () => app.pause());
     this.stepBtn.addEventListener("click", () => app.step(1));
@@ -66,9 +85,13 @@ export class Toolbar {
     this.seed.addEventListener("change", reconfigure);
     this.agent.addEventListener("change", reconfigure);
     this.noise.addEventListener("change", reconfigure);
+    this.scoring.addEventListener("change", reconfigure);
     this.maze.addEventListener("change", () => {
       const m = [...this.opened, ...this.mazes].find((x) => x.name === this.maze.value);
-      if (m) void app.loadSource(m);
+      if (!m) return;
+      // A course preset brings its scoring mode; any other maze its parameters' own.
+      this.scoring.value = m.scoring !== undefined ? String(m.scoring) : "";
+      void app.loadSource(m, this.config());
     });
     this.file.addEventListener("change", () => {
       const list = Array.from(this.file.files ?? []);
@@ -79,7 +102,8 @@ export class Toolbar {
 
   private config(): RunConfig {
     const seed = Math.max(0, Math.floor(Number(this.seed.value) || 0));
-    return { seed, agent: this.agent.value, noise: Number(this.noise.value) };
+    const scoring = this.scoring.value === "" ? null : Number(this.scoring.value);
+    return { seed, agent: this.agent.value, noise: Number(this.noise.value), scoring };
   }
 
   /** Shows a run's settings in the controls. */
@@ -94,6 +118,11 @@ export class Toolbar {
     this.seed.value = String(c.seed);
     this.agent.value = c.agent;
     this.noise.value = String(c.noise);
+    const m = [...this.opened, ...this.mazes].find((x) => x.name === maze);
+    const mode = c.scoring ?? m?.scoring;
+    this.scoring.value = mode === undefined || mode === null ? "" : String(mode);
+    setText(this.summary, m?.summary ?? "");
+    this.summary.hidden = !m?.summary;
     const sv = String(speed);
     if (![...this.speed.options].some((o) => o.value === sv)) this.speed.append(h("option", { value: sv }, `${sv}×`));
     this.speed.value = sv;

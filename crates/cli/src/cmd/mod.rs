@@ -4,6 +4,7 @@ pub mod bench;
 pub mod check;
 pub mod connect;
 pub mod convert;
+pub mod course_out;
 pub mod drive;
 pub mod generate;
 pub mod replay;

@@ -38,6 +38,10 @@ pub struct Args {
     /// Print the agent names and exit.
     #[arg(long)]
     pub list_agents: bool,
+    /// Scoring modes 2 and 3: write the reference mapping.out / planning.out and the agent's
+    /// own map / path file into DIR after the run, and print the official offline score.
+    #[arg(long, value_name = "DIR")]
+    pub course_out: Option<PathBuf>,
 }
 
 /// The `--events` file, written as the run goes (one JSON line per event).
@@ -126,6 +130,9 @@ pub fn run(args: Args) -> CliResult {
         file.write_all(run.to_json().as_bytes())
             .and_then(|()| file.write_all(b"\n"))
             .map_err(|e| CliError::io(path, &e))?;
+    }
+    if let Some(dir) = &args.course_out {
+        super::course_out::write(&session, dir)?;
     }
     let mut stats = session
         .run_stats()
