@@ -277,10 +277,11 @@ impl Sim {
     }
 
     /// Robot 1's reference `mapping.out` (mode 2) or `planning.out` (mode 3), built when the
-    /// run started (Time 0), byte for byte as the official simulator writes it; `undefined`
-    /// in other modes and before the first cycle.
+    /// run started (Time 0, when the session is built), byte for byte as the official
+    /// simulator writes it; `undefined` in other modes.
     pub fn course_reference(&self) -> Option<String> {
-        self.session
+        self.timeline
+            .session()
             .simulator()
             .course_reference(1)
             .map(|r| r.text())

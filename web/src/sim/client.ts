@@ -230,7 +230,7 @@ export class SimHandle {
   get scoring(): number {
     return this.inner.scoring();
   }
-  /** Robot 1's reference mapping.out / planning.out (modes 2, 3 once running), else null. */
+  /** Robot 1's reference mapping.out / planning.out (modes 2 and 3), else null. */
   courseReference(): string | null {
     return this.inner.course_reference() ?? null;
   }
