@@ -68,8 +68,9 @@ export class Toolbar {
     );
     this.openedGroup.replaceChildren(...this.opened.map((m) => h("option", { value: m.name }, m.name.replace(/^file:/, ""))));
     this.maze.prepend(this.openedGroup);
+    // The scoring picker sits in the Run panel (the toolbar keeps one line at 1280 px).
     this.scoring.replaceChildren(
-      h("option", { value: "" }, "maze's own"),
+      h("option", { value: "", title: "the maze's own: its preset's, else its parameters' ScoringMode" }, "auto (the maze's own)"),
       ...scoringNames().map((n, i) => h("option", { value: String(i) }, n)),
     );
     this.play.addEventListener("click", () => app.play());
