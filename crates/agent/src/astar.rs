@@ -16,42 +16,19 @@ pub fn astar(
     relax: u32,
     s: &mut SearchScratch,
 ) -> Option<Vec<usize>> {
-    let (w, n) = (grid.width(), grid.width() * grid.height());
-    if start >= n || goal >= n || w == 0 {
-        return None;
-    }
-    let (gx, gy) = ((goal % w) as isize, (goal / w) as isize);
-    let h = |x: isize, y: isize| ((x - gx).unsigned_abs() + (y - gy).unsigned_abs()) as u32;
-    s.begin(n);
-    s.push(
+    search(
+        grid,
         start,
-        0,
-        h((start % w) as isize, (start / w) as isize),
-        start,
-    );
-    while let Some(i) = s.pop_open() {
-        if i == goal {
-            return Some(s.path(start, goal));
-        }
-        let g = s.g[i];
-        let (x, y) = ((i % w) as isize, (i / w) as isize);
-        for (dx, dy) in NEIGHBOURS {
-            let (nx, ny) = (x + dx, y + dy);
-            if nx < 0 || ny < 0 || nx as usize >= w || ny as usize >= grid.height() {
-                continue;
-            }
-            if !s.in_window(nx, ny) {
-                continue;
-            }
-            let j = ny as usize * w + nx as usize;
-            let r = if g < relax { 0 } else { clearance };
-            if j != goal && !passable(grid, nx, ny, mode, r) {
-                continue;
-            }
-            s.offer(j, g + 1, h(nx, ny), i);
-        }
-    }
-    None
+        goal,
+        mode,
+        clearance,
+        relax,
+        Costs {
+            step: 1,
+            unknown: 0,
+        },
+        s,
+    )
 }
 
 /// Cost of one move in [`astar_prefer_known`]; an UNKNOWN cell adds 1 on top, so among the
@@ -71,13 +48,50 @@ pub fn astar_prefer_known(
     relax: u32,
     s: &mut SearchScratch,
 ) -> Option<Vec<usize>> {
+    let costs = Costs {
+        step: MOVE_COST,
+        unknown: 1,
+    };
+    search(
+        grid,
+        start,
+        goal,
+        Traverse::Optimistic,
+        clearance,
+        relax,
+        costs,
+        s,
+    )
+}
+
+/// Move costs of a search: `step` per move (the heuristic is Manhattan × `step`), plus
+/// `unknown` for entering an UNKNOWN cell.
+#[derive(Debug, Clone, Copy)]
+struct Costs {
+    step: u32,
+    unknown: u32,
+}
+
+/// The one A* loop behind [`astar`] and [`astar_prefer_known`].
+#[allow(clippy::too_many_arguments)]
+fn search(
+    grid: &OccupancyGrid,
+    start: usize,
+    goal: usize,
+    mode: Traverse,
+    clearance: usize,
+    relax: u32,
+    costs: Costs,
+    s: &mut SearchScratch,
+) -> Option<Vec<usize>> {
     let (w, n) = (grid.width(), grid.width() * grid.height());
     if start >= n || goal >= n || w == 0 {
         return None;
     }
     let (gx, gy) = ((goal % w) as isize, (goal / w) as isize);
-    let h =
-        |x: isize, y: isize| ((x - gx).unsigned_abs() + (y - gy).unsigned_abs()) as u32 * MOVE_COST;
+    let h = |x: isize, y: isize| {
+        ((x - gx).unsigned_abs() + (y - gy).unsigned_abs()) as u32 * costs.step
+    };
     s.begin(n);
     s.push(
         start,
@@ -100,13 +114,16 @@ pub fn astar_prefer_known(
                 continue;
             }
             let j = ny as usize * w + nx as usize;
-            let r = if g / MOVE_COST < relax { 0 } else { clearance };
-            if j != goal && !passable(grid, nx, ny, Traverse::Optimistic, r) {
+            let r = if g / costs.step < relax { 0 } else { clearance };
+            if j != goal && !passable(grid, nx, ny, mode, r) {
                 continue;
             }
-            let unknown = u32::from(grid.state(j) == rato_types::CellState::Unknown);
-            let step = g.saturating_add(MOVE_COST + unknown);
-            s.offer(j, step, h(nx, ny), i);
+            let extra = if costs.unknown > 0 && grid.state(j) == rato_types::CellState::Unknown {
+                costs.unknown
+            } else {
+                0
+            };
+            s.offer(j, g.saturating_add(costs.step + extra), h(nx, ny), i);
         }
     }
     None
