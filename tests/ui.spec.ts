@@ -210,3 +210,16 @@ test("zoom changes the drawn scale and Fit restores it", async ({ page }) => {
   await page.getByTestId("zoom-fit").click();
   await page.waitForFunction((s) => Math.abs(window.__rato!.viewScale() - s) < 1e-6, s0);
 });
+
+test("the contest gallery: a real maze with its origin, whose link survives a reload", async ({ page }) => {
+  await boot(page);
+  const options = page.locator("[data-testid=gallery-group] option");
+  await expect(options).toHaveCount(12);
+  expect(await options.filter({ hasText: "Japan 2015 expert final" }).getAttribute("title")).toContain("2015");
+  await page.getByTestId("maze-select").selectOption("gallery:japan2015-ef");
+  await expect(page.getByTestId("sim-time")).toHaveText("12000");
+  await page.reload();
+  await page.waitForFunction(() => window.__rato?.firstFrameMs() != null);
+  await expect(page.getByTestId("maze-select")).toHaveValue("gallery:japan2015-ef");
+  await expect(page.getByTestId("view-summary")).toContainText("32 × 32 units");
+});

@@ -3,10 +3,12 @@
 // `foo-params.xml`, or `foo.xml` / `foo.txt` alone) and classified by their content.
 import type { MazeSource } from "./client";
 import { course } from "./course";
+import { gallery } from "./gallery";
 
-// The course challenges (`mazes/course/`) are left out: they are listed from their manifest.
+// The course challenges (`mazes/course/`) are left out: they are listed from their manifest;
+// so is the contest gallery (`mazes/gallery/`, sim/gallery.ts).
 const files = import.meta.glob(
-  ["../../../mazes/**/*.xml", "../../../mazes/**/*.txt", "!../../../mazes/course/**"],
+  ["../../../mazes/**/*.xml", "../../../mazes/**/*.txt", "!../../../mazes/course/**", "!../../../mazes/gallery/**"],
   {
     query: "?raw",
     import: "default",
@@ -64,5 +66,9 @@ export const catalogue: MazeSource[] = group(
 
 /** A built-in maze or course preset by name. */
 export function findMaze(name: string): MazeSource | undefined {
-  return catalogue.find((m) => m.name === name) ?? course.find((m) => m.name === name);
+  return (
+    catalogue.find((m) => m.name === name) ??
+    course.find((m) => m.name === name) ??
+    gallery.find((g) => g.source.name === name)?.source
+  );
 }

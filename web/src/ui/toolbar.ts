@@ -8,6 +8,7 @@ import { parseSpeed, type Speed } from "../sim/scheduler";
 import type { Mode } from "./controller";
 import { byId, h, setText } from "./dom";
 import { keepOpened, listOpened } from "../library/opened";
+import { gallery } from "../sim/gallery";
 
 /** What the toolbar drives (the App). */
 export interface ToolbarTarget {
@@ -68,6 +69,14 @@ export class Toolbar {
     );
     this.openedGroup.replaceChildren(...this.opened.map((m) => h("option", { value: m.name }, m.name.replace(/^file:/, ""))));
     this.maze.prepend(this.openedGroup);
+    // The contest gallery: real competition mazes with their origin as the tooltip.
+    this.maze.append(
+      h(
+        "optgroup",
+        { label: "Contest gallery", "data-testid": "gallery-group" },
+        ...gallery.map((g) => h("option", { value: g.source.name, title: g.origin }, g.title)),
+      ),
+    );
     // The scoring picker sits in the Run panel (the toolbar keeps one line at 1280 px).
     this.scoring.replaceChildren(
       h("option", { value: "", title: "the maze's own: its preset's, else its parameters' ScoringMode" }, "auto (the maze's own)"),
@@ -88,7 +97,7 @@ export class Toolbar {
     this.noise.addEventListener("change", reconfigure);
     this.scoring.addEventListener("change", reconfigure);
     this.maze.addEventListener("change", () => {
-      const m = [...this.opened, ...this.mazes].find((x) => x.name === this.maze.value);
+      const m = [...this.opened, ...this.mazes, ...gallery.map((g) => g.source)].find((x) => x.name === this.maze.value);
       if (!m) return;
       // A course preset brings its scoring mode; any other maze its parameters' own.
       this.scoring.value = m.scoring !== undefined ? String(m.scoring) : "";
