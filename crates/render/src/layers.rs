@@ -27,8 +27,10 @@ impl Layers {
     pub const SHORTEST_PATH: u32 = 1 << 9;
     /// The agent's current goal marker.
     pub const GOAL: u32 = 1 << 10;
+    /// What user agents drew (`draw.cell` / `draw.line`; labels are drawn by the page).
+    pub const DRAWING: u32 = 1 << 11;
     /// Every layer.
-    pub const ALL: u32 = (1 << 11) - 1;
+    pub const ALL: u32 = (1 << 12) - 1;
 
     /// Whether every bit of `flag` is set.
     pub fn has(self, flag: u32) -> bool {
@@ -36,7 +38,7 @@ impl Layers {
     }
 
     /// The layer names and bits in display order, for UIs.
-    pub const NAMES: [(&'static str, u32); 11] = [
+    pub const NAMES: [(&'static str, u32); 12] = [
         ("walls", Self::WALLS),
         ("occupancy", Self::OCCUPANCY),
         ("exploration", Self::EXPLORATION_PATH),
@@ -48,6 +50,7 @@ impl Layers {
         ("trail", Self::TRAIL),
         ("ir", Self::IR_CONES),
         ("estimate", Self::ESTIMATE),
+        ("drawing", Self::DRAWING),
     ];
 }
 

@@ -111,12 +111,15 @@ pub const HEADING: Rgba = Rgba::rgb(0xff, 0xff, 0xff);
 pub const IR_CONE: Rgba = Rgba::rgb(0xff, 0xe0, 0x66).with_alpha(100);
 /// The collision flash (magenta).
 pub const COLLISION: Rgba = Rgba::rgb(0xe0, 0x1e, 0xd8);
+/// The legend swatch of user agents' drawing (the agents choose their own colours; the JS and
+/// Python `draw` default).
+pub const USER_DRAWING: Rgba = Rgba::rgb(0xd6, 0x33, 0x84);
 /// The estimated robot (ghost outline).
 pub const GHOST: Rgba = Rgba::rgb(0x11, 0x11, 0x11).with_alpha(200);
 
 /// The legend: every colour the view draws, with its label, in display order (the web page
 /// builds its legend, and the editor its colours, from this table).
-pub const LEGEND: [(&str, Rgba); 20] = [
+pub const LEGEND: [(&str, Rgba); 21] = [
     ("floor", FLOOR),
     ("wall", WALL),
     ("start", START),
@@ -137,6 +140,7 @@ pub const LEGEND: [(&str, Rgba); 20] = [
     ("estimate", GHOST),
     ("IR cone", IR_CONE),
     ("collision", COLLISION),
+    ("user drawing", USER_DRAWING),
 ];
 
 #[cfg(test)]

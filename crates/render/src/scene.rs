@@ -1,10 +1,11 @@
 //! Scene building: a [`Frame`] becomes a [`Mesh`] (CPU only, unit-tested). Drawing order, bottom
 //! to top: floor (the clear colour, or the map's most common cell colour) and the margin around
-//! the lab, occupancy map, targets, starts, walls, border, trail, paths, beacons, robots
+//! the lab, occupancy map, targets, starts, walls, border, trail, paths, user drawing, beacons, robots
 //! (IR cones, ghost of the estimate, body, heading, collision flash).
 
 use rato_types::{
-    CellState, Frame, OccupancyView, PathKind, Point, Pose, RobotView, Wall, ROBOT_RADIUS,
+    CellState, DrawShape, Frame, OccupancyView, PathKind, Point, Pose, RobotView, Wall,
+    ROBOT_RADIUS,
 };
 
 use crate::layers::Layers;
@@ -105,6 +106,9 @@ pub fn build(frame: &Frame, layers: Layers, viewport: Viewport) -> Mesh {
     }
     if let Some(g) = frame.goal.filter(|_| layers.has(Layers::GOAL)) {
         goal_marker(&mut m, g, px(1.0));
+    }
+    if layers.has(Layers::DRAWING) {
+        drawing(&mut m, &frame.drawing, px(2.5));
     }
     for b in &frame.lab.beacons {
         m.disc(b.position, 0.25, palette::BEACON);
@@ -276,6 +280,23 @@ fn occupancy(m: &mut Mesh, occ: &OccupancyView, lab_w: f64, lab_h: f64, skip: Op
                 m.rect(Point::new(x0, y0), Point::new(x1, y1), cell_color(row[x]));
             }
             x += run;
+        }
+    }
+}
+
+/// A user agent's cells (2 × 2 units, inset a little so neighbours stay apart) and lines; its
+/// labels are text, which the page draws over the canvas.
+fn drawing(m: &mut Mesh, shapes: &[DrawShape], line_width: f64) {
+    const HALF: f64 = rato_types::MAZE_CELL_SIZE / 2.0 - 0.05;
+    for s in shapes {
+        match s {
+            DrawShape::Cell { x, y, color } => m.rect(
+                Point::new(x - HALF, y - HALF),
+                Point::new(x + HALF, y + HALF),
+                Rgba(*color),
+            ),
+            DrawShape::Line { points, color } => m.polyline(points, line_width, Rgba(*color)),
+            DrawShape::Text { .. } => {}
         }
     }
 }

@@ -280,3 +280,39 @@ fn dashed_never_loops_on_degenerate_input() {
     assert!(m.triangle_count() <= 2 * 20_001 + 2);
     m.dashed(&pts, 0.1, 0.0, 0.0, palette::PATH_SHORTEST);
 }
+
+#[test]
+fn user_drawing_is_its_own_layer() {
+    let mut f = sample::frame();
+    let magenta = [255, 0, 255, 255];
+    f.drawing = vec![
+        DrawShape::Cell {
+            x: 13.0,
+            y: 1.0,
+            color: magenta,
+        },
+        DrawShape::Line {
+            points: vec![Point::new(12.0, 6.0), Point::new(13.5, 6.0)],
+            color: [0, 255, 255, 255],
+        },
+        DrawShape::Text {
+            x: 1.0,
+            y: 1.0,
+            text: "hi".into(),
+            color: magenta,
+        },
+    ];
+    let m = build(&f, Layers::default(), vp());
+    assert_eq!(
+        m.color_at(Point::new(13.5, 1.5)),
+        Rgba(magenta),
+        "inside the cell"
+    );
+    assert_eq!(
+        m.color_at(Point::new(13.0, 6.0)),
+        Rgba([0, 255, 255, 255]),
+        "on the line"
+    );
+    let off = build(&f, Layers(Layers::ALL & !Layers::DRAWING), vp());
+    assert_ne!(off.color_at(Point::new(13.5, 1.5)), Rgba(magenta));
+}

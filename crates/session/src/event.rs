@@ -49,12 +49,17 @@ pub enum EventKind {
     },
     /// The simulator finished this robot's run (EndLed, or ReturningLed off-target).
     Finished,
+    /// A user agent drew (its own frame), in this order (`Session::draw`).
+    Draw {
+        /// The commands, as given.
+        commands: Vec<rato_types::DrawCommand>,
+    },
 }
 
 impl EventKind {
     /// Whether this event belongs to the *small* trace kept for golden files: everything but
-    /// replans (which can number in the hundreds).
+    /// replans (which can number in the hundreds) and drawings.
     pub fn is_milestone(&self) -> bool {
-        !matches!(self, EventKind::Replan { .. })
+        !matches!(self, EventKind::Replan { .. } | EventKind::Draw { .. })
     }
 }

@@ -13,6 +13,7 @@ use std::sync::OnceLock;
 
 use crate::agents;
 use crate::event::Event;
+use crate::external::{External, Participant, Placeholder};
 use crate::slot::{HistorySample, IoRecord, Slot};
 
 /// Cycle cap of a session whose SimTime is 0 (untimed).
@@ -128,7 +129,22 @@ impl Session {
         agents: Vec<(String, Box<dyn Agent>)>,
         options: SessionOptions,
     ) -> Result<Session, SessionError> {
-        if agents.is_empty() {
+        let participants = agents
+            .into_iter()
+            .map(|(name, agent)| Participant::Agent { name, agent })
+            .collect();
+        Self::with_participants(maze, seed, participants, options)
+    }
+
+    /// A session of in-process and external robots ([`Participant`]), robot 1 first. External
+    /// robots answer through [`Session::answer`]; their Time-0 Measures is pending at once.
+    pub fn with_participants(
+        maze: Maze,
+        seed: u64,
+        participants: Vec<Participant>,
+        options: SessionOptions,
+    ) -> Result<Session, SessionError> {
+        if participants.is_empty() {
             return Err(SessionError::NoAgents);
         }
         let n_targets = maze.lab.targets.len();
@@ -139,8 +155,19 @@ impl Session {
             maze.params.clone(),
             seed,
         );
-        let mut slots = Vec::with_capacity(agents.len());
-        for (k, (name, mut agent)) in agents.into_iter().enumerate() {
+        let mut slots = Vec::with_capacity(participants.len());
+        for (k, p) in participants.into_iter().enumerate() {
+            let (name, mut agent, external): (String, Box<dyn Agent>, _) = match p {
+                Participant::Agent { name, agent } => (name, agent, None),
+                Participant::External { name, spec, log } => (
+                    name,
+                    Box::new(Placeholder(spec)),
+                    Some(External {
+                        log,
+                        answered: false,
+                    }),
+                ),
+            };
             let spec = agent.spec();
             let id = sim.register(&spec).map_err(|e| SessionError::Register {
                 robot: k + 1,
@@ -148,6 +175,7 @@ impl Session {
             })?;
             agent.start(sim.params());
             let mut slot = Slot::new(id, agent, name, n_targets);
+            slot.external = external;
             // Display only: the agent's map, pose and paths are drawn in the lab frame.
             slot.origin = sim.robot(id).start.position();
             slot.states = slot.agent.debug().map(|d| d.states).unwrap_or_default();
@@ -181,6 +209,12 @@ impl Session {
     pub fn step(&mut self) {
         if self.is_over() {
             return;
+        }
+        // A session restored from a checkpoint answers a logged cycle of an external robot
+        // only now (the checkpoint was taken before the answer).
+        let (time, record) = (self.sim.time(), self.options.record_io);
+        for slot in &mut self.slots {
+            slot.replay_if_logged(&mut self.sim, time, record, &mut self.events);
         }
         self.sim.step();
         self.agents_think();
@@ -287,8 +321,16 @@ impl Session {
         let cycle = self.sim.time();
         for slot in &mut self.slots {
             let m = self.sim.measures(slot.id);
-            let actions = slot.think(m, record);
-            self.sim.queue_actions(slot.id, actions);
+            if let Some(ext) = slot.external.as_mut() {
+                // Answered from outside (`Session::answer`) before the next step, or from the
+                // log of a run already computed.
+                ext.answered = false;
+                slot.measures = m;
+                slot.replay_if_logged(&mut self.sim, cycle, record, &mut self.events);
+            } else {
+                let actions = slot.think(m, record);
+                self.sim.queue_actions(slot.id, actions);
+            }
             slot.observe_agent(cycle, &mut self.events);
             let truth = self.sim.robot(slot.id);
             let finished = matches!(truth.state, RobotState::Finished | RobotState::Removed);

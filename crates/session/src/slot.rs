@@ -3,7 +3,7 @@
 
 use std::collections::VecDeque;
 
-use rato_types::{Actions, Agent, AgentDebug, AgentStatus, Leds, Measures, Point, Pose};
+use rato_types::{Actions, Agent, AgentDebug, AgentStatus, DrawShape, Leds, Measures, Point, Pose};
 
 use crate::event::{Event, EventKind};
 
@@ -53,6 +53,10 @@ pub(crate) struct Slot {
     pub finished: bool,
     /// Exchanges recorded when the session records I/O.
     pub io: Vec<IoRecord>,
+    /// Answered from outside the session (`Session::answer`), not by `agent`.
+    pub external: Option<crate::external::External>,
+    /// What an external agent drew, in its own frame.
+    pub drawing: Vec<DrawShape>,
 }
 
 impl Slot {
@@ -73,6 +77,8 @@ impl Slot {
             targets_found: vec![false; n_targets],
             finished: false,
             io: Vec::new(),
+            external: None,
+            drawing: Vec::new(),
         }
     }
 
@@ -95,6 +101,8 @@ impl Slot {
             targets_found: self.targets_found.clone(),
             finished: self.finished,
             io: self.io.clone(),
+            external: self.external.clone(),
+            drawing: self.drawing.clone(),
         })
     }
 

@@ -164,6 +164,17 @@ impl Timeline {
         }
     }
 
+    /// Answers external robot `index` at the shown cycle ([`Session::answer`]; its events join
+    /// the trace with the next step).
+    pub fn answer(
+        &mut self,
+        index: usize,
+        actions: rato_types::Actions,
+        draw: Vec<rato_types::DrawCommand>,
+    ) -> Result<(), crate::ExternalError> {
+        self.session.answer(index, actions, draw)
+    }
+
     /// Up to `n` cycles; returns how many ran.
     pub fn step_n(&mut self, n: u32) -> u32 {
         let mut ran = 0;

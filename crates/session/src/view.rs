@@ -1,7 +1,9 @@
 //! Read-only views of a session: the render [`Frame`], the panel [`Summary`], the per-robot
 //! [`RunStats`] and the parity digest. Building a view never changes the session.
 
-use rato_types::{AgentDebug, Frame, PathKind, PathView, Point, Pose, RobotView, ROBOT_RADIUS};
+use rato_types::{
+    AgentDebug, DrawShape, Frame, PathKind, PathView, Point, Pose, RobotView, ROBOT_RADIUS,
+};
 
 use crate::digest::Fnv1a;
 use crate::session::Session;
@@ -57,6 +59,7 @@ impl Session {
             occupancy,
             paths,
             goal,
+            drawing: self.drawing(),
         }
     }
 
@@ -75,6 +78,14 @@ impl Session {
                 .map(|p| p.points)
                 .unwrap_or_default()
         })
+    }
+
+    /// What user agents drew, in the lab frame, robot 1's shapes first.
+    pub fn drawing(&self) -> Vec<DrawShape> {
+        self.slots
+            .iter()
+            .flat_map(|s| s.drawing.iter().map(|d| d.shifted(s.origin.x, s.origin.y)))
+            .collect()
     }
 
     fn robot_view(&self, slot: &Slot) -> RobotView {

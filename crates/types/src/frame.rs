@@ -4,6 +4,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::debug::OccupancyView;
+use crate::draw::DrawShape;
 use crate::geometry::{Point, Pose};
 use crate::lab::Lab;
 
@@ -26,6 +27,9 @@ pub struct Frame {
     /// The first agent's current goal: the end of the path it is following (the cell it is
     /// exploring towards, the target, or home), while it has one.
     pub goal: Option<Point>,
+    /// What user agents drew (lab frame), robot 1's shapes first.
+    #[serde(default)]
+    pub drawing: Vec<DrawShape>,
 }
 
 /// One robot as drawn.

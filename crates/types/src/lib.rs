@@ -16,6 +16,7 @@
 pub mod actions;
 pub mod agent;
 pub mod debug;
+pub mod draw;
 pub mod frame;
 pub mod geometry;
 pub mod lab;
@@ -25,6 +26,7 @@ pub mod params;
 pub use actions::Actions;
 pub use agent::{Agent, CourseOutput, RobotSpec};
 pub use debug::{AgentDebug, AgentStatus, CellState, OccupancyView};
+pub use draw::{DrawCommand, DrawShape};
 pub use frame::{Frame, PathKind, PathView, RobotView};
 pub use geometry::{Point, Pose};
 pub use lab::{Beacon, Grid, GridPosition, Lab, Target, Wall};

@@ -2,12 +2,21 @@
 
 use js_sys::Float64Array;
 use rato_session::timeline::TimelineOptions;
-use rato_session::{RunFile, Session, SessionOptions, Timeline};
+use rato_session::{AnswerLog, Participant, RunFile, Session, SessionOptions, Timeline};
 use rato_sim::format::{load_maze, Maze};
+use rato_types::{Actions, DrawCommand, DrawShape, RobotSpec};
 use wasm_bindgen::prelude::*;
 
-/// An opaque simulation: one maze, one seed, one agent profile (robot 1 only), on a timeline
-/// (keyframes in this module: any cycle of the run so far can be shown again).
+/// The agent name of a robot driven by the page (a JavaScript or Python user agent).
+pub const USER_AGENT: &str = "user";
+
+/// Length of [`Sim::user_measures`]' array.
+pub const MEASURES_LEN: usize = 15;
+
+/// An opaque simulation: one maze, one seed, one agent profile or [`USER_AGENT`] (robot 1
+/// only), on a timeline (keyframes in this module: any cycle of the run so far can be shown
+/// again). A user agent answers each cycle's [`Sim::user_measures`] with [`Sim::answer`]; its
+/// answers are logged, so going back in time re-simulates them.
 #[wasm_bindgen]
 pub struct Sim {
     timeline: Timeline,
@@ -22,6 +31,14 @@ fn js(e: impl std::fmt::Display) -> JsError {
     JsError::new(&e.to_string())
 }
 
+fn flag(b: bool) -> f64 {
+    if b {
+        1.0
+    } else {
+        0.0
+    }
+}
+
 /// The run's timeline: the session rebuilt from the maze, seed and agent name when needed.
 fn timeline(
     maze: &Maze,
@@ -29,13 +46,25 @@ fn timeline(
     agent: &str,
     max_cycles: Option<u32>,
 ) -> Result<Timeline, JsError> {
-    rato_session::by_name(agent).map_err(js)?;
+    if agent != USER_AGENT {
+        rato_session::by_name(agent).map_err(js)?;
+    }
     let (maze, agent) = (maze.clone(), agent.to_string());
+    // A user agent's answers, shared by every session the timeline rebuilds for this run.
+    let log = AnswerLog::default();
     let build = move || {
         let options = SessionOptions {
             max_cycles,
             ..SessionOptions::default()
         };
+        if agent == USER_AGENT {
+            let user = Participant::External {
+                name: USER_AGENT.into(),
+                spec: RobotSpec::default(),
+                log: log.clone(),
+            };
+            return Session::with_participants(maze.clone(), seed, vec![user], options);
+        }
         Session::from_names(maze.clone(), seed, &[agent.as_str()], options)
     };
     Timeline::new(
@@ -370,5 +399,75 @@ impl Sim {
     pub fn frame_bytes(&self) -> Result<Vec<u8>, JsError> {
         postcard::to_allocvec(&self.timeline.session().frame())
             .map_err(|e| JsError::new(&e.to_string()))
+    }
+
+    /// The Measures robot 1's user agent must answer now (`None` for a built-in agent or a
+    /// cycle replayed from its answers), flat: `[time, ir0, ir1, ir2, ir3, compass°, ground,
+    /// collision, gps_x, gps_y, start, stop, visiting_led, returning_led, end_led]`; NaN where
+    /// not sent, booleans as 0 / 1.
+    #[wasm_bindgen(js_name = userMeasures)]
+    pub fn user_measures(&self) -> Option<Float64Array> {
+        let m = self.timeline.session().pending_measures(0)?;
+        let opt = |v: Option<f64>| v.unwrap_or(f64::NAN);
+        let mut v = [f64::NAN; MEASURES_LEN];
+        v[0] = f64::from(m.time);
+        for (i, r) in m.ir.iter().enumerate() {
+            v[1 + i] = opt(*r);
+        }
+        v[5] = opt(m.compass);
+        v[6] = opt(m.ground.map(f64::from));
+        v[7] = opt(m.collision.map(flag));
+        v[8] = opt(m.gps.map(|p| p.x));
+        v[9] = opt(m.gps.map(|p| p.y));
+        v[10] = flag(m.buttons.start);
+        v[11] = flag(m.buttons.stop);
+        v[12] = flag(m.leds.visiting);
+        v[13] = flag(m.leds.returning);
+        v[14] = flag(m.leds.end);
+        Some(Float64Array::from(&v[..]))
+    }
+
+    /// Robot 1's user agent answers: motor powers and LEDs (`undefined`: unchanged), applied
+    /// in the next cycle, and its drawing of this cycle: an array of `rato_types::DrawCommand`
+    /// values (`{add: {cell: {x, y, color: [r, g, b, a]}}}`, `"clear"`, …) in its own frame. A
+    /// malformed drawing refuses the whole answer with the reason.
+    #[allow(clippy::too_many_arguments)]
+    pub fn answer(
+        &mut self,
+        left: Option<f64>,
+        right: Option<f64>,
+        visiting: Option<bool>,
+        returning: Option<bool>,
+        end: Option<bool>,
+        draw: JsValue,
+    ) -> Result<(), JsError> {
+        let actions = Actions {
+            left_motor: left,
+            right_motor: right,
+            visiting_led: visiting,
+            returning_led: returning,
+            end_led: end,
+            ..Actions::default()
+        };
+        let draw: Vec<DrawCommand> = if draw.is_undefined() || draw.is_null() {
+            Vec::new()
+        } else {
+            serde_wasm_bindgen::from_value(draw).map_err(|e| js(format!("draw: {e}")))?
+        };
+        self.timeline.answer(0, actions, draw).map_err(js)
+    }
+
+    /// The labels user agents drew, lab frame: `[{text: {x, y, text, color}}, …]` (the page
+    /// draws text; the renderer draws cells and lines).
+    #[wasm_bindgen(js_name = drawnTexts)]
+    pub fn drawn_texts(&self) -> Result<JsValue, JsError> {
+        let texts: Vec<DrawShape> = self
+            .timeline
+            .session()
+            .drawing()
+            .into_iter()
+            .filter(|d| matches!(d, DrawShape::Text { .. }))
+            .collect();
+        serde_wasm_bindgen::to_value(&texts).map_err(js)
     }
 }
