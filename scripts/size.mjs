@@ -10,15 +10,21 @@ import { gzipSync } from "node:zlib";
 
 const LIMIT = 1.3e6; // bytes, gzipped: the regression guard
 const dir = "web/dist/assets";
+// Chunks loaded only on demand (the agent panel and its editor, the user-agent runtimes in the
+// worker): listed, not counted in what the page ships at start. Pyodide (web/dist/pyodide) is
+// fetched only when a Python agent first runs.
+const ON_DEMAND = [/^editor-/, /^panel-/, /^run-/];
 let raw = 0;
 let gz = 0;
 for (const f of readdirSync(dir)) {
   if (!/\.(js|wasm)$/.test(f)) continue;
   const buf = readFileSync(join(dir, f));
   const z = gzipSync(buf, { level: 9 }).length;
+  const lazy = ON_DEMAND.some((re) => re.test(f));
+  console.log(`size: ${f} ${buf.length} B (${z} B gzip)${lazy ? " on demand" : ""}`);
+  if (lazy) continue;
   raw += statSync(join(dir, f)).size;
   gz += z;
-  console.log(`size: ${f} ${buf.length} B (${z} B gzip)`);
 }
 console.log(`size: shipped JS+WASM ${raw} B, ${gz} B gzip (guard <= ${LIMIT}; goal <= 600000)`);
 if (gz > LIMIT) {

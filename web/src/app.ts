@@ -2,6 +2,7 @@
 // by requestAnimationFrame. Cycles run in the worker (sim/remote.ts) on its own clock; each
 // animation frame draws the latest snapshot and asks for the next, and drawing never changes
 // the run.
+import type { AgentPanel } from "./agent/panel";
 import type { EditorHost } from "./editor/host";
 import { CoursePanel } from "./panels/course";
 import { Plot } from "./panels/plot";
@@ -10,7 +11,7 @@ import { Readout } from "./panels/readout";
 import { Sensors } from "./panels/sensors";
 import { Stats } from "./panels/stats";
 import * as client from "./sim/client";
-import { RendererHandle, type MazeSource, type RunConfig } from "./sim/client";
+import { RendererHandle, USER_AGENT, type DrawnText, type MazeSource, type RunConfig } from "./sim/client";
 import { course } from "./sim/course";
 import { catalogue, findMaze } from "./sim/mazes";
 import type { Snapshot } from "./sim/protocol";
@@ -29,6 +30,7 @@ import { Toolbar } from "./ui/toolbar";
 import { Chrome } from "./ui/chrome";
 import { Zoom } from "./ui/zoom";
 import { isDeferred } from "./library/share";
+import type { Language } from "./user/api";
 
 /** What Playwright and the console can read (never a way to change the run). */
 export interface TestHandle {
@@ -92,6 +94,12 @@ export class App implements EditorHost {
   private comparing = false;
   /** What was announced last of the run (state, outcome). */
   private said = { state: "", outcome: "" };
+  /** The agent panel, loaded with its editor the first time it is opened (its own chunk). */
+  private agentPanel: AgentPanel | null = null;
+  /** The user agent's labels over the canvas (the renderer draws its cells and lines). */
+  private readonly textLayer = byId("draw-texts");
+  private textsKey = "";
+  private readonly drawingBit: number;
   private dirty = true;
   private last = 0;
   private draws = 0;
@@ -121,6 +129,23 @@ export class App implements EditorHost {
       this.banner.show(`internal error: ${m}; reload the page`);
     };
     this.layers = new LayerToggles(client.layers(), () => (this.dirty = true));
+    this.drawingBit = client.layers().find(([n]) => n === "drawing")?.[1] ?? 0;
+    byId("agent-panel").addEventListener("click", () => void this.panel().then((p) => p.toggle()));
+    // A shared agent link (#agent=…) opens the panel with that agent.
+    if (location.hash.startsWith("#agent=")) void this.panel().then((p) => p.open());
+    sim.onUserError = (m) => {
+      if (this.controller.mode === "Running") this.pause();
+      void this.panel().then((p) => p.showError(m));
+    };
+    sim.onProgress = (stage, loaded, total) => this.agentPanel?.showProgress(stage, loaded, total);
+    sim.onHung = (m) => {
+      this.controller.send("load");
+      this.toolbar.show(this.sim.source.name, this.sim.config, this.speed);
+      this.stats.clearRun();
+      this.plot.clear();
+      this.dirty = true;
+      void this.panel().then((p) => p.showError(m));
+    };
     fillLegend(client.legend());
     this.toolbar = new Toolbar(this, client.agentNames(), [...catalogue, ...course], client.agentSummaries());
     this.chrome = new Chrome(client.agentNames(), client.agentSummaries());
@@ -424,7 +449,33 @@ export class App implements EditorHost {
 
   /** Rebuilds the run with a new seed / agent / noise on the same maze. */
   configure(config: RunConfig): Promise<boolean> {
-    return this.replace(this.sim.source, config);
+    // The user agent keeps its code when only the seed or the noise changes.
+    const c = config.agent === USER_AGENT ? { ...config, user: this.sim.config.user } : config;
+    return this.replace(this.sim.source, c);
+  }
+
+  /** The agent panel (loads its chunk the first time). */
+  private async panel(): Promise<AgentPanel> {
+    if (!this.agentPanel) {
+      const { AgentPanel } = await import("./agent/panel");
+      this.agentPanel ??= new AgentPanel(this);
+    }
+    return this.agentPanel;
+  }
+
+  /** Runs the current maze and seed with the page's own agent (the agent panel's Run). */
+  async runUser(language: Language, code: string): Promise<boolean> {
+    if (this.controller.mode === "Editing") {
+      this.banner.show("finish editing the maze (Run this maze or Done) before running your agent");
+      return false;
+    }
+    const prev = this.sim.config;
+    if (prev.agent !== USER_AGENT) this.sim.fallback = prev.agent;
+    if (this.controller.mode === "Running") this.pause();
+    const config: RunConfig = { ...prev, agent: USER_AGENT, user: { language, code } };
+    const ok = await this.replace(this.sim.source, config, (e) => void this.panel().then((p) => p.showError(e instanceof Error ? e.message : String(e))));
+    if (ok) this.play();
+    return ok;
   }
 
   // ---- EditorHost ----
@@ -458,11 +509,11 @@ export class App implements EditorHost {
   // ---- internals ----
 
   /** Swaps in a new run; on error the banner shows the located message and the old run stays. */
-  private async replace(source: MazeSource, config: RunConfig): Promise<boolean> {
+  private async replace(source: MazeSource, config: RunConfig, onError: (e: unknown) => void = (e) => this.fail(e)): Promise<boolean> {
     try {
       await this.sim.create(source, config);
     } catch (e) {
-      this.fail(e);
+      onError(e);
       this.toolbar.show(this.sim.source.name, this.sim.config, this.speed);
       return false;
     }
@@ -565,6 +616,7 @@ export class App implements EditorHost {
     }
     this.ghosts.compared = snap.compare ? parseGhost(snap.compare.ghost) : null;
     this.ghosts.draw((x, y) => this.renderer.labToCss(x, y));
+    this.drawTexts(snap.texts);
     const t1 = performance.now();
     this.stats.run.drawMs += t1 - t0;
     if (this.draws === 0) this.chrome.loaded();
@@ -606,6 +658,30 @@ export class App implements EditorHost {
       this.said.state = r.state;
       if (s.cycle > 0) this.chrome.announce(`State ${r.state.toLowerCase().replace(/_/g, " ")}`);
     }
+  }
+
+  /** Places the user agent's labels over the canvas (only when they or the view changed). */
+  private drawTexts(texts: DrawnText[]): void {
+    const shown = (this.layers.bits & this.drawingBit) !== 0;
+    // The view (size, zoom, pan) as two lab points on screen, and the labels.
+    const view = JSON.stringify([this.renderer.labToCss(0, 0), this.renderer.labToCss(1, 1)]);
+    const key = shown && texts.length > 0 ? `${view}|${JSON.stringify(texts)}` : "";
+    if (key === this.textsKey) return;
+    this.textsKey = key;
+    const spans: HTMLElement[] = [];
+    if (shown) {
+      for (const t of texts.slice(0, 500)) {
+        const at = this.renderer.labToCss(t.x, t.y);
+        if (!at) continue;
+        const span = document.createElement("span");
+        span.textContent = t.text;
+        span.style.left = `${at[0]}px`;
+        span.style.top = `${at[1]}px`;
+        span.style.color = `rgba(${t.color[0]},${t.color[1]},${t.color[2]},${t.color[3] / 255})`;
+        spans.push(span);
+      }
+    }
+    this.textLayer.replaceChildren(...spans);
   }
 
   private resize(): void {

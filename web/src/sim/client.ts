@@ -84,11 +84,25 @@ export interface MazeSource {
 /** How a run is set up. */
 export interface RunConfig {
   seed: number;
+  /** A built-in profile, or {@link USER_AGENT} with `user` set. */
   agent: string;
   /** 0 none, 1 the file's own noise, 2 double. */
   noise: number;
   /** Scoring mode 0–3 over the maze's own (its preset's, else its parameters'); null: keep. */
   scoring?: number | null;
+  /** The user agent's code when `agent` is {@link USER_AGENT}. */
+  user?: { language: "javascript" | "python"; code: string } | undefined;
+}
+
+/** The agent name of a run driven by the page's own agent (rato_wasm::sim::USER_AGENT). */
+export const USER_AGENT = "user";
+
+/** A label a user agent drew (lab frame). */
+export interface DrawnText {
+  x: number;
+  y: number;
+  text: string;
+  color: [number, number, number, number];
 }
 
 export type BackendPref = "auto" | "webgpu" | "webgl";
@@ -271,6 +285,21 @@ export class SimHandle {
   /** The render frame, serialised for `RendererHandle.draw` (a copy, transferable). */
   frameBytes(): Uint8Array {
     return this.inner.frameBytes();
+  }
+  /** The Measures robot 1's user agent must answer (flat, see `Sim.userMeasures`), if any. */
+  userMeasures(): Float64Array | undefined {
+    return this.inner.userMeasures();
+  }
+  /**
+   * Robot 1's user agent's answer (missing fields: unchanged) and its drawing commands of this
+   * cycle (`rato_types::DrawCommand` values); throws the reason of a malformed drawing.
+   */
+  answer(a: { left?: number | undefined; right?: number | undefined; visiting?: boolean | undefined; returning?: boolean | undefined; end?: boolean | undefined }, draw: unknown[]): void {
+    this.inner.answer(a.left, a.right, a.visiting, a.returning, a.end, draw.length > 0 ? draw : undefined);
+  }
+  /** The labels user agents drew (lab frame). */
+  drawnTexts(): DrawnText[] {
+    return (this.inner.drawnTexts() as { text: DrawnText }[]).map((t) => t.text);
   }
   free(): void {
     this.inner.free();

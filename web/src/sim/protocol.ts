@@ -1,7 +1,7 @@
 // The messages between the app (main thread) and the simulation worker (sim.worker.ts). The
 // worker owns the run; the app sends commands and asks for at most one snapshot per animation
 // frame, so no message ever queues up unboundedly. Typed arrays travel as transferables.
-import type { MazeSource, RunConfig, RunStats, Summary } from "./client";
+import type { DrawnText, MazeSource, RunConfig, RunStats, Summary } from "./client";
 import type { Speed } from "./scheduler";
 
 /** Everything the app shows of a run at one moment (the latest one the worker had). */
@@ -31,6 +31,8 @@ export interface Snapshot {
   keyframes: KeyframeInfo;
   /** The worker's ms for the last jump (restore + re-simulation), 0 before one. */
   seekMs: number;
+  /** Labels the user agent drew (the page draws text over the canvas). */
+  texts: DrawnText[];
   /** The compared run (a second replay of the same maze) at the same cycle, if one is loaded. */
   compare?: { cycle: number; ghost: Float64Array };
 }
@@ -45,7 +47,7 @@ export interface CompareStats {
 export interface TimelineEvent {
   cycle: number;
   robot: number;
-  event: "state" | "target_found" | "collision" | "led" | "replan" | "finished";
+  event: "state" | "target_found" | "collision" | "led" | "replan" | "finished" | "draw";
   from?: string;
   to?: string;
   target?: number;
@@ -98,4 +100,8 @@ export type Reply =
   | { type: "reply"; id: number; ok: true; info?: RunInfo; snapshot?: Snapshot; text?: string; ghost?: Float64Array; stats?: CompareStats }
   | { type: "reply"; id: number; ok: false; error: string }
   | { type: "snapshot"; snapshot: Snapshot }
-  | { type: "panic"; error: string };
+  | { type: "panic"; error: string }
+  /** The user agent failed while running (its located message); the worker stopped the run. */
+  | { type: "user-error"; error: string }
+  /** Loading the Python runtime: bytes so far (a progress bar). */
+  | { type: "progress"; stage: string; loaded: number; total: number };

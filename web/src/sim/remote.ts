@@ -1,7 +1,7 @@
 // The app's handle on the simulation worker (sim.worker.ts): sends commands, resolves their
 // replies, keeps the latest snapshot and the current run's fixed facts, and asks for at most one
 // snapshot at a time. Everything the panels and tests read comes from here, synchronously.
-import type { MazeSource, RunConfig } from "./client";
+import { USER_AGENT, type MazeSource, type RunConfig } from "./client";
 import type { CompareStats, Reply, Request, RunInfo, Snapshot, TimelineEvent } from "./protocol";
 import type { Speed } from "./scheduler";
 
@@ -9,7 +9,20 @@ type Pending = { resolve(r: Extract<Reply, { ok: true }>): void; reject(e: Error
 type Command = Request extends infer R ? (R extends { id: number } ? Omit<R, "id"> : never) : never;
 
 export class RemoteSim {
-  private readonly worker: Worker;
+  private worker!: Worker;
+  private module: WebAssembly.Module | null = null;
+  /** When the worker last sent anything (the user-agent watchdog). */
+  private lastHeard = performance.now();
+  private watchdog = 0;
+  /**
+   * A user agent whose worker says nothing for this long while the app waits for it is stuck
+   * (an endless loop in its step: JavaScript cannot be interrupted, so the worker is replaced).
+   * The worker itself stops a step that returns after more than 1 s.
+   */
+  static readonly HUNG_MS = 1500;
+  /** … and while its code is being started (Python loading, the program's top level). */
+  static readonly HUNG_STARTING_MS = 30_000;
+  private starting = false;
   private readonly pending = new Map<number, Pending>();
   private nextId = 1;
   /** Commands sent (every request but `snapshot`), to compare with `Snapshot.epoch`. */
@@ -36,9 +49,22 @@ export class RemoteSim {
   onSnapshot: () => void = () => {};
   /** Called once when the worker panics or dies (the app stops and reports it). */
   onFatal: (message: string) => void = () => {};
+  /** The user agent failed while running (located message); the worker stopped the run. */
+  onUserError: (message: string) => void = () => {};
+  /** Python loading progress. */
+  onProgress: (stage: string, loaded: number, total: number) => void = () => {};
+  /**
+   * The user agent stopped answering (the worker was replaced and the run rebuilt with
+   * `fallback`); `message` says why.
+   */
+  onHung: (message: string) => void = () => {};
 
   /** Spawns the worker (its script loads while the main thread compiles the module). */
   constructor() {
+    this.spawn();
+  }
+
+  private spawn(): void {
     this.worker = new Worker(new URL("./sim.worker.ts", import.meta.url), { type: "module" });
     this.worker.onmessage = (e: MessageEvent<Reply>) => this.receive(e.data);
     this.worker.onerror = (e) => this.die(`the simulation worker failed: ${e.message || "error"}`);
@@ -47,6 +73,7 @@ export class RemoteSim {
 
   /** Instantiates the compiled module in the worker and builds the first run. */
   async start(module: WebAssembly.Module, source: MazeSource, config: RunConfig): Promise<this> {
+    this.module = module;
     await this.request({ type: "init", module });
     await this.create(source, config);
     return this;
@@ -54,11 +81,61 @@ export class RemoteSim {
 
   /** Replaces the run; rejects with the located error and keeps the old run. */
   async create(source: MazeSource, config: RunConfig): Promise<void> {
-    const r = await this.request({ type: "create", source, config });
-    if (!r.info) throw new Error("the worker sent no run info");
-    this.info = r.info;
-    this.source = source;
-    this.config = config;
+    this.starting = config.agent === USER_AGENT;
+    try {
+      const r = await this.request({ type: "create", source, config });
+      if (!r.info) throw new Error("the worker sent no run info");
+      this.info = r.info;
+      this.source = source;
+      this.config = config;
+    } finally {
+      this.starting = false;
+    }
+  }
+
+  /** Whether the current run (or the one being built) is driven by the user agent. */
+  private userActive(): boolean {
+    return this.config?.agent === USER_AGENT || this.starting;
+  }
+
+  /** Checks that a user agent's worker still answers; replaces it when it is stuck. */
+  private watch(): void {
+    if (this.watchdog || !this.userActive() || this.fatal) return;
+    this.watchdog = window.setTimeout(() => {
+      this.watchdog = 0;
+      const waiting = this.asks > 0 || this.pending.size > 0;
+      const limit = this.starting ? RemoteSim.HUNG_STARTING_MS : RemoteSim.HUNG_MS;
+      const silent = performance.now() - this.lastHeard;
+      if (waiting && silent >= limit) void this.recover(silent);
+      else this.watch();
+    }, 250);
+  }
+
+  /** Replaces a stuck worker: a fresh one, the same maze with the built-in agent `fallback`. */
+  fallback = "swift";
+  private async recover(silentMs: number): Promise<void> {
+    const file = this.config?.user?.language === "python" ? "mainRob.py" : "agent.js";
+    const message = `${file}: error: your agent did not answer for ${(silentMs / 1000).toFixed(1)} s (an endless loop?); it was stopped and the run went back to the built-in agent '${this.fallback}'. Your code is kept in the editor.`;
+    this.worker.onmessage = null;
+    this.worker.onerror = null;
+    this.worker.terminate();
+    const stale = [...this.pending.values()];
+    this.pending.clear();
+    this.asks = 0;
+    this.starting = false;
+    for (const p of stale) p.reject(new Error(message));
+    this.sent = 0; // the new worker counts its commands from 0
+    this.spawn();
+    this.lastHeard = performance.now();
+    const config: RunConfig = { ...this.config, agent: this.fallback, user: undefined };
+    try {
+      if (!this.module) throw new Error("no compiled module");
+      await this.request({ type: "init", module: this.module });
+      await this.create(this.source, config);
+    } catch (e) {
+      return this.die(`could not restart the simulation after a stuck agent: ${e instanceof Error ? e.message : String(e)}`);
+    }
+    this.onHung(message);
   }
 
   /**
@@ -154,7 +231,9 @@ export class RemoteSim {
   private send(m: Request): void {
     if (this.fatal) return;
     if (m.type !== "snapshot") this.sent += 1;
+    if (this.asks + this.pending.size === 0) this.lastHeard = performance.now();
     this.worker.postMessage(m);
+    this.watch();
   }
 
   private request(c: Command): Promise<Extract<Reply, { ok: true }>> {
@@ -167,7 +246,12 @@ export class RemoteSim {
   }
 
   private receive(r: Reply): void {
+    this.lastHeard = performance.now();
     switch (r.type) {
+      case "user-error":
+        return this.onUserError(r.error);
+      case "progress":
+        return this.onProgress(r.stage, r.loaded, r.total);
       case "snapshot":
         this.asks -= 1;
         return this.accept(r.snapshot);

@@ -50,6 +50,37 @@ export class Scheduler {
   }
 }
 
+/**
+ * {@link Scheduler.tick} for a run whose cycles finish asynchronously (a Python agent answers
+ * through a promise): the same pacing, awaiting `run`.
+ */
+export async function tickAsync(
+  s: Scheduler,
+  dtMs: number,
+  run: (n: number) => Promise<number>,
+  now: () => number = () => performance.now(),
+): Promise<number> {
+  if (s.speed === "max") {
+    const t0 = now();
+    let total = 0;
+    do {
+      const ran = await run(1);
+      total += ran;
+      if (ran < 1) break;
+    } while (now() - t0 < Scheduler.SLICE_MS);
+    return total;
+  }
+  let due = 0;
+  s.tick(dtMs, (n) => {
+    due = n;
+    return n;
+  });
+  if (due <= 0) return 0;
+  const ran = await run(due);
+  if (ran < due) s.clear();
+  return ran;
+}
+
 /** Parses a URL / select speed value: a positive multiple of real time, or "max". */
 export function parseSpeed(v: string | null | undefined): Speed | null {
   if (v == null) return null;

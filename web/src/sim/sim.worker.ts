@@ -2,9 +2,10 @@
 // runs cycles at the requested speed on its own clock (sim/scheduler.ts) and answers the app's
 // requests (sim/protocol.ts) with snapshots. It never draws; the main thread renders the
 // latest snapshot, so simulating and drawing overlap on two cores.
-import { hasPanicked, loadCompiled, SimHandle, type MazeSource, type RunConfig } from "./client";
+import type { UserRun } from "../user/run";
+import { agentNames, hasPanicked, loadCompiled, SimHandle, USER_AGENT, type MazeSource, type RunConfig } from "./client";
 import type { CompareStats, KeyframeInfo, Reply, Request, RunInfo, Snapshot, TimelineEvent } from "./protocol";
-import { Scheduler } from "./scheduler";
+import { Scheduler, tickAsync } from "./scheduler";
 
 /** The worker's side of the channel (the DOM typings do not describe worker scopes). */
 interface Port {
@@ -15,6 +16,14 @@ const port = self as unknown as Port;
 
 const scheduler = new Scheduler();
 let sim: SimHandle | null = null;
+/** The page's own agent driving robot 1 of `sim`, when the run has one. */
+let user: UserRun | null = null;
+/** Settles when an asynchronous (Python) tick in progress has finished. */
+let busy: Promise<void> = Promise.resolve();
+/** An asynchronous tick is in progress (it schedules the next one itself). */
+let ticking = false;
+/** Where the Python runtime is served (the app's own files, copied from npm `pyodide`). */
+const PY_BASE = new URL(`${import.meta.env.BASE_URL}pyodide/`, self.location.origin).href;
 let running = false;
 let scheduled = false;
 let lastTick = 0;
@@ -99,6 +108,7 @@ function snapshot(): Snapshot {
     events,
     keyframes: keyframeInfo(s),
     seekMs: lastSeekMs,
+    texts: user ? s.drawnTexts() : [],
   };
   if (compared) {
     compared.seek(s.cycle);
@@ -126,20 +136,54 @@ function simulate(run: () => number): void {
   simMs += performance.now() - t0;
 }
 
+/** Runs up to `n` cycles of `s` (with its user agent, if any, synchronously). */
+function advance(s: SimHandle, n: number): number {
+  return user ? user.stepSync(s, n) : s.step(n);
+}
+
 function loop(): void {
   scheduled = false;
-  if (!running || !sim) return;
+  if (!running || !sim || ticking) return;
   const s = sim;
   const now = performance.now();
   const dt = now - lastTick;
   lastTick = now;
+  if (user?.async) {
+    busy = loopAsync(s, user, dt);
+    return;
+  }
   try {
-    simulate(() => scheduler.tick(dt, (n) => s.step(n)));
+    simulate(() => scheduler.tick(dt, (n) => advance(s, n)));
   } catch (err) {
     return failed(err, null);
   }
   if (s.isOver) running = false; // the app sees it in its next snapshot
   else schedule();
+}
+
+/** One tick of a run whose agent answers asynchronously (Python). */
+async function loopAsync(s: SimHandle, u: UserRun, dt: number): Promise<void> {
+  const t0 = performance.now();
+  ticking = true;
+  try {
+    ran += await tickAsync(scheduler, dt, (n) => u.stepAsync(s, n));
+  } catch (err) {
+    return failed(err, null);
+  } finally {
+    ticking = false;
+    simMs += performance.now() - t0;
+  }
+  if (s !== sim || !running) return; // replaced, reset or paused meanwhile
+  if (s.isOver) running = false;
+  else schedule();
+}
+
+/** Builds the user agent of a run (compiles / starts the code); throws its located error. */
+async function userRun(s: SimHandle, config: RunConfig): Promise<UserRun> {
+  if (!config.user) throw new Error("a run with the user agent needs its code");
+  // Its own chunk (acorn, the runtimes): only runs with a user agent load it.
+  const { UserRun } = await import("../user/run");
+  return UserRun.create(config.user, s, PY_BASE, (p) => port.postMessage({ type: "progress", ...p }));
 }
 
 function schedule(): void {
@@ -174,22 +218,41 @@ type Payload = Omit<Extract<Reply, { ok: true }>, "type" | "id" | "ok">;
 async function handle(req: Request): Promise<Payload | undefined> {
   if (req.type !== "snapshot") epoch += 1;
   if (req.type !== "snapshot" && req.type !== "speed") stopWarmUp();
+  if (req.type !== "snapshot" && req.type !== "speed" && req.type !== "play") await busy;
   switch (req.type) {
     case "init":
       await loadCompiled(req.module);
       return {};
     case "create": {
       const next = SimHandle.create(req.source, req.config); // throws the located error
+      let nextUser: UserRun | null = null;
+      if (req.config.agent === USER_AGENT) {
+        try {
+          nextUser = await userRun(next, req.config); // the located error of the user's code
+        } catch (e) {
+          next.free();
+          throw e;
+        }
+      }
+      user?.dispose();
+      user = nextUser;
       const info = install(next);
       if (!warmedUp) {
         warmedUp = true;
-        startWarmUp(req.source, req.config);
+        const builtIn = req.config.agent === USER_AGENT ? (agentNames()[0] ?? "paper") : req.config.agent;
+        startWarmUp(req.source, { ...req.config, agent: builtIn, user: undefined });
       }
       return { info, snapshot: snapshot() };
     }
     case "reset":
       running = false;
       current().reset();
+      if (user) {
+        user.dispose();
+        user = null;
+        const config = current().config;
+        user = await userRun(current(), config);
+      }
       ran = 0;
       simMs = 0;
       eventsSent = 0;
@@ -207,6 +270,8 @@ async function handle(req: Request): Promise<Payload | undefined> {
       // Parsed, re-simulated and checked before the current run is touched: on an error the
       // old run stays as it was.
       const next = SimHandle.fromRunFile(req.file, req.text);
+      user?.dispose();
+      user = null;
       const info = install(next);
       info.opened = { source: next.source, config: next.config };
       return { info, snapshot: snapshot() };
@@ -236,7 +301,13 @@ async function handle(req: Request): Promise<Payload | undefined> {
     case "step": {
       running = false;
       const s = current();
-      simulate(() => s.step(Math.max(1, Math.floor(req.n))));
+      const n = Math.max(1, Math.floor(req.n));
+      const t0 = performance.now();
+      try {
+        ran += user ? await user.stepAsync(s, n) : s.step(n);
+      } finally {
+        simMs += performance.now() - t0;
+      }
       return { snapshot: snapshot() };
     }
     case "pause":
@@ -277,6 +348,11 @@ port.onmessage = (e) => {
 
 /** Reports an error: a panic stops the worker's run for good; else the request fails. */
 function failed(err: unknown, id: number | null): void {
+  if (err instanceof Error && err.name === "UserCodeError" && id === null) {
+    running = false;
+    port.postMessage({ type: "user-error", error: err.message });
+    return;
+  }
   const panicked = hasPanickedSafe();
   if (panicked || id === null) {
     running = false;

@@ -35,6 +35,8 @@ export function kindOf(e: TimelineEvent): MarkerKind | null {
       return KINDS.collision!;
     case "replan":
       return KINDS.replan!;
+    case "draw":
+      return null; // a user agent's drawing: shown on the canvas, not as a marker
   }
 }
 
@@ -53,6 +55,8 @@ export function describe(e: TimelineEvent): string {
       return `cycle ${e.cycle}: collision`;
     case "replan":
       return `cycle ${e.cycle}: replan${e.reason ? ` (${e.reason})` : ""}`;
+    case "draw":
+      return `cycle ${e.cycle}: drawing`;
   }
 }
 

@@ -126,6 +126,7 @@ export class Toolbar {
     }
     this.maze.value = maze;
     this.seed.value = String(c.seed);
+    if (![...this.agent.options].some((o) => o.value === c.agent)) this.agent.append(h("option", { value: c.agent, title: "the agent in the agent panel" }, c.agent === "user" ? "my agent" : c.agent));
     this.agent.value = c.agent;
     this.noise.value = String(c.noise);
     const m = [...this.opened, ...this.mazes].find((x) => x.name === maze);

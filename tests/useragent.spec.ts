@@ -1,0 +1,105 @@
+// The agent panel: the user's own JavaScript and Python agents run in the simulation worker,
+// draw in their own frame, and fail with located errors without losing the code or the page.
+// Every request outside the app's own server is refused, so Pyodide comes from the built app.
+import { expect, test, type Page } from "@playwright/test";
+import { assertNoErrors, boot, labPixels, near } from "./helpers";
+
+const APP = "http://127.0.0.1:4173";
+
+async function open(page: Page, url = "/?speed=max"): Promise<ReturnType<typeof boot>> {
+  await page.route((u) => !u.href.startsWith(APP) && !u.href.startsWith("blob:") && !u.href.startsWith("data:"), (r) => r.abort());
+  const b = boot(page, url);
+  await b;
+  await page.getByTestId("agent-panel").click();
+  await expect(page.getByTestId("agent-code").locator(".cm-content")).toBeVisible();
+  return b;
+}
+
+/** Replaces the editor's text (as if typed, in one input event). */
+async function setCode(page: Page, code: string): Promise<void> {
+  await page.getByTestId("agent-code").locator(".cm-content").click();
+  await page.keyboard.press("ControlOrMeta+A");
+  await page.keyboard.insertText(code);
+}
+
+async function editorText(page: Page): Promise<string> {
+  return page.getByTestId("agent-code").locator(".cm-content").evaluate((e) => (e as HTMLElement).innerText);
+}
+
+const robot = (page: Page) => page.evaluate(() => window.__rato!.summary().robots[0]!);
+
+test("the JavaScript wall follower template runs in the worker and reaches the default maze's target", async ({ page }) => {
+  const b = await open(page);
+  expect(await editorText(page)).toContain("Left-hand wall follower");
+  await page.getByTestId("agent-run").click();
+  await expect(page.getByTestId("agent-select")).toHaveValue("user");
+  await page.waitForFunction(() => window.__rato!.summary().robots[0]!.visited, null, { timeout: 60_000 });
+  const r = await robot(page);
+  expect(r.agent).toBe("user");
+  expect(r.true_pose.x).toBeGreaterThan(20); // the default target is at (25, 7), the start at (5, 7)
+  assertNoErrors(await b);
+});
+
+test("what the agent draws appears in its colour, in its own frame, and the layer toggles it", async ({ page }) => {
+  await open(page, "/");
+  await setCode(page, [
+    "export function step(m) {",
+    "  if (m.time === 0) draw.cell(2, 0, 'rgb(255, 0, 255)');",
+    "  return { left: 0, right: 0 };",
+    "}",
+  ].join("\n"));
+  await page.getByTestId("agent-run").click();
+  await page.getByTestId("pause").click();
+  await page.getByTestId("step").click();
+  await expect(page.getByTestId("mode")).toHaveText("Paused");
+  // The default start is (5, 7): the agent's cell (2, 0) is the lab cell centred at (7, 7).
+  const [on] = await labPixels(page, [[7.5, 7.5]]);
+  expect(near(on!, [255, 0, 255]), `drawn cell: ${on}`).toBe(true);
+  await page.getByTestId("layer-drawing").uncheck();
+  await page.waitForTimeout(200);
+  const [off] = await labPixels(page, [[7.5, 7.5]]);
+  expect(near(off!, [255, 0, 255]), `layer off: ${off}`).toBe(false);
+});
+
+test("a syntax error is shown located and marked; the code survives a reload", async ({ page }) => {
+  await open(page, "/");
+  await setCode(page, "export function step(m) {\n  return { left: 0.1, right: 0.1 };\n  let = ;\n}\n");
+  await page.getByTestId("agent-run").click();
+  await expect(page.getByTestId("error")).toContainText("agent.js:3:");
+  await expect(page.getByTestId("agent-code").locator(".cm-lint-marker-error")).toHaveCount(1);
+  await page.reload();
+  await page.waitForFunction(() => window.__rato?.firstFrameMs() != null);
+  await page.getByTestId("agent-panel").click();
+  await expect(page.getByTestId("agent-code").locator(".cm-content")).toContainText("let = ;");
+});
+
+test("an exception in step names its line; an endless loop is stopped and the page still steps the built-in agent", async ({ page }) => {
+  await open(page, "/");
+  await setCode(page, "export function step(m) {\n  if (m.time > 3) {\n    throw new Error('boom');\n  }\n  return { left: 0.1, right: 0.1 };\n}\n");
+  await page.getByTestId("agent-run").click();
+  await expect(page.getByTestId("error")).toContainText("agent.js:3:");
+  await expect(page.getByTestId("error")).toContainText("boom");
+  await expect(page.getByTestId("agent-code").locator(".cm-lint-marker-error")).toHaveCount(1);
+
+  await setCode(page, "export function step(m) {\n  while (true) {}\n}\n");
+  await page.getByTestId("agent-run").click();
+  await expect(page.getByTestId("error")).toContainText("did not answer", { timeout: 10_000 });
+  await expect(page.getByTestId("agent-select")).not.toHaveValue("user");
+  const c0 = await page.evaluate(() => window.__rato!.cycle());
+  await page.getByTestId("step").click();
+  await page.waitForFunction((c) => window.__rato!.cycle() === c + 1, c0);
+  expect(await editorText(page)).toContain("while (true)");
+});
+
+test("the Python wall follower template runs through Pyodide from the built app and reaches the target", async ({ page }, info) => {
+  test.skip(info.project.name !== "webgl", "the Python runtime is the same in both graphics projects; it runs once");
+  test.setTimeout(150_000);
+  const b = await open(page);
+  await page.getByTestId("agent-language").selectOption("python");
+  await expect(page.getByTestId("agent-code").locator(".cm-content")).toContainText("from croblink import *");
+  await page.getByTestId("agent-run").click();
+  await page.waitForFunction(() => window.__rato!.summary().robots[0]!.agent === "user", null, { timeout: 90_000 });
+  await page.waitForFunction(() => window.__rato!.summary().robots[0]!.visited, null, { timeout: 60_000 });
+  expect((await robot(page)).true_pose.x).toBeGreaterThan(20);
+  assertNoErrors(await b);
+});

@@ -1,0 +1,110 @@
+// One user agent driving robot 1 of a run in the simulation worker: each cycle it answers the
+// pending Measures (Sim.userMeasures) with its Actions (Sim.answer) and drawing (Sim.draw),
+// then the simulator steps. JavaScript agents are synchronous; Python agents answer through a
+// promise (their readSensors() loop is suspended between cycles).
+import type { SimHandle } from "../sim/client";
+import { decodeMeasures, UserCodeError, type Language, type UserActions, type UserInfo, type UserMeasures } from "./api";
+import { DrawRecorder } from "./draw";
+import { JS_FILE, JsAgent } from "./js";
+import { loadPython, PY_FILE, PyAgent, type Progress } from "./python";
+
+/** The code of a user agent, as the page sends it. */
+export interface UserCode {
+  language: Language;
+  code: string;
+}
+
+interface Runtime {
+  readonly async: boolean;
+  init(info: UserInfo): void;
+  step(m: UserMeasures, raw?: Float64Array): UserActions | Promise<UserActions>;
+  dispose(): void;
+}
+
+/** A step that takes longer than this (wall time in the worker) stops the agent. */
+export const STEP_LIMIT_MS = 1000;
+
+export class UserRun {
+  private constructor(
+    private readonly agent: Runtime,
+    private readonly draw: DrawRecorder,
+    private readonly file: string,
+  ) {}
+
+  get async(): boolean {
+    return this.agent.async;
+  }
+
+  /** Compiles / starts the agent; throws a located UserCodeError. */
+  static async create(user: UserCode, sim: SimHandle, pyBase: string, progress: Progress): Promise<UserRun> {
+    const draw = new DrawRecorder();
+    let agent: Runtime;
+    if (user.language === "python") {
+      const py = await loadPython(pyBase, progress);
+      agent = await PyAgent.compile(py, user.code, draw.api);
+    } else {
+      agent = await JsAgent.compile(user.code, draw.api);
+    }
+    const run = new UserRun(agent, draw, user.language === "python" ? PY_FILE : JS_FILE);
+    const info: UserInfo = { irAngles: [0, 60, -60, 180], simTime: sim.summary().sim_time, robotId: 1 };
+    agent.init(info); // what init draws goes with the first answer
+    return run;
+  }
+
+  /** Runs up to `n` cycles of a synchronous (JavaScript) agent; returns how many ran. */
+  stepSync(sim: SimHandle, n: number): number {
+    let ran = 0;
+    while (ran < n && !sim.isOver) {
+      const raw = sim.userMeasures();
+      if (!raw) {
+        // A cycle before the furthest one computed (after a jump back in time): the run
+        // replays the agent's logged answers; the agent itself is asked again past them.
+        ran += sim.step(1);
+        continue;
+      }
+      const t0 = performance.now();
+      const a = this.agent.step(decodeMeasures(raw), raw) as UserActions;
+      this.checkTime(performance.now() - t0, raw);
+      this.apply(sim, a);
+      ran += sim.step(1);
+    }
+    return ran;
+  }
+
+  /** Runs up to `n` cycles of any agent (awaiting a Python agent's answers). */
+  async stepAsync(sim: SimHandle, n: number): Promise<number> {
+    if (!this.agent.async) return this.stepSync(sim, n);
+    let ran = 0;
+    while (ran < n && !sim.isOver) {
+      const raw = sim.userMeasures();
+      if (!raw) {
+        ran += sim.step(1); // replayed from the logged answers (see stepSync)
+        continue;
+      }
+      const t0 = performance.now();
+      const a = await this.agent.step(decodeMeasures(raw), raw);
+      this.checkTime(performance.now() - t0, raw);
+      this.apply(sim, a);
+      ran += sim.step(1);
+    }
+    return ran;
+  }
+
+  dispose(): void {
+    this.agent.dispose();
+  }
+
+  private apply(sim: SimHandle, a: UserActions): void {
+    try {
+      sim.answer(a, this.draw.take());
+    } catch (e) {
+      throw new UserCodeError(this.file, null, null, e instanceof Error ? e.message : String(e));
+    }
+  }
+
+  private checkTime(ms: number, raw: Float64Array): void {
+    if (ms > STEP_LIMIT_MS) {
+      throw new UserCodeError(this.file, null, null, `the agent's step at cycle ${raw[0]} took ${Math.round(ms)} ms (the limit is ${STEP_LIMIT_MS} ms); the agent was stopped`);
+    }
+  }
+}
