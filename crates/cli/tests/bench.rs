@@ -340,3 +340,52 @@ fn the_exit_status_follows_the_documented_rule() {
     );
     assert!(ratolab(&["bench", "merge", "--help"]).status.success());
 }
+
+#[test]
+fn several_agents_print_their_tables_and_the_side_by_side_difference() {
+    let maze = data("tiny_mouse.txt");
+    let o = ratolab(&[
+        "bench",
+        &maze,
+        "--agent",
+        "paper",
+        "--agent",
+        "reactive",
+        "--seeds",
+        "1",
+        "--max-cycles",
+        "200",
+        "--jobs",
+        "1",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        out.contains("agent paper, 1 runs") && out.contains("agent reactive, 1 runs"),
+        "{out}"
+    );
+    let side = out
+        .split("side by side")
+        .nth(1)
+        .unwrap_or_else(|| panic!("no side-by-side table: {out}"));
+    assert!(
+        side.contains("paper success%") && side.contains("Δ reactive arrival"),
+        "{side}"
+    );
+    assert!(side.lines().any(|l| l.starts_with("total")), "{side}");
+    // Files hold one agent's runs.
+    let json = tmp("two-agents.json");
+    let o = ratolab(&[
+        "bench",
+        &maze,
+        "--agent",
+        "paper",
+        "--agent",
+        "reactive",
+        "--json",
+        &s(&json),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("take one --agent"), "{}", stderr(&o));
+    assert!(!json.exists(), "nothing is written before the usage error");
+}

@@ -9,6 +9,7 @@
 //! [`out_paths`] (checked before the first run), [`progress`].
 
 mod area;
+mod compare;
 mod execute;
 mod histogram;
 mod manifest;
@@ -66,9 +67,11 @@ pub struct Args {
     /// First seed (FIRST+N−1 must not pass 18446744073709551615).
     #[arg(long, default_value_t = 1)]
     pub first_seed: u64,
-    /// Agent name (one of `ratolab run --list-agents`).
+    /// Agent name (one of `ratolab run --list-agents`). Repeat it (up to 4) to compare agents:
+    /// each one's table, then the tables side by side with the differences to the first
+    /// agent, per maze (not with --json, --markdown or --shard).
     #[arg(long, default_value = agents::DEFAULT_AGENT)]
-    pub agent: String,
+    pub agent: Vec<String>,
     /// Noise preset applied over each maze's parameters.
     #[arg(long, value_enum, default_value_t = Noise::Maze)]
     pub noise: Noise,
@@ -116,7 +119,19 @@ pub fn run(args: Args) -> CliResult {
     if let Some(Command::Merge(m)) = args.command {
         return merge::run(m);
     }
-    agents::by_name(&args.agent).map_err(|e| CliError::usage(format!("error: {e}")))?;
+    for a in &args.agent {
+        agents::by_name(a).map_err(|e| CliError::usage(format!("error: {e}")))?;
+    }
+    if args.agent.len() > 4 {
+        return Err(CliError::usage("error: at most 4 --agent to compare"));
+    }
+    if args.agent.len() > 1
+        && (args.json.is_some() || args.markdown.is_some() || args.shard.is_some())
+    {
+        return Err(CliError::usage(
+            "error: --json, --markdown and --shard take one --agent (run one bench per agent to keep their files)",
+        ));
+    }
     let mut entries: Vec<Entry> = Vec::new();
     for m in &args.manifest {
         entries.extend(manifest::from_manifest(m)?);
@@ -141,7 +156,7 @@ pub fn run(args: Args) -> CliResult {
     let settings = Settings {
         format: record::FORMAT,
         ratolab: env!("CARGO_PKG_VERSION").to_string(),
-        agent: args.agent.clone(),
+        agent: args.agent.first().cloned().unwrap_or_default(),
         noise: args.noise,
         seeds: args.seeds,
         first_seed: args.first_seed,
@@ -162,14 +177,17 @@ pub fn run(args: Args) -> CliResult {
         runs_planned: plan.total(),
         runs_in_file: indices.len() as u64,
     };
-    let mut writer = args.json.as_deref().map(Writer::create).transpose()?;
-    if let Some(w) = &mut writer {
-        w.write("bench", &header)?;
-    }
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(jobs)
         .build()
         .map_err(|e| CliError::failed(format!("error: thread pool: {e}")))?;
+    if args.agent.len() > 1 {
+        return compare_agents(&args, &entries, &plan, &indices, settings, &pool, jobs);
+    }
+    let mut writer = args.json.as_deref().map(Writer::create).transpose()?;
+    if let Some(w) = &mut writer {
+        w.write("bench", &header)?;
+    }
     let mazes = execute::prepare(&entries, &plan, &indices, &settings, &pool);
     let execute::Outcome {
         runs,
@@ -189,6 +207,47 @@ pub fn run(args: Args) -> CliResult {
         return Err(e);
     }
     report::exit_status(&summary, args.fail_on_unsuccessful)
+}
+
+/// Several agents on the same mazes and seeds: each one's table, then the side-by-side table.
+fn compare_agents(
+    args: &Args,
+    entries: &[Entry],
+    plan: &Plan,
+    indices: &[u64],
+    base: Settings,
+    pool: &rayon::ThreadPool,
+    jobs: usize,
+) -> CliResult {
+    let mut summaries = Vec::new();
+    let mut worst: CliResult = Ok(());
+    for agent in &args.agent {
+        let settings = Settings {
+            agent: agent.clone(),
+            ..base.clone()
+        };
+        let mazes = execute::prepare(entries, plan, indices, &settings, pool);
+        let outcome = execute::execute(&mazes, plan, indices, &settings, pool, &mut None)?;
+        let summary = report::summarise(
+            &settings,
+            &outcome.runs,
+            &outcome.failed,
+            indices.len() as u64,
+        )?;
+        report::print(&settings, &summary, &outcome.runs, Some(jobs))?;
+        if worst.is_ok() {
+            worst = report::exit_status(&summary, args.fail_on_unsuccessful);
+        }
+        summaries.push((agent.clone(), summary));
+    }
+    let mut out = crate::output::Stdout::new();
+    out.line(format!(
+        "side by side ({} seeds per maze; Δ = agent − {}):",
+        args.seeds, args.agent[0]
+    ))?;
+    out.text(&compare::text(&summaries))?;
+    out.finish()?;
+    worst
 }
 
 /// How the bench file names a maze.

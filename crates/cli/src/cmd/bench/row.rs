@@ -8,7 +8,7 @@ use super::record::RunRecord;
 
 /// One maze's row of the table (also the JSON summary's `mazes` item). Cycles are simulator
 /// cycles; medians and percentiles interpolate linearly between order statistics.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
 pub struct Row {
     /// Maze name.
     pub name: String,
@@ -55,7 +55,7 @@ pub struct Row {
 }
 
 /// The last line of a bench file: the table and what is missing.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
 pub struct Summary {
     /// One row per maze, in run-list order (mazes with no run in this file are left out).
     pub mazes: Vec<Row>,
