@@ -44,7 +44,7 @@ test("what the agent draws appears in its colour, in its own frame, and the laye
   await open(page, "/");
   await setCode(page, [
     "export function step(m) {",
-    "  if (m.time === 0) draw.cell(2, 0, 'rgb(255, 0, 255)');",
+    "  if (m.time === 0) draw.cell(0, 4, 'rgb(255, 0, 255)');",
     "  return { left: 0, right: 0 };",
     "}",
   ].join("\n"));
@@ -52,12 +52,14 @@ test("what the agent draws appears in its colour, in its own frame, and the laye
   await page.getByTestId("pause").click();
   await page.getByTestId("step").click();
   await expect(page.getByTestId("mode")).toHaveText("Paused");
-  // The default start is (5, 7): the agent's cell (2, 0) is the lab cell centred at (7, 7).
-  const [on] = await labPixels(page, [[7.5, 7.5]]);
+  // The default start is (5, 7): the agent-frame point (0, 4) is lab point (5, 11), the centre
+  // of the cell drawn
+  // (away from the robot's IR cones, which are drawn over it).
+  const [on] = await labPixels(page, [[5.3, 11.3]]);
   expect(near(on!, [255, 0, 255]), `drawn cell: ${on}`).toBe(true);
   await page.getByTestId("layer-drawing").uncheck();
   await page.waitForTimeout(200);
-  const [off] = await labPixels(page, [[7.5, 7.5]]);
+  const [off] = await labPixels(page, [[5.3, 11.3]]);
   expect(near(off!, [255, 0, 255]), `layer off: ${off}`).toBe(false);
 });
 
