@@ -93,8 +93,7 @@ test("an exception in step names its line; an endless loop is stopped and the pa
   expect(await editorText(page)).toContain("while (true)");
 });
 
-test("the Python wall follower template runs through Pyodide from the built app and reaches the target", async ({ page }, info) => {
-  test.skip(info.project.name !== "webgl", "the Python runtime is the same in both graphics projects; it runs once");
+test("the Python wall follower template runs through Pyodide from the built app and reaches the target", async ({ page }) => {
   test.setTimeout(150_000);
   const b = await open(page);
   await page.getByTestId("agent-language").selectOption("python");
