@@ -344,28 +344,19 @@ impl OccupancyGrid {
     pub fn grow(&mut self, left: usize, bottom: usize, right: usize, top: usize) -> GridShift {
         let (w, h) = (self.width, self.height);
         let (nw, nh) = (w + left + right, h + bottom + top);
-        fn relayout<T: Copy>(
-            v: &[T],
-            w: usize,
-            nw: usize,
-            nh: usize,
-            at: (usize, usize),
-            fill: T,
-        ) -> Vec<T> {
-            let mut out = vec![fill; nw * nh];
-            for (y, row) in v.chunks_exact(w.max(1)).enumerate() {
-                let start = (y + at.1) * nw + at.0;
-                out[start..start + w].copy_from_slice(row);
-            }
-            out
-        }
-        let at = (left, bottom);
-        self.wall = relayout(&self.wall, w, nw, nh, at, 0);
-        self.ground = relayout(&self.ground, w, nw, nh, at, 0);
-        self.visited = relayout(&self.visited, w, nw, nh, at, 0);
-        self.state = relayout(&self.state, w, nw, nh, at, CellState::Unknown);
+        let shift = GridShift {
+            dx: left,
+            dy: bottom,
+            old_width: w,
+            new_width: nw,
+        };
+        let n = nw * nh;
+        self.wall = shift.relayout(&self.wall, n, 0);
+        self.ground = shift.relayout(&self.ground, n, 0);
+        self.visited = shift.relayout(&self.visited, n, 0);
+        self.state = shift.relayout(&self.state, n, CellState::Unknown);
         for near in &mut self.wall_near {
-            *near = relayout(near, w, nw, nh, at, 0);
+            *near = shift.relayout(near, n, 0);
         }
         self.width = nw;
         self.height = nh;
@@ -388,12 +379,7 @@ impl OccupancyGrid {
                 }
             }
         }
-        GridShift {
-            dx: left,
-            dy: bottom,
-            old_width: w,
-            new_width: nw,
-        }
+        shift
     }
 
     /// Recomputes [`Self::wall_near`] of cell (`x`, `y`) from the states round it.
