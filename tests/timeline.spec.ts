@@ -163,7 +163,7 @@ test("a share link carries the run; bad replay files are reported and the run st
   await expect(page.getByTestId("error")).toContainText("cut.ratorun");
   await expect(page.getByTestId("error")).toContainText("truncated");
   expect(await state(page)).toEqual(at120);
-  await open("future.ratorun", text.replace('"version": 1', '"version": 99'));
+  await open("future.ratorun", text.replace('"version": 2', '"version": 99'));
   await expect(page.getByTestId("error")).toContainText("newer than this build");
   const edited = text.replace(/"digest": "[0-9a-f]{16}"\n(\s*)\}\n(\s*)\]/, '"digest": "0123456789abcdef"\n$1}\n$2]');
   expect(edited).not.toBe(text);

@@ -6,7 +6,8 @@
 //! stays reproducible. Pure data: no dependency beyond `rato-types`.
 
 /// Position-correction (side-wall centring) thresholds (spec §1.7, paper §VII-C).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
 pub struct CorrectionConfig {
     /// Whether the correction runs at all. Default true.
     pub enabled: bool,
@@ -61,7 +62,8 @@ impl CorrectionConfig {
 /// angles in degrees; times in cycles.
 ///
 /// Measured history of the values is in `crates/agent/BENCH.md`.
-#[derive(Debug, Clone, PartialEq, Default)]
+#[derive(Debug, Clone, PartialEq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
 pub struct AgentConfig {
     /// Profile name this config came from (for reports).
     pub name: String,
@@ -82,7 +84,8 @@ pub struct AgentConfig {
 }
 
 /// The IR sensors and their filters.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
 pub struct SensingConfig {
     /// IR sensor angles in degrees, CCW from the heading; index 0 left (+60), 1 front (0),
     /// 2 right (−60), 3 back (180), as the paper registers them.
@@ -113,7 +116,8 @@ impl Default for SensingConfig {
 }
 
 /// The occupancy grid and the ray filling (paper §VI).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
 pub struct MappingConfig {
     /// Occupancy cells per robot unit. Default 4 (0.25-unit cells).
     pub cells_per_unit: usize,
@@ -169,7 +173,8 @@ impl Default for MappingConfig {
 }
 
 /// Position corrections.
-#[derive(Debug, Clone, PartialEq, Default)]
+#[derive(Debug, Clone, PartialEq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
 pub struct LocalisationConfig {
     /// Side-wall position correction (spec §1.7).
     pub correction: CorrectionConfig,
@@ -178,7 +183,8 @@ pub struct LocalisationConfig {
 }
 
 /// The planners.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
 pub struct PlanningConfig {
     /// Flood fill ignores UNKNOWN cells nearer than this many grid cells. Default 10.
     pub explore_min_cost_cells: u32,
@@ -228,7 +234,8 @@ impl Default for PlanningConfig {
 }
 
 /// The followers and the reflex.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
 pub struct ControlConfig {
     /// Waypoint reached within this distance, units. Default 0.2.
     pub waypoint_reached: f64,
@@ -290,7 +297,8 @@ impl Default for ControlConfig {
 }
 
 /// The guards (documented fixes of the original's failures, `behaviour::guards`).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
 pub struct GuardConfig {
     /// Replan when the filtered front distance is below this, units. Default 0.4.
     pub obstacle_limit: f64,
@@ -332,7 +340,8 @@ impl Default for GuardConfig {
 /// within [`Self::radius`] of every robot-centre position are *covered*; once no UNKNOWN cell
 /// is left to explore, the nearest uncovered GROUND cell the robot centre can reach (clearance
 /// [`Self::goal_clearance_cells`] from WALL) is visited with an unsnapped final waypoint.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
 pub struct CoverageConfig {
     /// Whether coverage runs. Default true (paper too: a documented fix of a failure).
     pub enabled: bool,

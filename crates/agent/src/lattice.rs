@@ -20,7 +20,8 @@ use crate::controller::normalize_deg;
 const HALF_WALL: f64 = 0.1;
 
 /// Tunables of the lattice fixes.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
 pub struct LatticeConfig {
     /// Heading tolerance around an axis, degrees.
     pub angle_tolerance_deg: f64,

@@ -19,7 +19,8 @@ use crate::controller::{clip, heading_error_deg};
 use crate::smooth::project;
 
 /// Tunables of the pursuit follower and of the paths it is given.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
 pub struct PursuitConfig {
     /// Clearance of a pulled path's legs from WALL and UNKNOWN cell centres, units. Default
     /// 0.6: with walls on the lattice the evidence grid paints a band 0.3 either side of each

@@ -79,7 +79,7 @@ fn verify_names_the_first_diverging_keyframe_after_an_agent_change() {
         rec.observe(&s);
     }
     let mut run = rec.finish(&s, "maze", None);
-    run.agent.config = format!("{config:#?}");
+    run.agent.config = serde_json::to_value(&config).unwrap_or_else(|e| panic!("{e}"));
     let path = tmp("old.ratorun");
     std::fs::write(&path, run.to_json()).unwrap_or_else(|e| panic!("{e}"));
     let path = path.display().to_string();
@@ -87,7 +87,10 @@ fn verify_names_the_first_diverging_keyframe_after_an_agent_change() {
     assert_eq!(o.status.code(), Some(1));
     let err = text(&o.stderr);
     assert!(err.contains("diverges at keyframe cycle"), "{err}");
-    assert!(err.contains("waypoint_reached"), "{err}");
+    assert!(
+        err.contains("configured differently in this build: control.waypoint_reached: file 0.3"),
+        "{err}"
+    );
 }
 
 #[test]

@@ -50,10 +50,21 @@ pub fn summary(name: &str) -> Option<&'static str> {
     PROFILES.iter().find(|p| p.name == name).map(|p| p.summary)
 }
 
-/// The complete configuration of a registered agent as text (the `Debug` form of its
-/// `rato_agent::AgentConfig`, one field a line), recorded in replay files so that a changed
-/// constant can be named; `None` for an unknown name.
-pub fn config_text(name: &str) -> Option<String> {
+/// The complete configuration of a registered agent as JSON (its `rato_agent::AgentConfig`
+/// serialised: every group and constant by name; `reactive`: its constants), recorded in replay
+/// files so that a changed constant can be named; `None` for an unknown name.
+pub fn config_json(name: &str) -> Option<serde_json::Value> {
+    if name == REACTIVE {
+        return Some(ReactiveAgent::config_json());
+    }
+    // A struct of numbers, strings, options and vectors always serialises.
+    AgentConfig::profile(name).and_then(|c| serde_json::to_value(c).ok())
+}
+
+/// The configuration as format version 1 of the replay files recorded it: the `Debug` form of
+/// the `rato_agent::AgentConfig`, one field a line (`reactive`: of the fresh agent); `None` for
+/// an unknown name. Only to compare with a version 1 file.
+pub fn config_debug_text(name: &str) -> Option<String> {
     if name == REACTIVE {
         return Some(format!("{:#?}", ReactiveAgent::new()));
     }
@@ -83,6 +94,10 @@ mod tests {
             assert!(by_name(name).is_ok(), "{name}");
         }
         assert!(names().contains(&DEFAULT_AGENT));
+        for name in names() {
+            assert!(config_json(name).is_some_and(|c| c.is_object()), "{name}");
+        }
+        assert!(config_json("nope").is_none());
         let err = by_name("nope")
             .err()
             .map(|e| e.to_string())
@@ -91,5 +106,30 @@ mod tests {
             err.contains("unknown agent 'nope'") && err.contains("reactive"),
             "{err}"
         );
+    }
+
+    #[test]
+    fn every_profile_configuration_reads_back_from_json() {
+        for p in PROFILES {
+            let text = config_json(p.name)
+                .map(|c| c.to_string())
+                .unwrap_or_default();
+            let back: AgentConfig =
+                serde_json::from_str(&text).unwrap_or_else(|e| panic!("{}: {e}", p.name));
+            let again = serde_json::to_string(&back).unwrap_or_default();
+            let value = |t: &str| serde_json::from_str::<serde_json::Value>(t).ok();
+            assert_eq!(value(&again), value(&text), "{}", p.name);
+            assert_eq!(back.name, p.name);
+        }
+        // A field the file lacks takes the default (an older build's file).
+        let partial: AgentConfig =
+            serde_json::from_str(r#"{"name": "x", "mapping": {"wall_margin": 0.3}}"#)
+                .unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(partial.mapping.wall_margin, 0.3);
+        assert_eq!(
+            partial.mapping.ray_points,
+            AgentConfig::paper().mapping.ray_points
+        );
+        assert_eq!(partial.control, AgentConfig::paper().control);
     }
 }

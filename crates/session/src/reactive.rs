@@ -33,6 +33,16 @@ pub struct ReactiveAgent {
 }
 
 impl ReactiveAgent {
+    /// Its constants, as a replay file records an agent's configuration.
+    pub fn config_json() -> serde_json::Value {
+        serde_json::json!({
+            "cruise": CRUISE,
+            "turn": TURN,
+            "front_limit": FRONT_LIMIT,
+            "side_limit": SIDE_LIMIT,
+        })
+    }
+
     /// A fresh agent, in state `DRIVING`.
     pub fn new() -> Self {
         Self {

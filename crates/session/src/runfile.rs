@@ -1,6 +1,6 @@
 //! `.ratorun` replay files: one JSON object that re-simulates a run bit for bit — the maze
 //! embedded (Lab, Grid and Parameters XML as `rato_sim::format`'s writers give them, noise
-//! applied), the seed, the agent profile and its full configuration, the noise preset's name,
+//! applied), the seed, the agent profile and its full configuration (JSON), the noise preset's name,
 //! the cycle cap, the final statistics and the state digest at every keyframe (cycle 0, every
 //! `keyframe_interval` cycles, and the last cycle).
 //!
@@ -17,8 +17,11 @@ use crate::stats::RunStats;
 
 /// The `format` field of every replay file.
 pub const FORMAT: &str = "ratorun";
-/// The format version this build writes and reads.
-pub const VERSION: u32 = 1;
+/// The format version this build writes (and the newest it reads).
+pub const VERSION: u32 = 2;
+/// The oldest format version this build reads. Version 1 recorded the agent's configuration
+/// as its `Debug` text (a JSON string); version 2 as a JSON object.
+pub const OLDEST_VERSION: u32 = 1;
 /// The default keyframe interval, cycles (the CLI's and the browser's).
 pub const DEFAULT_KEYFRAME_INTERVAL: u32 = 200;
 /// Largest replay file read, bytes (a run of 10 million cycles has ~50 000 digests, ~2 MB).
@@ -30,7 +33,7 @@ pub const MAX_FILE_BYTES: usize = 16 * 1024 * 1024;
 pub struct RunFile {
     /// Always [`FORMAT`].
     pub format: String,
-    /// The format version ([`VERSION`]).
+    /// The format version ([`OLDEST_VERSION`] to [`VERSION`]; this build writes [`VERSION`]).
     pub version: u32,
     /// The RatoLab version that wrote the file.
     pub ratolab: String,
@@ -76,8 +79,10 @@ pub struct EmbeddedMaze {
 pub struct AgentRecord {
     /// Registry name ([`agents::by_name`]).
     pub profile: String,
-    /// Its full configuration as the recording build had it ([`agents::config_text`]).
-    pub config: String,
+    /// Its full configuration as the recording build had it: a JSON object, every group and
+    /// constant by name ([`agents::config_json`]); in a version 1 file, a string (its `Debug`
+    /// text, [`agents::config_debug_text`]).
+    pub config: serde_json::Value,
 }
 
 /// The digest of one keyframe.
@@ -192,7 +197,7 @@ impl Recorder {
             },
             seed: session.seed(),
             agent: AgentRecord {
-                config: agents::config_text(&profile).unwrap_or_default(),
+                config: agents::config_json(&profile).unwrap_or_default(),
                 profile,
             },
             noise: noise.to_string(),
@@ -227,8 +232,10 @@ pub struct Verification {
     pub cycles: u32,
     /// The statistics differ from the file's (besides `wall_ms`).
     pub stats_differ: bool,
-    /// The first line where this build's agent configuration differs from the file's
-    /// (`line N: file «…», this build «…»`), if it does.
+    /// Where this build's agent configuration differs from the file's, if it does: the
+    /// changed constants by path (`mapping.wall_margin: file 0.3, this build 0.15`, at most
+    /// three, then how many more); for a version 1 file, the first differing line of the
+    /// `Debug` texts (`line N: file «…», this build «…»`).
     pub config_difference: Option<String>,
 }
 
@@ -280,7 +287,7 @@ impl RunFile {
         }
         let version = obj.get("version").and_then(|v| v.as_u64());
         match version {
-            Some(v) if v == u64::from(VERSION) => {}
+            Some(v) if (u64::from(OLDEST_VERSION)..=u64::from(VERSION)).contains(&v) => {}
             Some(v) if v > u64::from(VERSION) => {
                 let by = obj.get("ratolab").and_then(|v| v.as_str()).unwrap_or("?");
                 return Err(error(
@@ -292,10 +299,22 @@ impl RunFile {
                     ),
                 ));
             }
-            _ => {
+            Some(v) => {
                 return Err(error(
                     file,
-                    format!("unsupported or missing format version (this build reads {VERSION})"),
+                    format!(
+                        "format version {v} is not one this build reads (versions \
+                         {OLDEST_VERSION} to {VERSION})"
+                    ),
+                ))
+            }
+            None => {
+                return Err(error(
+                    file,
+                    format!(
+                        "no format version (a \"version\" number; this build reads versions \
+                         {OLDEST_VERSION} to {VERSION})"
+                    ),
                 ))
             }
         }
@@ -352,6 +371,23 @@ impl RunFile {
                 self.agent.profile,
                 agents::names().join(", ")
             ));
+        }
+        match (self.version, &self.agent.config) {
+            (1, serde_json::Value::String(_)) => {}
+            (1, _) => {
+                return bad(
+                    "agent.config must be a string (the configuration's text) in format \
+                     version 1"
+                        .into(),
+                )
+            }
+            (_, serde_json::Value::Object(_)) => {}
+            (v, _) => {
+                return bad(format!(
+                    "agent.config must be a JSON object (the agent's configuration) in format \
+                     version {v}"
+                ))
+            }
         }
         Ok(())
     }
@@ -430,8 +466,7 @@ impl RunFile {
                 })
                 .collect()
         };
-        let config_difference = agents::config_text(&self.agent.profile)
-            .and_then(|now| first_difference(&self.agent.config, &now));
+        let config_difference = self.config_difference();
         Ok(Verification {
             keyframes_checked: checked,
             cycles: session.time(),
@@ -443,10 +478,77 @@ impl RunFile {
         })
     }
 
+    /// Where this build's configuration of the file's agent differs from the file's (see
+    /// [`Verification::config_difference`]).
+    pub fn config_difference(&self) -> Option<String> {
+        let profile = &self.agent.profile;
+        match &self.agent.config {
+            serde_json::Value::String(text) => {
+                agents::config_debug_text(profile).and_then(|now| first_difference(text, &now))
+            }
+            file => {
+                // Through text, as the file's numbers were: the same parse of the same digits.
+                let now = agents::config_json(profile)?;
+                let now = serde_json::from_str(&now.to_string()).unwrap_or(now);
+                let mut found = Vec::new();
+                json_differences("", file, &now, &mut found);
+                let more = found.len().saturating_sub(3);
+                found.truncate(3);
+                (!found.is_empty()).then(|| {
+                    let mut s = found.join("; ");
+                    if more > 0 {
+                        s.push_str(&format!(" (and {more} more)"));
+                    }
+                    s
+                })
+            }
+        }
+    }
+
     /// The file as pretty JSON (what Save run and `--record` write).
     pub fn to_json(&self) -> String {
         // A struct of strings, numbers and vectors always serialises.
         serde_json::to_string_pretty(self).unwrap_or_default()
+    }
+}
+
+/// Appends `path: file …, this build …` for every leaf where `file` and `now` differ (objects
+/// by key, arrays of equal length by index; a key on one side only is named as such).
+fn json_differences(
+    path: &str,
+    file: &serde_json::Value,
+    now: &serde_json::Value,
+    out: &mut Vec<String>,
+) {
+    use serde_json::Value;
+    let at = |key: &str| {
+        if path.is_empty() {
+            key.to_string()
+        } else {
+            format!("{path}.{key}")
+        }
+    };
+    match (file, now) {
+        (Value::Object(a), Value::Object(b)) => {
+            for (k, va) in a {
+                match b.get(k) {
+                    Some(vb) => json_differences(&at(k), va, vb, out),
+                    None => out.push(format!("{}: file {va}, not in this build", at(k))),
+                }
+            }
+            for (k, vb) in b {
+                if !a.contains_key(k) {
+                    out.push(format!("{}: not in the file, this build {vb}", at(k)));
+                }
+            }
+        }
+        (Value::Array(a), Value::Array(b)) if a.len() == b.len() => {
+            for (i, (va, vb)) in a.iter().zip(b).enumerate() {
+                json_differences(&format!("{path}[{i}]"), va, vb, out);
+            }
+        }
+        (a, b) if a != b => out.push(format!("{path}: file {a}, this build {b}")),
+        _ => {}
     }
 }
 

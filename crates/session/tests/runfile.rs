@@ -137,7 +137,7 @@ fn verify_detects_a_changed_agent_constant() {
     )
     .unwrap_or_else(|e| panic!("{e}"));
     let mut run = record(s, 100, Some(400));
-    run.agent.config = format!("{config:#?}");
+    run.agent.config = serde_json::to_value(&config).unwrap_or_else(|e| panic!("{e}"));
     let v = run.verify("old.ratorun").unwrap_or_else(|e| panic!("{e}"));
     assert!(!v.reproduced());
     let d = v
@@ -146,5 +146,93 @@ fn verify_detects_a_changed_agent_constant() {
         .unwrap_or_else(|| panic!("not detected: {v:?}"));
     assert!(d.cycle > 0);
     let diff = v.config_difference.unwrap_or_default();
-    assert!(diff.contains("wall_margin"), "{diff}");
+    assert_eq!(diff, "mapping.wall_margin: file 0.3, this build 0.15");
+}
+
+/// A short `swift` run (its configuration has every group filled in).
+fn swift_run() -> RunFile {
+    let options = SessionOptions {
+        max_cycles: Some(150),
+        ..SessionOptions::default()
+    };
+    let s = Session::from_names(short_default(600), 7, &["swift"], options)
+        .unwrap_or_else(|e| panic!("{e}"));
+    record(s, 50, Some(150))
+}
+
+#[test]
+fn the_agent_configuration_is_json_that_reads_back_exactly() {
+    let run = swift_run();
+    assert_eq!(run.version, VERSION);
+    let swift = AgentConfig::profile("swift").unwrap_or_else(|| panic!("no swift"));
+    let config = &run.agent.config;
+    assert_eq!(config["mapping"]["grow_margin_cells"], 48);
+    assert_eq!(config["control"]["pursuit"]["top_speed"], 0.15);
+    assert_eq!(
+        config["guards"]["contact_guard"],
+        serde_json::json!([20, 4])
+    );
+    // Written and read back from the file's text, it is the profile, every constant.
+    let text = run.to_json();
+    let back = RunFile::parse("run.ratorun", &text).unwrap_or_else(|e| panic!("{e}"));
+    let read: AgentConfig =
+        serde_json::from_value(back.agent.config.clone()).unwrap_or_else(|e| panic!("{e}"));
+    let json = |c: &AgentConfig| serde_json::to_string(c).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(json(&read), json(&swift));
+    assert_eq!(
+        read.planning.astar_clearance_cells,
+        swift.planning.astar_clearance_cells
+    );
+    assert_eq!(back.config_difference(), None);
+    // A field this build does not have, and one the file lacks, are both named.
+    let mut edited = back.clone();
+    let groups = edited
+        .agent
+        .config
+        .as_object_mut()
+        .unwrap_or_else(|| panic!("object"));
+    groups.insert("future".into(), serde_json::json!(1));
+    groups.remove("coverage");
+    let diff = edited.config_difference().unwrap_or_default();
+    assert!(
+        diff.contains("coverage: not in the file, this build {")
+            && diff.contains("future: file 1, not in this build"),
+        "{diff}"
+    );
+}
+
+#[test]
+fn version_1_files_still_read_and_verify() {
+    // Version 1 held the configuration as its Debug text.
+    let run = swift_run();
+    let mut old = run.clone();
+    old.version = 1;
+    old.agent.config = serde_json::Value::String(format!(
+        "{:#?}",
+        AgentConfig::profile("swift").unwrap_or_else(|| panic!("no swift"))
+    ));
+    let text = old.to_json();
+    let back = RunFile::parse("old.ratorun", &text).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(back.version, 1);
+    let v = back.verify("old.ratorun").unwrap_or_else(|e| panic!("{e}"));
+    assert!(v.reproduced(), "{v:?}");
+    assert_eq!(v.config_difference, None);
+    // A changed constant is named by its line, as version 1 did.
+    let changed = text.replacen("wall_margin: 0.15", "wall_margin: 0.3", 1);
+    let back = RunFile::parse("old.ratorun", &changed).unwrap_or_else(|e| panic!("{e}"));
+    let diff = back.config_difference().unwrap_or_default();
+    assert!(
+        diff.contains("file «wall_margin: 0.3,», this build «wall_margin: 0.15,»"),
+        "{diff}"
+    );
+    // Each version's configuration has its own shape.
+    let mixed = text.replacen("\"version\": 1", "\"version\": 2", 1);
+    assert!(parse_err(&mixed).contains("agent.config must be a JSON object"));
+    let v2 = run.to_json();
+    let mixed = v2.replacen("\"version\": 2", "\"version\": 1", 1);
+    assert!(parse_err(&mixed).contains("agent.config must be a string"));
+    let zero = v2.replacen("\"version\": 2", "\"version\": 0", 1);
+    assert!(
+        parse_err(&zero).contains("format version 0 is not one this build reads (versions 1 to 2)")
+    );
 }

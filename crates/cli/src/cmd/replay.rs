@@ -222,7 +222,7 @@ fn verify(name: &str, run: &RunFile, mut out: Stdout) -> CliResult {
     }
     if let Some(diff) = &v.config_difference {
         lines.push(format!(
-            "{name}: note: agent '{}' is configured differently in this build, {diff}",
+            "{name}: note: agent '{}' is configured differently in this build: {diff}",
             run.agent.profile
         ));
     }
