@@ -50,15 +50,55 @@ pub struct Answer {
     pub draw: Vec<DrawCommand>,
 }
 
+/// Most bytes an [`AnswerLog`] holds (estimated: [`Answer::bytes`]). An answer that would pass
+/// it is refused with [`ExternalError::LogFull`]: the run stops there rather than growing
+/// without bound (time travel needs every answer, so none can be dropped).
+pub const MAX_LOG_BYTES: usize = 64 << 20;
+
+impl Answer {
+    /// The heap bytes this answer costs in a log (the struct, its drawing and its strings).
+    pub fn bytes(&self) -> usize {
+        use rato_types::DrawShape;
+        let a = &self.actions;
+        let strings: usize = a
+            .sensor_requests
+            .iter()
+            .map(|r| r.len() + 24)
+            .sum::<usize>()
+            + a.say.as_ref().map_or(0, String::len);
+        let drawing: usize = self
+            .draw
+            .iter()
+            .map(|c| match c {
+                DrawCommand::Add(DrawShape::Line { points, .. }) => {
+                    points.len() * std::mem::size_of::<rato_types::Point>()
+                }
+                DrawCommand::Add(DrawShape::Text { text, .. }) => text.len(),
+                _ => 0,
+            })
+            .sum();
+        std::mem::size_of::<Answer>()
+            + self.draw.len() * std::mem::size_of::<DrawCommand>()
+            + strings
+            + drawing
+    }
+}
+
+#[derive(Debug, Default)]
+struct LogInner {
+    answers: Vec<Answer>,
+    bytes: usize,
+}
+
 /// An external robot's answers by cycle (entry `t` answers the Measures of cycle `t`); cloning
-/// shares it.
+/// shares it. It holds at most [`MAX_LOG_BYTES`].
 #[derive(Debug, Clone, Default)]
-pub struct AnswerLog(Rc<RefCell<Vec<Answer>>>);
+pub struct AnswerLog(Rc<RefCell<LogInner>>);
 
 impl AnswerLog {
     /// Cycles answered so far.
     pub fn len(&self) -> usize {
-        self.0.borrow().len()
+        self.0.borrow().answers.len()
     }
 
     /// Whether nothing was answered yet.
@@ -66,8 +106,28 @@ impl AnswerLog {
         self.len() == 0
     }
 
+    /// The estimated bytes held ([`Answer::bytes`] summed).
+    pub fn bytes(&self) -> usize {
+        self.0.borrow().bytes
+    }
+
     fn get(&self, cycle: u32) -> Option<Answer> {
-        self.0.borrow().get(cycle as usize).cloned()
+        self.0.borrow().answers.get(cycle as usize).cloned()
+    }
+
+    /// Appends `answer`, or refuses it when the log would pass `limit` bytes.
+    fn push(&self, answer: Answer, limit: usize) -> Result<(), ExternalError> {
+        let mut log = self.0.borrow_mut();
+        let bytes = answer.bytes();
+        if log.bytes + bytes > limit {
+            return Err(ExternalError::LogFull {
+                cycles: log.answers.len(),
+                limit,
+            });
+        }
+        log.bytes += bytes;
+        log.answers.push(answer);
+        Ok(())
     }
 }
 
@@ -82,6 +142,13 @@ pub enum ExternalError {
     NotPending(usize),
     /// A drawing command is malformed or over a limit (the message says which).
     Draw(String),
+    /// The robot's answer log is full ([`MAX_LOG_BYTES`]): the run cannot go on.
+    LogFull {
+        /// Cycles answered and logged.
+        cycles: usize,
+        /// The log's limit in bytes.
+        limit: usize,
+    },
 }
 
 impl std::fmt::Display for ExternalError {
@@ -95,6 +162,14 @@ impl std::fmt::Display for ExternalError {
                 write!(f, "robot {} has answered this cycle already", i + 1)
             }
             ExternalError::Draw(m) => f.write_str(m),
+            ExternalError::LogFull { cycles, limit } => write!(
+                f,
+                "the run's answer log is full after {cycles} answered cycles ({} MB, its \
+                 limit: time travel re-simulates every answer, so none is dropped); the agent \
+                 was stopped here. Draw less per cycle (draw.clear() and redraw only what \
+                 changed) for a longer run",
+                limit >> 20
+            ),
         }
     }
 }
@@ -224,7 +299,8 @@ impl Session {
         check_drawing(slot.drawing.len(), &draw)?;
         let answer = Answer { actions, draw };
         if let Some(ext) = slot.external.as_mut() {
-            ext.log.0.borrow_mut().push(answer.clone());
+            ext.log
+                .push(answer.clone(), self.options.answer_log_bytes)?;
             ext.answered = true;
         }
         slot.apply_answer(&mut self.sim, cycle, answer, record_io, &mut self.events);

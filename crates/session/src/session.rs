@@ -36,6 +36,10 @@ pub struct SessionOptions {
     /// not grow with its length (the CLI keeps it only for `run --events`, and then drains it
     /// to the file every cycle with [`Session::take_events`]).
     pub record_events: bool,
+    /// Most bytes of each external robot's answer log (default
+    /// [`crate::external::MAX_LOG_BYTES`]); an answer past it is refused
+    /// ([`crate::ExternalError::LogFull`]).
+    pub answer_log_bytes: usize,
 }
 
 impl Default for SessionOptions {
@@ -46,6 +50,7 @@ impl Default for SessionOptions {
             record_io: false,
             max_cycles: None,
             record_events: true,
+            answer_log_bytes: crate::external::MAX_LOG_BYTES,
         }
     }
 }

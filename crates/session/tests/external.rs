@@ -228,3 +228,53 @@ fn bad_drawings_and_answers_are_refused_with_a_reason() {
     );
     assert!(built_in.pending_measures(0).is_none());
 }
+
+#[test]
+fn the_answer_log_is_capped_and_says_so() {
+    // A log of 40 answers' worth: the 41st answer is refused, nothing of it applied.
+    let one = rato_session::Answer {
+        actions: Actions::drive(0.1, 0.1),
+        draw: Vec::new(),
+    }
+    .bytes();
+    let options = SessionOptions {
+        answer_log_bytes: 40 * one,
+        ..SessionOptions::default()
+    };
+    let log = AnswerLog::default();
+    let mut s = external_session(options, log.clone());
+    for _ in 0..40 {
+        s.answer(0, Actions::drive(0.1, 0.1), Vec::new())
+            .expect("within the cap");
+        s.step();
+    }
+    let err = s
+        .answer(0, Actions::drive(0.1, 0.1), Vec::new())
+        .expect_err("over the cap");
+    assert_eq!(
+        err,
+        ExternalError::LogFull {
+            cycles: 40,
+            limit: 40 * one
+        }
+    );
+    assert!(
+        err.to_string()
+            .contains("answer log is full after 40 answered cycles"),
+        "{err}"
+    );
+    assert_eq!(log.len(), 40);
+    assert!(log.bytes() <= 40 * one);
+    // The pending cycle stays unanswered (nothing was queued): the robot keeps its command.
+    assert!(s.pending_measures(0).is_some());
+    // Drawing counts: a long line costs its points.
+    let line = rato_session::Answer {
+        actions: Actions::default(),
+        draw: vec![DrawCommand::Add(DrawShape::Line {
+            points: vec![Point::new(0.0, 0.0); 1000],
+            color: [0, 0, 0, 255],
+        })],
+    };
+    assert!(line.bytes() >= 1000 * std::mem::size_of::<Point>());
+    assert_eq!(rato_session::external::MAX_LOG_BYTES, 64 << 20);
+}
