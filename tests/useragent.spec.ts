@@ -4,7 +4,7 @@
 import { expect, test, type Page } from "@playwright/test";
 import { assertNoErrors, boot, labPixels, near } from "./helpers";
 
-const APP = "http://127.0.0.1:4173";
+const APP = `http://127.0.0.1:${process.env.RATO_TEST_PORT ?? 4173}`;
 
 async function open(page: Page, url = "/?speed=max"): Promise<ReturnType<typeof boot>> {
   await page.route((u) => !u.href.startsWith(APP) && !u.href.startsWith("blob:") && !u.href.startsWith("data:"), (r) => r.abort());

@@ -3,6 +3,7 @@
 // animation frame draws the latest snapshot and asks for the next, and drawing never changes
 // the run.
 import type { AgentPanel } from "./agent/panel";
+import type { RacePanel } from "./race/panel";
 import type { EditorHost } from "./editor/host";
 import { CoursePanel } from "./panels/course";
 import { Plot } from "./panels/plot";
@@ -31,6 +32,7 @@ import { Chrome } from "./ui/chrome";
 import { Zoom } from "./ui/zoom";
 import { isDeferred } from "./library/share";
 import type { Language } from "./user/api";
+import type { UserCode } from "./user/run";
 
 /** What Playwright and the console can read (never a way to change the run). */
 export interface TestHandle {
@@ -94,6 +96,8 @@ export class App implements EditorHost {
   private comparing = false;
   /** What was announced last of the run (state, outcome). */
   private said = { state: "", outcome: "" };
+  /** The race panel, loaded the first time it is opened (its own chunk). */
+  private racePanel: RacePanel | null = null;
   /** The agent panel, loaded with its editor the first time it is opened (its own chunk). */
   private agentPanel: AgentPanel | null = null;
   /** The user agent's labels over the canvas (the renderer draws its cells and lines). */
@@ -131,6 +135,7 @@ export class App implements EditorHost {
     this.layers = new LayerToggles(client.layers(), () => (this.dirty = true));
     this.drawingBit = client.layers().find(([n]) => n === "drawing")?.[1] ?? 0;
     byId("agent-panel").addEventListener("click", () => void this.panel().then((p) => p.toggle()));
+    byId("race-panel").addEventListener("click", () => void this.races().then((p) => p.toggle()));
     // A shared agent link (#agent=…) opens the panel with that agent.
     if (location.hash.startsWith("#agent=")) void this.panel().then((p) => p.open());
     sim.onUserError = (m) => {
@@ -463,6 +468,32 @@ export class App implements EditorHost {
     return this.agentPanel;
   }
 
+  /** The race panel (loads its chunk the first time). */
+  private async races(): Promise<RacePanel> {
+    if (!this.racePanel) {
+      const { RacePanel } = await import("./race/panel");
+      this.racePanel ??= new RacePanel({ agentNames: client.agentNames(), runRace: (a, g, u) => this.runRace(a, g, u) });
+    }
+    return this.racePanel;
+  }
+
+  /** Races `agents` on the current maze and seed (the race panel's Start). */
+  async runRace(agents: string[], ghosts: boolean, user: UserCode | undefined): Promise<boolean> {
+    if (this.controller.mode === "Editing") {
+      this.banner.show("finish editing the maze (Run this maze or Done) before starting a race");
+      return false;
+    }
+    const prev = this.sim.config;
+    if (prev.agent !== USER_AGENT) this.sim.fallback = prev.agent;
+    if (this.controller.mode === "Running") this.pause();
+    const config: RunConfig = { ...prev, agent: agents[0] ?? prev.agent, user, race: { agents, ghosts } };
+    const ok = user
+      ? await this.replace(this.sim.source, config, (e) => void this.panel().then((p) => p.showError(e instanceof Error ? e.message : String(e))))
+      : await this.replace(this.sim.source, config);
+    if (ok) this.play();
+    return ok;
+  }
+
   /** Runs the current maze and seed with the page's own agent (the agent panel's Run). */
   async runUser(language: Language, code: string): Promise<boolean> {
     if (this.controller.mode === "Editing") {
@@ -615,6 +646,8 @@ export class App implements EditorHost {
       return false;
     }
     this.ghosts.compared = snap.compare ? parseGhost(snap.compare.ghost) : null;
+    this.ghosts.racers = snap.raceGhosts?.map(parseGhost) ?? [];
+    this.racePanel?.show(snap.race);
     this.ghosts.draw((x, y) => this.renderer.labToCss(x, y));
     this.drawTexts(snap.texts);
     const t1 = performance.now();

@@ -13,16 +13,25 @@ pub const USER_AGENT: &str = "user";
 /// Length of [`Sim::user_measures`]' array.
 pub const MEASURES_LEN: usize = 15;
 
-/// An opaque simulation: one maze, one seed, one agent profile or [`USER_AGENT`] (robot 1
-/// only), on a timeline (keyframes in this module: any cycle of the run so far can be shown
-/// again). A user agent answers each cycle's [`Sim::user_measures`] with [`Sim::answer`]; its
-/// answers are logged, so going back in time re-simulates them.
+/// An opaque simulation: one maze, one seed, one agent profile or [`USER_AGENT`], on a
+/// timeline (keyframes in this module: any cycle of the run so far can be shown again). A user
+/// agent answers each cycle's [`Sim::user_measures`] with [`Sim::answer`]; its answers are
+/// logged, so going back in time re-simulates them.
+///
+/// A race ([`Sim::create_race`]) holds up to four agents (at most one of them the user's):
+/// robots 1..N of one lab, or — ghosts — the first agent on the main timeline and every other
+/// one alone on its own timeline from the same start, all stepped and shown at the same cycle.
 #[wasm_bindgen]
 pub struct Sim {
     timeline: Timeline,
+    /// A ghost race's other runs (agents 2..N, each alone on the maze); empty otherwise.
+    ghosts: Vec<Timeline>,
     maze: Maze,
     seed: u64,
-    agent: String,
+    /// Every agent of the run (one unless it is a race).
+    agents: Vec<String>,
+    /// A race of independent runs (ghosts) rather than robots of one lab.
+    ghost_race: bool,
     max_cycles: Option<u32>,
     warnings: Vec<String>,
 }
@@ -39,17 +48,18 @@ fn flag(b: bool) -> f64 {
     }
 }
 
-/// The run's timeline: the session rebuilt from the maze, seed and agent name when needed.
+/// The run's timeline: the session (robots 1..N driven by `agents`, each a profile name or
+/// [`USER_AGENT`]) rebuilt from the maze, seed and agent names when needed.
 fn timeline(
     maze: &Maze,
     seed: u64,
-    agent: &str,
+    agents: &[String],
     max_cycles: Option<u32>,
 ) -> Result<Timeline, JsError> {
-    if agent != USER_AGENT {
+    for agent in agents.iter().filter(|a| *a != USER_AGENT) {
         rato_session::by_name(agent).map_err(js)?;
     }
-    let (maze, agent) = (maze.clone(), agent.to_string());
+    let (maze, agents) = (maze.clone(), agents.to_vec());
     // A user agent's answers, shared by every session the timeline rebuilds for this run.
     let log = AnswerLog::default();
     let build = move || {
@@ -57,15 +67,23 @@ fn timeline(
             max_cycles,
             ..SessionOptions::default()
         };
-        if agent == USER_AGENT {
-            let user = Participant::External {
-                name: USER_AGENT.into(),
-                spec: RobotSpec::default(),
-                log: log.clone(),
-            };
-            return Session::with_participants(maze.clone(), seed, vec![user], options);
+        let mut robots = Vec::with_capacity(agents.len());
+        for name in &agents {
+            robots.push(if name == USER_AGENT {
+                Participant::External {
+                    name: USER_AGENT.into(),
+                    spec: RobotSpec::default(),
+                    log: log.clone(),
+                }
+            } else {
+                Participant::Agent {
+                    name: name.clone(),
+                    agent: rato_session::by_name(name)
+                        .map_err(rato_session::SessionError::UnknownAgent)?,
+                }
+            });
         }
-        Session::from_names(maze.clone(), seed, &[agent.as_str()], options)
+        Session::with_participants(maze.clone(), seed, robots, options)
     };
     Timeline::new(
         Box::new(build),
@@ -73,6 +91,94 @@ fn timeline(
         Some(crate::live_bytes),
     )
     .map_err(js)
+}
+
+/// The text files of a maze as the page sends them: `(file name, text)`, grid and
+/// parameters optional.
+struct MazeFiles<'a> {
+    lab: (&'a str, &'a str),
+    grid: (Option<String>, Option<String>),
+    params: (Option<String>, Option<String>),
+}
+
+impl Sim {
+    fn build(
+        files: MazeFiles<'_>,
+        seed: u64,
+        agents: Vec<String>,
+        ghost_race: bool,
+        noise_scale: f64,
+    ) -> Result<Sim, JsError> {
+        let grid = files
+            .grid
+            .1
+            .as_deref()
+            .map(|t| (files.grid.0.as_deref().unwrap_or("grid.xml"), t));
+        let params = files
+            .params
+            .1
+            .as_deref()
+            .map(|t| (files.params.0.as_deref().unwrap_or("params.xml"), t));
+        let parsed = load_maze(files.lab.0, files.lab.1, grid, params)
+            .map_err(|e| JsError::new(&e.to_string()))?;
+        let mut maze = parsed.value;
+        maze.params = maze.params.with_noise_scale(noise_scale);
+        let warnings = parsed.warnings.iter().map(|w| w.to_string()).collect();
+        let starts = maze.grid.positions.len();
+        if agents.len() > 1 && !ghost_race && starts < agents.len() {
+            return Err(js(format!(
+                "{}: error: this maze's start grid has {starts} position{}: a race of {} robots \
+                 in one lab needs {} (race them as ghosts instead)",
+                files.grid.0.as_deref().unwrap_or(files.lab.0),
+                if starts == 1 { "" } else { "s" },
+                agents.len(),
+                agents.len()
+            )));
+        }
+        let mut sim = Sim {
+            timeline: timeline(&maze, seed, &agents[..1], None)?,
+            ghosts: Vec::new(),
+            maze,
+            seed,
+            agents,
+            ghost_race,
+            max_cycles: None,
+            warnings,
+        };
+        sim.rebuild()?;
+        Ok(sim)
+    }
+
+    /// New timelines from cycle 0 for the maze, seed and agents.
+    fn rebuild(&mut self) -> Result<(), JsError> {
+        let (maze, seed, max) = (&self.maze, self.seed, self.max_cycles);
+        if self.ghost_race {
+            self.timeline = timeline(maze, seed, &self.agents[..1], max)?;
+            self.ghosts = self.agents[1..]
+                .iter()
+                .map(|a| timeline(maze, seed, std::slice::from_ref(a), max))
+                .collect::<Result<_, _>>()?;
+        } else {
+            self.timeline = timeline(maze, seed, &self.agents, max)?;
+            self.ghosts.clear();
+        }
+        Ok(())
+    }
+
+    /// Every timeline of the run: the main one, then a ghost race's others.
+    fn runs(&self) -> impl Iterator<Item = &Timeline> {
+        std::iter::once(&self.timeline).chain(self.ghosts.iter())
+    }
+
+    /// The timeline and robot index of the user agent, if the run has one.
+    fn user_run(&mut self) -> Option<(&mut Timeline, usize)> {
+        let i = self.agents.iter().position(|a| a == USER_AGENT)?;
+        match (self.ghost_race, i) {
+            (false, _) => Some((&mut self.timeline, i)),
+            (true, 0) => Some((&mut self.timeline, 0)),
+            (true, _) => self.ghosts.get_mut(i - 1).map(|t| (t, 0)),
+        }
+    }
 }
 
 #[wasm_bindgen]
@@ -92,25 +198,50 @@ impl Sim {
         agent: &str,
         noise_scale: f64,
     ) -> Result<Sim, JsError> {
-        let grid = grid_text
-            .as_deref()
-            .map(|t| (grid_file.as_deref().unwrap_or("grid.xml"), t));
-        let params = params_text
-            .as_deref()
-            .map(|t| (params_file.as_deref().unwrap_or("params.xml"), t));
-        let parsed = load_maze(lab_file, lab_text, grid, params)
-            .map_err(|e| JsError::new(&e.to_string()))?;
-        let mut maze = parsed.value;
-        maze.params = maze.params.with_noise_scale(noise_scale);
-        let warnings = parsed.warnings.iter().map(|w| w.to_string()).collect();
-        Ok(Sim {
-            timeline: timeline(&maze, seed, agent, None)?,
-            maze,
-            seed,
-            agent: agent.to_string(),
-            max_cycles: None,
-            warnings,
-        })
+        let files = MazeFiles {
+            lab: (lab_file, lab_text),
+            grid: (grid_file, grid_text),
+            params: (params_file, params_text),
+        };
+        Sim::build(files, seed, vec![agent.to_string()], false, noise_scale)
+    }
+
+    /// Creates a race of `agents` (2 to 4 profile names, at most one [`USER_AGENT`]) on one
+    /// maze and seed: robots 1..N of one lab (the maze's grid needs N start positions), or
+    /// with `ghosts` independent runs from start 1 shown together (agent 1 drawn as the run,
+    /// the others by [`Sim::race_ghost`]). Otherwise as [`Sim::create`].
+    #[allow(clippy::too_many_arguments)]
+    #[wasm_bindgen(js_name = createRace)]
+    pub fn create_race(
+        lab_file: &str,
+        lab_text: &str,
+        grid_file: Option<String>,
+        grid_text: Option<String>,
+        params_file: Option<String>,
+        params_text: Option<String>,
+        seed: u64,
+        agents: Vec<String>,
+        ghosts: bool,
+        noise_scale: f64,
+    ) -> Result<Sim, JsError> {
+        if agents.len() < 2 || agents.len() > rato_session::MAX_RACERS {
+            return Err(js(format!(
+                "a race needs 2 to {} agents (got {})",
+                rato_session::MAX_RACERS,
+                agents.len()
+            )));
+        }
+        if agents.iter().filter(|a| *a == USER_AGENT).count() > 1 {
+            return Err(js(
+                "a race can hold your own agent once (the page runs one user agent)",
+            ));
+        }
+        let files = MazeFiles {
+            lab: (lab_file, lab_text),
+            grid: (grid_file, grid_text),
+            params: (params_file, params_text),
+        };
+        Sim::build(files, seed, agents, ghosts, noise_scale)
     }
 
     /// Opens a `.ratorun` replay file: parses it (errors name the file and what is wrong),
@@ -120,11 +251,14 @@ impl Sim {
     pub fn from_run_file(file: &str, text: &str) -> Result<Sim, JsError> {
         let run = RunFile::parse(file, text).map_err(js)?;
         let maze = run.maze(file).map_err(js)?;
+        let agents = vec![run.agent.profile.clone()];
         let mut sim = Sim {
-            timeline: timeline(&maze, run.seed, &run.agent.profile, run.max_cycles)?,
+            timeline: timeline(&maze, run.seed, &agents, run.max_cycles)?,
+            ghosts: Vec::new(),
             maze,
             seed: run.seed,
-            agent: run.agent.profile.clone(),
+            agents,
+            ghost_race: false,
             max_cycles: run.max_cycles,
             warnings: Vec::new(),
         };
@@ -152,6 +286,19 @@ impl Sim {
     /// `noise` names the noise setting. The shown cycle stays.
     #[wasm_bindgen(js_name = runFile)]
     pub fn run_file(&mut self, noise: &str) -> Result<String, JsError> {
+        if self.agents.len() > 1 {
+            return Err(js(
+                "a race is not saved as a .ratorun: the format holds one agent's run (save each \
+                 agent's own run instead)",
+            ));
+        }
+        if self.agents.iter().any(|a| a == USER_AGENT) {
+            return Err(js(
+                "a run of your own agent is not saved as a .ratorun: the format names a built-in \
+                 agent profile to re-simulate, and your code cannot be re-run outside this page \
+                 (export the code with Export and share the maze and seed instead)",
+            ));
+        }
         let shown = self.timeline.session().time();
         let horizon = self.timeline.horizon();
         self.timeline.seek(horizon).map_err(js)?;
@@ -180,13 +327,30 @@ impl Sim {
     /// Runs up to `n` cycles from the shown one (fewer once the run is over); returns how many
     /// ran. From an earlier cycle this recomputes the (same) future.
     pub fn step(&mut self, n: u32) -> u32 {
-        self.timeline.step_n(n)
+        if self.ghosts.is_empty() {
+            return self.timeline.step_n(n);
+        }
+        // A ghost race: every run that is not over advances one cycle at a time, together.
+        let mut ran = 0;
+        while ran < n && !self.is_over() {
+            std::iter::once(&mut self.timeline)
+                .chain(self.ghosts.iter_mut())
+                .for_each(|t| {
+                    t.step_n(1);
+                });
+            ran += 1;
+        }
+        ran
     }
 
     /// Shows cycle `cycle` of the run so far (clamped to the furthest cycle computed):
     /// restores the last keyframe before it and re-simulates the rest. Returns the cycle.
     pub fn seek(&mut self, cycle: u32) -> Result<u32, JsError> {
-        self.timeline.seek(cycle).map_err(js)
+        for g in &mut self.ghosts {
+            g.seek(cycle).map_err(js)?;
+        }
+        self.timeline.seek(cycle).map_err(js)?;
+        Ok(self.cycle())
     }
 
     /// Sets the keyframe budget in bytes (default 64 MB); 0 keeps none (the worker's
@@ -198,35 +362,17 @@ impl Sim {
         } else {
             0
         };
-        self.timeline.set_budget(bytes);
+        // A ghost race shares the budget among its runs.
+        let share = bytes / (1 + self.ghosts.len());
+        self.timeline.set_budget(share);
+        self.ghosts.iter_mut().for_each(|g| g.set_budget(share));
     }
 
     /// Robot 1 as a ghost overlay draws it, flattened: `[x, y, heading, n, x0, y0, …]` (the
     /// true pose, then the trail's n points), then `m` and per planned path `[kind, k, x0, y0,
     /// …]` (kind: 0 exploration, 1 known, 2 unknown, 3 return, 4 shortest); lab units.
     pub fn ghost(&self) -> Float64Array {
-        use rato_types::PathKind;
-        let f = self.timeline.session().frame();
-        let mut v = Vec::new();
-        if let Some(r) = f.robots.first() {
-            v.extend([r.pose.x, r.pose.y, r.pose.heading, r.trail.len() as f64]);
-            r.trail.iter().for_each(|p| v.extend([p.x, p.y]));
-        } else {
-            v.extend([f64::NAN, f64::NAN, f64::NAN, 0.0]);
-        }
-        v.push(f.paths.len() as f64);
-        for p in &f.paths {
-            let kind = match p.kind {
-                PathKind::Exploration => 0.0,
-                PathKind::Known => 1.0,
-                PathKind::Unknown => 2.0,
-                PathKind::Return => 3.0,
-                PathKind::Shortest => 4.0,
-            };
-            v.extend([kind, p.points.len() as f64]);
-            p.points.iter().for_each(|q| v.extend([q.x, q.y]));
-        }
-        Float64Array::from(&v[..])
+        ghost_of(self.timeline.session())
     }
 
     /// The statistics of robot 1 at the furthest cycle computed, as `ratolab run --json` gives
@@ -245,9 +391,9 @@ impl Sim {
             .map_err(js)
     }
 
-    /// The furthest cycle computed.
+    /// The furthest cycle computed (of any run of a race).
     pub fn horizon(&self) -> u32 {
-        self.timeline.horizon()
+        self.runs().map(Timeline::horizon).max().unwrap_or(0)
     }
 
     /// Number of events of the run so far.
@@ -284,8 +430,7 @@ impl Sim {
 
     /// Restarts the same maze, seed and agent from cycle 0 (a new timeline).
     pub fn reset(&mut self) -> Result<(), JsError> {
-        self.timeline = timeline(&self.maze, self.seed, &self.agent, self.max_cycles)?;
-        Ok(())
+        self.rebuild()
     }
 
     /// Sets the scoring mode (0 competitive, 1 C1 control, 2 C2 mapping, 3 C3/C4 planning) and
@@ -316,15 +461,17 @@ impl Sim {
             .map(|r| r.text())
     }
 
-    /// The current cycle.
+    /// The current cycle (of a ghost race: the latest of its runs, which end at their own
+    /// cycles).
     pub fn cycle(&self) -> u32 {
-        self.timeline.session().time()
+        self.runs().map(|t| t.session().time()).max().unwrap_or(0)
     }
 
-    /// Whether the run is over (SimTime reached or the robot finished).
+    /// Whether the run is over (SimTime reached or every robot finished; a ghost race: every
+    /// run).
     #[wasm_bindgen(js_name = isOver)]
     pub fn is_over(&self) -> bool {
-        self.timeline.session().is_over()
+        self.runs().all(|t| t.session().is_over())
     }
 
     /// The seed (as a BigInt).
@@ -332,9 +479,41 @@ impl Sim {
         self.seed
     }
 
-    /// The agent profile name.
+    /// The agent profile name (a race's first agent).
     pub fn agent(&self) -> String {
-        self.agent.clone()
+        self.agents[0].clone()
+    }
+
+    /// The race's results table at the shown cycle: one row per agent (`lane`, the `ratolab
+    /// run --json` fields, `return_ratio`, `winner` once the race is over), plain objects;
+    /// `undefined` for a run that is not a race.
+    #[wasm_bindgen(js_name = raceResults)]
+    pub fn race_results(&self) -> Result<JsValue, JsError> {
+        if self.agents.len() < 2 {
+            return Ok(JsValue::UNDEFINED);
+        }
+        let stats: Vec<_> = self.runs().flat_map(|t| t.session().run_stats()).collect();
+        let rows =
+            rato_session::race::results(stats, self.maze.params.scoring_mode, self.is_over());
+        use serde::Serialize;
+        rows.serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+            .map_err(js)
+    }
+
+    /// How many ghost runs a ghost race shows besides the main one (0 otherwise).
+    #[wasm_bindgen(js_name = raceGhostCount)]
+    pub fn race_ghost_count(&self) -> usize {
+        self.ghosts.len()
+    }
+
+    /// Ghost run `index` (0-based: agent 2 is ghost 0) at the shown cycle, flattened as
+    /// [`Sim::ghost`] gives it; empty for no such ghost.
+    #[wasm_bindgen(js_name = raceGhost)]
+    pub fn race_ghost(&self, index: usize) -> Float64Array {
+        self.ghosts.get(index).map_or_else(
+            || Float64Array::new_with_length(0),
+            |g| ghost_of(g.session()),
+        )
     }
 
     /// The lab's name.
@@ -406,8 +585,9 @@ impl Sim {
     /// collision, gps_x, gps_y, start, stop, visiting_led, returning_led, end_led]`; NaN where
     /// not sent, booleans as 0 / 1.
     #[wasm_bindgen(js_name = userMeasures)]
-    pub fn user_measures(&self) -> Option<Float64Array> {
-        let m = self.timeline.session().pending_measures(0)?;
+    pub fn user_measures(&mut self) -> Option<Float64Array> {
+        let (t, i) = self.user_run()?;
+        let m = t.session().pending_measures(i)?;
         let opt = |v: Option<f64>| v.unwrap_or(f64::NAN);
         let mut v = [f64::NAN; MEASURES_LEN];
         v[0] = f64::from(m.time);
@@ -454,7 +634,10 @@ impl Sim {
         } else {
             serde_wasm_bindgen::from_value(draw).map_err(|e| js(format!("draw: {e}")))?
         };
-        self.timeline.answer(0, actions, draw).map_err(js)
+        let (t, i) = self
+            .user_run()
+            .ok_or_else(|| js("this run has no user agent"))?;
+        t.answer(i, actions, draw).map_err(js)
     }
 
     /// The labels user agents drew, lab frame: `[{text: {x, y, text, color}}, …]` (the page
@@ -470,4 +653,30 @@ impl Sim {
             .collect();
         serde_wasm_bindgen::to_value(&texts).map_err(js)
     }
+}
+
+/// Robot 1 of `session` flattened for the ghost overlay (see [`Sim::ghost`]).
+fn ghost_of(session: &Session) -> Float64Array {
+    use rato_types::PathKind;
+    let f = session.frame();
+    let mut v = Vec::new();
+    if let Some(r) = f.robots.first() {
+        v.extend([r.pose.x, r.pose.y, r.pose.heading, r.trail.len() as f64]);
+        r.trail.iter().for_each(|p| v.extend([p.x, p.y]));
+    } else {
+        v.extend([f64::NAN, f64::NAN, f64::NAN, 0.0]);
+    }
+    v.push(f.paths.len() as f64);
+    for p in &f.paths {
+        let kind = match p.kind {
+            PathKind::Exploration => 0.0,
+            PathKind::Known => 1.0,
+            PathKind::Unknown => 2.0,
+            PathKind::Return => 3.0,
+            PathKind::Shortest => 4.0,
+        };
+        v.extend([kind, p.points.len() as f64]);
+        p.points.iter().for_each(|q| v.extend([q.x, q.y]));
+    }
+    Float64Array::from(&v[..])
 }

@@ -90,8 +90,26 @@ export interface RunConfig {
   noise: number;
   /** Scoring mode 0–3 over the maze's own (its preset's, else its parameters'); null: keep. */
   scoring?: number | null;
-  /** The user agent's code when `agent` is {@link USER_AGENT}. */
+  /** The user agent's code when `agent` (or one of `race.agents`) is {@link USER_AGENT}. */
   user?: { language: "javascript" | "python"; code: string } | undefined;
+  /** A race: 2–4 agents (profiles, at most one {@link USER_AGENT}); `agent` is the first. */
+  race?: { agents: string[]; ghosts: boolean } | undefined;
+}
+
+/** Whether a run of `config` needs the page's own agent. */
+export function usesUser(config: RunConfig): boolean {
+  return config.agent === USER_AGENT || (config.race?.agents.includes(USER_AGENT) ?? false);
+}
+
+/** One line of a race's results table (mirrors rato_session::race::RaceRow). */
+export interface RaceRow extends RunStats {
+  /** Grid position in one lab, or the racer's number among ghosts. */
+  lane: number;
+  return_cycles: number | null;
+  return_cycles_lower_bound: number | null;
+  return_ratio: number | null;
+  /** The best of the race, once it is over. */
+  winner: boolean;
 }
 
 /** The agent name of a run driven by the page's own agent (rato_wasm::sim::USER_AGENT). */
@@ -159,17 +177,10 @@ export class SimHandle {
   /** Builds a run; throws an Error whose message is the located diagnostic. */
   static create(source: MazeSource, config: RunConfig): SimHandle {
     const seed = BigInt(Math.max(0, Math.floor(config.seed)));
-    const inner = wasm.Sim.create(
-      source.lab.file,
-      source.lab.text,
-      source.grid?.file,
-      source.grid?.text,
-      source.params?.file,
-      source.params?.text,
-      seed,
-      config.agent,
-      config.noise,
-    );
+    const files = [source.lab.file, source.lab.text, source.grid?.file, source.grid?.text, source.params?.file, source.params?.text] as const;
+    const inner = config.race
+      ? wasm.Sim.createRace(...files, seed, config.race.agents, config.race.ghosts, config.noise)
+      : wasm.Sim.create(...files, seed, config.agent, config.noise);
     const scoring = config.scoring ?? source.scoring;
     if (scoring !== undefined && scoring !== null) {
       try {
@@ -210,6 +221,15 @@ export class SimHandle {
   /** Robot 1's pose, trail and planned paths, flattened for the ghost overlay (`Sim.ghost`). */
   ghost(): Float64Array {
     return this.inner.ghost();
+  }
+  /** A race's results at the shown cycle (one row per agent), or null for a single run. */
+  raceResults(): RaceRow[] | null {
+    return (this.inner.raceResults() as RaceRow[] | undefined) ?? null;
+  }
+  /** A ghost race's other runs at the shown cycle, each flattened as {@link ghost}. */
+  raceGhosts(): Float64Array[] {
+    const n = this.inner.raceGhostCount();
+    return Array.from({ length: n }, (_, i) => this.inner.raceGhost(i));
   }
   /** Robot 1's statistics at the furthest cycle computed (`ratolab run --json`'s fields). */
   finalStats(): RunStats {

@@ -1,7 +1,7 @@
 // The messages between the app (main thread) and the simulation worker (sim.worker.ts). The
 // worker owns the run; the app sends commands and asks for at most one snapshot per animation
 // frame, so no message ever queues up unboundedly. Typed arrays travel as transferables.
-import type { DrawnText, MazeSource, RunConfig, RunStats, Summary } from "./client";
+import type { DrawnText, MazeSource, RaceRow, RunConfig, RunStats, Summary } from "./client";
 import type { Speed } from "./scheduler";
 
 /** Everything the app shows of a run at one moment (the latest one the worker had). */
@@ -33,6 +33,10 @@ export interface Snapshot {
   seekMs: number;
   /** Labels the user agent drew (the page draws text over the canvas). */
   texts: DrawnText[];
+  /** A race's results table at this cycle (one row per agent); absent for a single run. */
+  race?: RaceRow[];
+  /** A ghost race's other runs at this cycle (`Sim.raceGhost`), drawn over the view. */
+  raceGhosts?: Float64Array[];
   /** The compared run (a second replay of the same maze) at the same cycle, if one is loaded. */
   compare?: { cycle: number; ghost: Float64Array };
 }

@@ -1,7 +1,7 @@
 // The app's handle on the simulation worker (sim.worker.ts): sends commands, resolves their
 // replies, keeps the latest snapshot and the current run's fixed facts, and asks for at most one
 // snapshot at a time. Everything the panels and tests read comes from here, synchronously.
-import { USER_AGENT, type MazeSource, type RunConfig } from "./client";
+import { usesUser, type MazeSource, type RunConfig } from "./client";
 import type { CompareStats, Reply, Request, RunInfo, Snapshot, TimelineEvent } from "./protocol";
 import type { Speed } from "./scheduler";
 
@@ -81,7 +81,7 @@ export class RemoteSim {
 
   /** Replaces the run; rejects with the located error and keeps the old run. */
   async create(source: MazeSource, config: RunConfig): Promise<void> {
-    this.starting = config.agent === USER_AGENT;
+    this.starting = usesUser(config);
     try {
       const r = await this.request({ type: "create", source, config });
       if (!r.info) throw new Error("the worker sent no run info");
@@ -95,7 +95,7 @@ export class RemoteSim {
 
   /** Whether the current run (or the one being built) is driven by the user agent. */
   private userActive(): boolean {
-    return this.config?.agent === USER_AGENT || this.starting;
+    return (this.config !== undefined && usesUser(this.config)) || this.starting;
   }
 
   /** Checks that a user agent's worker still answers; replaces it when it is stuck. */
@@ -127,7 +127,7 @@ export class RemoteSim {
     this.sent = 0; // the new worker counts its commands from 0
     this.spawn();
     this.lastHeard = performance.now();
-    const config: RunConfig = { ...this.config, agent: this.fallback, user: undefined };
+    const config: RunConfig = { ...this.config, agent: this.fallback, user: undefined, race: undefined };
     try {
       if (!this.module) throw new Error("no compiled module");
       await this.request({ type: "init", module: this.module });

@@ -3,7 +3,7 @@
 // requests (sim/protocol.ts) with snapshots. It never draws; the main thread renders the
 // latest snapshot, so simulating and drawing overlap on two cores.
 import type { UserRun } from "../user/run";
-import { agentNames, hasPanicked, loadCompiled, SimHandle, USER_AGENT, type MazeSource, type RunConfig } from "./client";
+import { agentNames, hasPanicked, loadCompiled, SimHandle, USER_AGENT, usesUser, type MazeSource, type RunConfig } from "./client";
 import type { CompareStats, KeyframeInfo, Reply, Request, RunInfo, Snapshot, TimelineEvent } from "./protocol";
 import { Scheduler, tickAsync } from "./scheduler";
 
@@ -110,6 +110,11 @@ function snapshot(): Snapshot {
     seekMs: lastSeekMs,
     texts: user ? s.drawnTexts() : [],
   };
+  const race = s.raceResults();
+  if (race) {
+    snap.race = race;
+    snap.raceGhosts = s.raceGhosts();
+  }
   if (compared) {
     compared.seek(s.cycle);
     snap.compare = { cycle: compared.cycle, ghost: compared.ghost() };
@@ -124,6 +129,7 @@ function post(reply: Reply): void {
   if ("snapshot" in reply && reply.snapshot) {
     transfer.push(reply.snapshot.frame.buffer, reply.snapshot.history.buffer);
     if (reply.snapshot.compare) transfer.push(reply.snapshot.compare.ghost.buffer);
+    reply.snapshot.raceGhosts?.forEach((g) => transfer.push(g.buffer));
   }
   if ("info" in reply && reply.info) transfer.push(reply.info.walls.buffer);
   if ("ghost" in reply && reply.ghost) transfer.push(reply.ghost.buffer);
@@ -166,7 +172,10 @@ async function loopAsync(s: SimHandle, u: UserRun, dt: number): Promise<void> {
   const t0 = performance.now();
   ticking = true;
   try {
-    ran += await tickAsync(scheduler, dt, (n) => u.stepAsync(s, n));
+    // Not `ran += await …`: that would add to the value read before the await, undoing a
+    // snapshot's reset of `ran` meanwhile (the cycles would be counted twice).
+    const n = await tickAsync(scheduler, dt, (k) => u.stepAsync(s, k));
+    ran += n;
   } catch (err) {
     return failed(err, null);
   } finally {
@@ -226,7 +235,7 @@ async function handle(req: Request): Promise<Payload | undefined> {
     case "create": {
       const next = SimHandle.create(req.source, req.config); // throws the located error
       let nextUser: UserRun | null = null;
-      if (req.config.agent === USER_AGENT) {
+      if (usesUser(req.config)) {
         try {
           nextUser = await userRun(next, req.config); // the located error of the user's code
         } catch (e) {
@@ -239,8 +248,9 @@ async function handle(req: Request): Promise<Payload | undefined> {
       const info = install(next);
       if (!warmedUp) {
         warmedUp = true;
-        const builtIn = req.config.agent === USER_AGENT ? (agentNames()[0] ?? "paper") : req.config.agent;
-        startWarmUp(req.source, { ...req.config, agent: builtIn, user: undefined });
+        const first = req.config.race?.agents.find((a) => a !== USER_AGENT) ?? req.config.agent;
+        const builtIn = first === USER_AGENT ? (agentNames()[0] ?? "paper") : first;
+        startWarmUp(req.source, { ...req.config, agent: builtIn, user: undefined, race: undefined });
       }
       return { info, snapshot: snapshot() };
     }
@@ -304,7 +314,8 @@ async function handle(req: Request): Promise<Payload | undefined> {
       const n = Math.max(1, Math.floor(req.n));
       const t0 = performance.now();
       try {
-        ran += user ? await user.stepAsync(s, n) : s.step(n);
+        const done = user ? await user.stepAsync(s, n) : s.step(n);
+        ran += done;
       } finally {
         simMs += performance.now() - t0;
       }

@@ -4,6 +4,7 @@
 // the worker sent (`Sim.ghost`), never touches the run.
 import type { RunStats } from "../sim/client";
 import type { CompareStats } from "../sim/protocol";
+import { RACER_COLOURS } from "../race/colours";
 import { byId, h, observeCssSize } from "../ui/dom";
 
 /** Lab → CSS px of the maze view (the renderer's last frame), or null before one. */
@@ -43,6 +44,8 @@ export class GhostOverlay {
   private css = { w: 0, h: 0 };
   pinned: { cycle: number; ghost: Ghost } | null = null;
   compared: Ghost | null = null;
+  /** A ghost race's other runs (lanes 2…), each in its lane's colour. */
+  racers: (Ghost | null)[] = [];
 
   constructor() {
     observeCssSize(this.canvas, (w, h) => (this.css = { w, h }));
@@ -61,7 +64,7 @@ export class GhostOverlay {
     }
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.clearRect(0, 0, w, hgt);
-    if (!this.pinned && !this.compared) return;
+    if (!this.pinned && !this.compared && this.racers.length === 0) return;
     // The view is affine in lab coordinates: three points give the whole mapping.
     const o = toCss(0, 0);
     const ex = toCss(1, 0);
@@ -71,6 +74,7 @@ export class GhostOverlay {
     const unit = Math.hypot(ex[0] - o[0], ex[1] - o[1]) * dpr; // device px per lab unit
     if (this.pinned) this.drawGhost(ctx, this.pinned.ghost, PIN, unit);
     if (this.compared) this.drawGhost(ctx, this.compared, COMPARE, unit);
+    this.racers.forEach((g, i) => g && this.drawGhost(ctx, g, RACER_COLOURS[i + 1] ?? COMPARE, unit));
   }
 
   private drawGhost(ctx: CanvasRenderingContext2D, g: Ghost, colour: string, unit: number): void {
