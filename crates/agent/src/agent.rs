@@ -6,12 +6,15 @@
 //! compass is absolute). CiberRato never tells it its start pose; its debug view is in that
 //! frame too, and the session moves it into the lab frame.
 
-use rato_types::{Actions, Agent, AgentDebug, AgentStatus, Measures, Pose, RobotSpec, SimParams};
+use rato_types::{
+    Actions, Agent, AgentDebug, AgentStatus, CourseOutput, Measures, Pose, RobotSpec, SimParams,
+};
 
 use crate::behaviour::{self, Ctx, Drive, Leds, Mode, Search};
 use crate::belief::Belief;
 use crate::config::AgentConfig;
 use crate::controller::{clip, reverse_reflex};
+use crate::course::Challenge;
 use crate::occupancy::OccupancyGrid;
 use crate::planner::Planner;
 use crate::sensing::{Percept, Senses, BACK, FRONT};
@@ -26,6 +29,8 @@ pub struct PathfinderAgent {
     pub(crate) planner: Planner,
     pub(crate) mode: Mode,
     pub(crate) drive: Drive,
+    /// The course challenge of this run (from the scoring mode given to `start`), if any.
+    pub(crate) challenge: Option<Challenge>,
 }
 
 impl PathfinderAgent {
@@ -40,6 +45,7 @@ impl PathfinderAgent {
             planner: Planner::default(),
             mode: Mode::Stopped,
             drive: Drive::default(),
+            challenge: None,
             config,
         }
     }
@@ -93,6 +99,7 @@ impl Agent for PathfinderAgent {
 
     fn start(&mut self, params: &SimParams) {
         self.belief.sim_time = params.sim_time;
+        self.challenge = Challenge::of(&self.config, params.scoring_mode);
     }
 
     fn step(&mut self, m: &Measures) -> Actions {
@@ -109,11 +116,13 @@ impl Agent for PathfinderAgent {
 
         let mut leds = Leds::default();
         let mode = std::mem::take(&mut self.mode);
+        let challenge = self.challenge;
         let (mode, (mut l, mut r)) = self.with_ctx(&p, &mut leds, |cx| {
             let mode = match mode {
-                Mode::Stopped if p.start_button || p.time > 0 => {
-                    cx.enter(Mode::ExploringObjective(Search::default()))
-                }
+                Mode::Stopped if p.start_button || p.time > 0 => match challenge {
+                    Some(ch) => cx.enter(behaviour::course::first_mode(ch, cx.c)),
+                    None => cx.enter(Mode::ExploringObjective(Search::default())),
+                },
                 m => m,
             };
             behaviour::decide(mode, cx)
@@ -147,6 +156,20 @@ impl Agent for PathfinderAgent {
 
     fn debug(&self) -> Option<AgentDebug> {
         Some(crate::debug_view::build(self))
+    }
+
+    fn course_output(&self) -> Option<CourseOutput> {
+        let run = match &self.mode {
+            Mode::CourseExploring(r) | Mode::CourseTour(r) | Mode::CourseDone(r) => Some(&**r),
+            _ => None,
+        };
+        let challenge = self.challenge?;
+        Some(crate::course::output(
+            challenge,
+            run,
+            &self.belief.grid,
+            &self.config,
+        ))
     }
 
     fn status(&self) -> Option<AgentStatus> {

@@ -81,6 +81,33 @@ pub struct AgentConfig {
     pub guards: GuardConfig,
     /// Ground coverage (the ground sensor's footprint).
     pub coverage: CoverageConfig,
+    /// The course challenges (scoring modes 2 and 3; [`crate::course`]).
+    pub course: CourseConfig,
+}
+
+/// The Aveiro course challenges ([`crate::course`]): in scoring mode 2 (C2) the agent maps
+/// every reachable cell and hands in its map; in mode 3 (C3/C4) it also finds the targets and
+/// drives and hands in the shortest closed tour through them. Other modes are unaffected.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CourseConfig {
+    /// Whether the agent takes part. Default false (paper, tuned: the 2016 agent); `swift`
+    /// true.
+    pub enabled: bool,
+    /// Columns of the `mapping.out` it writes (4 · cells − 1: 55 for the course's 14-cell-wide
+    /// labs; CiberRato tells an agent nothing about the lab's size).
+    pub map_width: usize,
+    /// Rows of the `mapping.out` (27 for the course's 7-cell-high labs).
+    pub map_height: usize,
+}
+
+impl Default for CourseConfig {
+    fn default() -> Self {
+        Self {
+            enabled: false,
+            map_width: 55,
+            map_height: 27,
+        }
+    }
 }
 
 /// The IR sensors and their filters.
@@ -462,6 +489,7 @@ impl AgentConfig {
         c.control.pursuit = Some(crate::pursuit::PursuitConfig::default());
         c.control.home_reached = 0.5;
         c.guards.contact_guard = Some((20, 4));
+        c.course.enabled = true;
         c
     }
 

@@ -86,6 +86,7 @@ pub mod belief;
 pub mod config;
 pub mod controller;
 pub mod correction;
+pub mod course;
 mod debug_view;
 pub mod flood_fill;
 pub mod lattice;

@@ -185,19 +185,25 @@ fn run_course_out_writes_the_reference_and_says_when_the_agent_hands_in_nothing(
     );
     let dir = tmp("course-out");
     let dir_s = dir.display().to_string();
-    let o = ratolab(&[
-        "run",
-        "--lab",
-        &lab,
-        "--grid",
-        &grid,
-        "--scoring",
-        "2",
-        "--max-cycles",
-        "3",
-        "--course-out",
-        &dir_s,
-    ]);
+    let run = |agent: &str| {
+        ratolab(&[
+            "run",
+            "--lab",
+            &lab,
+            "--grid",
+            &grid,
+            "--scoring",
+            "2",
+            "--max-cycles",
+            "3",
+            "--agent",
+            agent,
+            "--course-out",
+            &dir_s,
+        ])
+    };
+    // The 2016 profile takes no part in the course challenges: said, not scored.
+    let o = run("paper");
     assert!(o.status.success(), "{}", err(&o));
     let reference = ratolab(&[
         "score",
@@ -213,9 +219,36 @@ fn run_course_out_writes_the_reference_and_says_when_the_agent_hands_in_nothing(
         std::fs::read_to_string(dir.join("mapping.out")).unwrap(),
         out(&reference)
     );
-    // The pathfinder has no course output yet (issue 15 item 4): said, not scored.
     assert!(
         err(&o).contains("the agent handed in no map"),
+        "{}",
+        err(&o)
+    );
+    // swift hands in its map so far (3 cycles: the start cell's surroundings), scored as
+    // `ratolab score mapping` scores the file.
+    let o = run("swift");
+    assert!(o.status.success(), "{}", err(&o));
+    let map = dir.join("agent-map.out");
+    let text = std::fs::read_to_string(&map).unwrap();
+    assert_eq!(text.lines().count(), 27);
+    assert!(text.lines().all(|l| l.chars().count() == 55));
+    assert_eq!(
+        text.lines().nth(13).and_then(|l| l.chars().nth(27)),
+        Some('I')
+    );
+    let scored = ratolab(&[
+        "score",
+        "mapping",
+        "--lab",
+        &lab,
+        "--grid",
+        &grid,
+        &map.display().to_string(),
+    ]);
+    let line = out(&scored).lines().next().unwrap_or_default().to_string();
+    assert!(line.starts_with("mapping score:"), "{line}");
+    assert!(
+        err(&o).contains(&format!("course: {line} (")),
         "{}",
         err(&o)
     );

@@ -7,8 +7,10 @@
 //!   known-versus-unknown test, probes in place);
 //! - `returning`: the legs back to the target and home, PREPARE_TO_RETURN;
 //! - `guards`: the stuck, blocked-path and contact guards;
-//! - `drive`: the waypoint follower shared by all states.
+//! - `drive`: the waypoint follower shared by all states;
+//! - `course`: the course challenges' states (C2 mapping, C3/C4 planning; [`crate::course`]).
 
+pub(crate) mod course;
 mod drive;
 mod exploring;
 mod guards;
@@ -51,6 +53,12 @@ pub enum Mode {
     Finished,
     /// Nothing left to explore and no target found.
     TargetUnreachable,
+    /// Course challenge (C2–C4): exploring every reachable cell, noting the targets.
+    CourseExploring(Box<crate::course::CourseRun>),
+    /// Course challenge (C3/C4): driving home, then the shortest tour through the targets.
+    CourseTour(Box<crate::course::CourseRun>),
+    /// Course challenge: the map or tour is handed in.
+    CourseDone(Box<crate::course::CourseRun>),
 }
 
 /// EXPLORING_OBJECTIVE's data.
@@ -117,6 +125,9 @@ impl Mode {
             Mode::ReturnToStart(_) => AgentState::ReturnToStart,
             Mode::Finished => AgentState::Finished,
             Mode::TargetUnreachable => AgentState::TargetUnreachable,
+            Mode::CourseExploring(_) => AgentState::ExploringObjective,
+            Mode::CourseTour(_) => AgentState::ReturnToStart,
+            Mode::CourseDone(_) => AgentState::Finished,
         }
     }
 
@@ -125,6 +136,7 @@ impl Mode {
         match self {
             Mode::ExploringObjective(s) => s.probe,
             Mode::ExploringFinalPath(s) => s.probe,
+            Mode::CourseExploring(r) => r.search.probe,
             _ => None,
         }
     }
@@ -197,7 +209,9 @@ pub(crate) fn decide(mode: Mode, cx: &mut Ctx) -> (Mode, Cmd) {
         Mode::ReturnToObjective(l) => returning::to_objective(cx, l),
         Mode::PrepareToReturn(l) => returning::prepare(cx, l),
         Mode::ReturnToStart(l) => returning::to_start(cx, l),
-        m @ (Mode::Finished | Mode::TargetUnreachable) => {
+        Mode::CourseExploring(r) => course::exploring(cx, r),
+        Mode::CourseTour(r) => course::touring(cx, r),
+        m @ (Mode::Finished | Mode::TargetUnreachable | Mode::CourseDone(_)) => {
             cx.leds.end = Some(true);
             (m, STOP)
         }

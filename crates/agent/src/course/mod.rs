@@ -1,0 +1,148 @@
+//! The Aveiro course challenges (spec §9.4, §9.5), as options of the pathfinder
+//! ([`crate::config::CourseConfig`]): in scoring mode 2 (C2 mapping) it explores until nothing
+//! reachable is left unknown and hands in its own map ([`map`]); in scoring mode 3 (C3/C4
+//! planning) it also notes the cell of every target its ground sensor reports, then computes
+//! the shortest closed tour from the start through all of them on its own map ([`tour`]),
+//! drives it and hands in the path file. The behaviour states are in
+//! `behaviour::course`; everything here is pure and built from the agent's belief only.
+
+pub mod map;
+pub mod tour;
+
+use std::collections::BTreeMap;
+
+use rato_types::{CourseOutput, Point};
+
+use crate::behaviour::Search;
+use crate::config::AgentConfig;
+use crate::occupancy::OccupancyGrid;
+
+pub use map::{agent_map, AgentMap};
+pub use tour::{shortest_tour, Tour};
+
+/// Which challenge the agent takes part in, from the simulator's scoring mode.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Challenge {
+    /// C2, scoring mode 2: map every reachable cell.
+    Mapping,
+    /// C3 / C4, scoring mode 3: find the targets and the shortest closed tour through them.
+    Planning,
+}
+
+impl Challenge {
+    /// The challenge of `scoring_mode`, when the profile takes part (`None` otherwise).
+    pub fn of(config: &AgentConfig, scoring_mode: u32) -> Option<Self> {
+        if !config.course.enabled {
+            return None;
+        }
+        match scoring_mode {
+            2 => Some(Challenge::Mapping),
+            3 => Some(Challenge::Planning),
+            _ => None,
+        }
+    }
+}
+
+/// A course run's own data, carried by the course behaviour states.
+#[derive(Debug, Clone)]
+pub struct CourseRun {
+    /// The challenge.
+    pub challenge: Challenge,
+    /// The exploration's data (the EXPLORING_OBJECTIVE machinery is reused as it is).
+    pub search: Search,
+    /// The profile's constants with ground coverage off (the course targets fill a whole
+    /// maze cell, so driving over cell centres finds them).
+    pub explore_config: AgentConfig,
+    /// Ground-sensor reports: (target index, maze cell i, j) → cycles seen there.
+    pub votes: BTreeMap<(i32, i64, i64), u32>,
+    /// The map, once exploration is over.
+    pub map: Option<AgentMap>,
+    /// The tour, once computed (planning).
+    pub tour: Option<Tour>,
+}
+
+impl CourseRun {
+    /// A run of `challenge` by an agent with constants `config`.
+    pub fn new(challenge: Challenge, config: &AgentConfig) -> Self {
+        let mut explore_config = config.clone();
+        explore_config.coverage.enabled = false;
+        Self {
+            challenge,
+            search: Search::default(),
+            explore_config,
+            votes: BTreeMap::new(),
+            map: None,
+            tour: None,
+        }
+    }
+
+    /// Notes a ground-sensor report of target `index` with the robot at `robot`.
+    pub fn saw_target(&mut self, index: i32, robot: Point, square: f64) {
+        let cell = maze_cell(robot, square);
+        *self.votes.entry((index, cell.0, cell.1)).or_default() += 1;
+    }
+
+    /// Each reported target's cell (the one it was reported from most often), by index.
+    pub fn targets(&self) -> Vec<(i64, i64)> {
+        let mut best: BTreeMap<i32, ((i64, i64), u32)> = BTreeMap::new();
+        for (&(k, i, j), &n) in &self.votes {
+            let e = best.entry(k).or_insert(((i, j), 0));
+            if n > e.1 {
+                *e = ((i, j), n);
+            }
+        }
+        best.values().map(|&(c, _)| c).collect()
+    }
+}
+
+/// The maze cell (i, j) relative to the start of a point of the agent frame.
+pub fn maze_cell(p: Point, square: f64) -> (i64, i64) {
+    (
+        libm::round(p.x / square) as i64,
+        libm::round(p.y / square) as i64,
+    )
+}
+
+/// The agent's map now: the final one once exploration is over, else read off the grid.
+pub fn current_map(run: Option<&CourseRun>, grid: &OccupancyGrid, c: &AgentConfig) -> AgentMap {
+    match run.and_then(|r| r.map.clone()) {
+        Some(m) => m,
+        None => agent_map(
+            grid,
+            c.mapping.square_size,
+            c.course.map_width,
+            c.course.map_height,
+        ),
+    }
+}
+
+/// What the agent hands in for `challenge` now ([`rato_types::Agent::course_output`]): the
+/// map; or the tour's path file (before the tour is computed, the best tour through the
+/// targets found so far on the map so far).
+pub fn output(
+    challenge: Challenge,
+    run: Option<&CourseRun>,
+    grid: &OccupancyGrid,
+    c: &AgentConfig,
+) -> CourseOutput {
+    let square = c.mapping.square_size;
+    match challenge {
+        Challenge::Mapping => CourseOutput {
+            map: Some(current_map(run, grid, c).text()),
+            path: None,
+        },
+        Challenge::Planning => {
+            let path = match run.and_then(|r| r.tour.as_ref()) {
+                Some(t) => t.path_text(square),
+                None => {
+                    let targets = run.map(CourseRun::targets).unwrap_or_default();
+                    shortest_tour(&current_map(run, grid, c), &targets).path_text(square)
+                }
+            };
+            CourseOutput {
+                map: None,
+                path: Some(path),
+            }
+        }
+    }
+}
