@@ -88,7 +88,8 @@ pub struct AgentConfig {
 /// The Aveiro course challenges ([`crate::course`]): in scoring mode 2 (C2) the agent maps
 /// every reachable cell and hands in its map; in mode 3 (C3/C4) it also finds the targets and
 /// drives and hands in the shortest closed tour through them. Other modes are unaffected.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
 pub struct CourseConfig {
     /// Whether the agent takes part. Default false (paper, tuned: the 2016 agent); `swift`
     /// true.
