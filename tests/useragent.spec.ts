@@ -104,3 +104,38 @@ test("the Python wall follower template runs through Pyodide from the built app 
   expect((await robot(page)).true_pose.x).toBeGreaterThan(20);
   assertNoErrors(await b);
 });
+
+test("a user agent's run is saved with its code and replays from the file; code that does not reproduce it is reported", async ({ page }) => {
+  const b = await open(page);
+  const code = [
+    "// Deterministic: it only reads its Measures.",
+    "export function step(m) {",
+    "  const turn = (m.ir[0] ?? 0) > 1.2;",
+    "  return { left: 0.1, right: turn ? -0.1 : 0.1, end: m.time >= 300 };",
+    "}",
+  ].join("\n");
+  await setCode(page, code);
+  await page.getByTestId("agent-run").click();
+  await expect(page.getByTestId("mode")).toHaveText("Finished", { timeout: 30_000 });
+  const end = await page.evaluate(() => ({ cycle: window.__rato!.cycle(), digest: window.__rato!.digest() }));
+  const [dl] = await Promise.all([page.waitForEvent("download"), page.getByTestId("save-run").click()]);
+  const text = await (await import("node:fs/promises")).readFile(await dl.path(), "utf8");
+  const file = JSON.parse(text) as { agent: { profile: string; user: { language: string; code: string } }; cycles: number };
+  expect(file.agent.profile).toBe("user");
+  expect(file.agent.user).toEqual({ language: "javascript", code });
+  expect(file.cycles).toBe(end.cycle);
+
+  await page.reload();
+  await page.waitForFunction(() => window.__rato?.firstFrameMs() != null);
+  await page.getByTestId("file-open").setInputFiles({ name: "mine.ratorun", mimeType: "application/json", buffer: Buffer.from(text) });
+  await expect(page.getByTestId("mode")).toHaveText("Finished", { timeout: 30_000 });
+  expect(await page.evaluate(() => ({ cycle: window.__rato!.cycle(), digest: window.__rato!.digest() }))).toEqual(end);
+  await expect(page.getByTestId("agent-select")).toHaveValue("user");
+
+  // The same file with code that answers differently: refused, located, and the run stays.
+  const edited = text.replace("? -0.1 : 0.1", "? -0.1 : 0.11");
+  await page.getByTestId("file-open").setInputFiles({ name: "edited.ratorun", mimeType: "application/json", buffer: Buffer.from(edited) });
+  await expect(page.getByTestId("error")).toContainText("edited.ratorun: error: the agent's code does not reproduce this run");
+  expect(await page.evaluate(() => window.__rato!.digest())).toBe(end.digest);
+  assertNoErrors(await b);
+});

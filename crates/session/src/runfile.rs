@@ -77,12 +77,28 @@ pub struct EmbeddedMaze {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct AgentRecord {
-    /// Registry name ([`agents::by_name`]).
+    /// Registry name ([`agents::by_name`]), or [`USER_PROFILE`] for the web app's own agent.
     pub profile: String,
     /// Its full configuration as the recording build had it: a JSON object, every group and
     /// constant by name ([`agents::config_json`]); in a version 1 file, a string (its `Debug`
-    /// text, [`agents::config_debug_text`]).
+    /// text, [`agents::config_debug_text`]). `{}` for a user agent.
     pub config: serde_json::Value,
+    /// A user agent's code ([`USER_PROFILE`] only): the web app re-runs it to replay the run.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub user: Option<UserCode>,
+}
+
+/// The profile name of a run driven by the web app's own agent (JavaScript or Python).
+pub const USER_PROFILE: &str = "user";
+
+/// A user agent's code, as the web app ran it.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct UserCode {
+    /// `javascript` or `python`.
+    pub language: String,
+    /// The module (JavaScript) or the `mainRob.py` program (Python).
+    pub code: String,
 }
 
 /// The digest of one keyframe.
@@ -197,8 +213,10 @@ impl Recorder {
             },
             seed: session.seed(),
             agent: AgentRecord {
-                config: agents::config_json(&profile).unwrap_or_default(),
+                config: agents::config_json(&profile)
+                    .unwrap_or_else(|| serde_json::Value::Object(Default::default())),
                 profile,
+                user: None,
             },
             noise: noise.to_string(),
             max_cycles,
@@ -365,6 +383,25 @@ impl RunFile {
         if self.stats.is_empty() {
             return bad("no statistics".into());
         }
+        if self.agent.profile == USER_PROFILE {
+            return match &self.agent.user {
+                None => bad(
+                    "a run of a user agent without its code (agent.user): it cannot be replayed"
+                        .into(),
+                ),
+                Some(u) if u.language != "javascript" && u.language != "python" => bad(format!(
+                    "agent.user.language must be \"javascript\" or \"python\", not {:?}",
+                    u.language
+                )),
+                Some(_) => Ok(()),
+            };
+        }
+        if self.agent.user.is_some() {
+            return bad(format!(
+                "agent.user (a user agent's code) in a run of the built-in agent '{}'",
+                self.agent.profile
+            ));
+        }
         if agents::summary(&self.agent.profile).is_none() {
             return bad(format!(
                 "agent profile '{}' is not known to this build (known: {})",
@@ -413,6 +450,21 @@ impl RunFile {
     /// A fresh session of the recorded run (cycle 0), with `options` (its cycle cap replaced
     /// by the file's).
     pub fn session(&self, file: &str, options: SessionOptions) -> Result<Session, RunFileError> {
+        if let Some(user) = &self.agent.user {
+            return Err(error(
+                file,
+                format!(
+                    "this run was made by a user agent in the web app: its {} code is in the \
+                     file (agent.user) and only the web app runs it; open the file there (Open… \
+                     or drop it on the page) to replay it",
+                    if user.language == "python" {
+                        "Python"
+                    } else {
+                        "JavaScript"
+                    }
+                ),
+            ));
+        }
         let maze = self.maze(file)?;
         let options = SessionOptions {
             max_cycles: self.max_cycles,

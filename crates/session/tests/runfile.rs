@@ -236,3 +236,56 @@ fn version_1_files_still_read_and_verify() {
         parse_err(&zero).contains("format version 0 is not one this build reads (versions 1 to 2)")
     );
 }
+
+#[test]
+fn a_user_agents_run_keeps_its_code_and_says_where_it_replays() {
+    use rato_session::runfile::{UserCode, USER_PROFILE};
+    use rato_session::{AnswerLog, Participant};
+    let p = vec![Participant::External {
+        name: USER_PROFILE.into(),
+        spec: rato_types::RobotSpec::default(),
+        log: AnswerLog::default(),
+    }];
+    let options = SessionOptions {
+        max_cycles: Some(120),
+        ..SessionOptions::default()
+    };
+    let mut s = Session::with_participants(short_default(600), 3, p, options)
+        .unwrap_or_else(|e| panic!("{e}"));
+    let mut rec = Recorder::new(&s, 50);
+    while !s.is_over() {
+        s.answer(0, rato_types::Actions::drive(0.1, 0.08), Vec::new())
+            .unwrap_or_else(|e| panic!("{e}"));
+        s.step();
+        rec.observe(&s);
+    }
+    let mut run = rec.finish(&s, "none", Some(120));
+    assert_eq!(run.agent.profile, USER_PROFILE);
+    // Without its code the file cannot be replayed, and says so.
+    let err = parse_err(&run.to_json());
+    assert!(err.contains("without its code (agent.user)"), "{err}");
+    run.agent.user = Some(UserCode {
+        language: "javascript".into(),
+        code: "export function step(m) { return { left: 0.1, right: 0.08 }; }".into(),
+    });
+    let back = RunFile::parse("run.ratorun", &run.to_json()).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(back, run);
+    // Only the web app runs the code: the CLI's replay says where to open it.
+    let err = back
+        .verify("run.ratorun")
+        .err()
+        .map(|e| e.to_string())
+        .unwrap_or_default();
+    assert!(
+        err.contains("only the web app runs it; open the file there"),
+        "{err}"
+    );
+    // A built-in agent's run carries no code.
+    let mut reactive = reactive_run();
+    reactive.agent.user = run.agent.user.clone();
+    let err = parse_err(&reactive.to_json());
+    assert!(
+        err.contains("agent.user (a user agent's code) in a run of the built-in agent"),
+        "{err}"
+    );
+}

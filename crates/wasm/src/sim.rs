@@ -1,6 +1,7 @@
 //! The simulation handle: a `rato-session` run plus what is needed to restart it.
 
 use js_sys::Float64Array;
+use rato_session::runfile::{KeyDigest, UserCode};
 use rato_session::timeline::TimelineOptions;
 use rato_session::{AnswerLog, Participant, RunFile, Session, SessionOptions, Timeline};
 use rato_sim::format::{load_maze, Maze};
@@ -34,6 +35,9 @@ pub struct Sim {
     ghost_race: bool,
     max_cycles: Option<u32>,
     warnings: Vec<String>,
+    /// A user agent's run opened from a replay file: its code and the keyframes the page
+    /// checks while it re-runs the code (the file's agent cannot run in here).
+    replay: Option<(UserCode, Vec<KeyDigest>)>,
 }
 
 fn js(e: impl std::fmt::Display) -> JsError {
@@ -144,6 +148,7 @@ impl Sim {
             ghost_race,
             max_cycles: None,
             warnings,
+            replay: None,
         };
         sim.rebuild()?;
         Ok(sim)
@@ -246,7 +251,9 @@ impl Sim {
 
     /// Opens a `.ratorun` replay file: parses it (errors name the file and what is wrong),
     /// re-simulates the whole run and checks every keyframe digest; the run is then shown at
-    /// its last cycle with the whole timeline available.
+    /// its last cycle with the whole timeline available. A user agent's run is left at cycle 0
+    /// with its code ([`Sim::replay_code`]): the page re-runs the code, checking
+    /// [`Sim::replay_keyframes`].
     #[wasm_bindgen(js_name = fromRunFile)]
     pub fn from_run_file(file: &str, text: &str) -> Result<Sim, JsError> {
         let run = RunFile::parse(file, text).map_err(js)?;
@@ -261,7 +268,13 @@ impl Sim {
             ghost_race: false,
             max_cycles: run.max_cycles,
             warnings: Vec::new(),
+            replay: None,
         };
+        if let Some(user) = run.agent.user {
+            // Only the page runs the code: it steps the run and checks these keyframes.
+            sim.replay = Some((user, run.keyframes));
+            return Ok(sim);
+        }
         for k in &run.keyframes {
             let t = &mut sim.timeline;
             t.step_n(k.cycle.saturating_sub(t.session().time()));
@@ -283,32 +296,57 @@ impl Sim {
     }
 
     /// The replay file of the run so far (up to the furthest cycle computed), pretty JSON;
-    /// `noise` names the noise setting. The shown cycle stays.
+    /// `noise` names the noise setting; a user agent's run embeds its `language` and `code`
+    /// (the page re-runs it to replay the file). The shown cycle stays.
     #[wasm_bindgen(js_name = runFile)]
-    pub fn run_file(&mut self, noise: &str) -> Result<String, JsError> {
+    pub fn run_file(
+        &mut self,
+        noise: &str,
+        language: Option<String>,
+        code: Option<String>,
+    ) -> Result<String, JsError> {
         if self.agents.len() > 1 {
             return Err(js(
                 "a race is not saved as a .ratorun: the format holds one agent's run (save each \
                  agent's own run instead)",
             ));
         }
-        if self.agents.iter().any(|a| a == USER_AGENT) {
-            return Err(js(
-                "a run of your own agent is not saved as a .ratorun: the format names a built-in \
-                 agent profile to re-simulate, and your code cannot be re-run outside this page \
-                 (export the code with Export and share the maze and seed instead)",
-            ));
-        }
+        let user = match (self.agents[0] == USER_AGENT, language, code) {
+            (false, _, _) => None,
+            (true, Some(language), Some(code)) => Some(UserCode { language, code }),
+            (true, _, _) => return Err(js("a user agent's run file needs the agent's code")),
+        };
         let shown = self.timeline.session().time();
         let horizon = self.timeline.horizon();
         self.timeline.seek(horizon).map_err(js)?;
-        let run = self.timeline.recorder().clone().finish(
+        let mut run = self.timeline.recorder().clone().finish(
             self.timeline.session(),
             noise,
             self.max_cycles,
         );
+        run.agent.user = user;
         self.timeline.seek(shown).map_err(js)?;
         Ok(run.to_json())
+    }
+
+    /// The code of a user agent's run opened from a file: `[language, code]`, else empty.
+    #[wasm_bindgen(js_name = replayCode)]
+    pub fn replay_code(&self) -> Vec<String> {
+        self.replay
+            .as_ref()
+            .map(|(u, _)| vec![u.language.clone(), u.code.clone()])
+            .unwrap_or_default()
+    }
+
+    /// The keyframes of a user agent's run opened from a file, `[{cycle, digest}, …]` (the
+    /// page checks its re-run against them); empty otherwise.
+    #[wasm_bindgen(js_name = replayKeyframes)]
+    pub fn replay_keyframes(&self) -> Result<JsValue, JsError> {
+        let none = Vec::new();
+        let keys = self.replay.as_ref().map_or(&none, |(_, k)| k);
+        use serde::Serialize;
+        keys.serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+            .map_err(js)
     }
 
     /// The embedded maze as `[name, lab XML, grid XML, parameters XML]` (what a replay file

@@ -208,7 +208,15 @@ export class SimHandle {
     };
     // The parameters hold the run's noise: the file's own noise (1) rebuilds the same run.
     const seed = Number(inner.seed());
-    return new SimHandle(inner, source, { seed, agent: inner.agent(), noise: 1 });
+    const [language, code] = inner.replayCode();
+    const lang: "javascript" | "python" | null = language === "javascript" || language === "python" ? language : null;
+    const user: RunConfig["user"] = code !== undefined && lang !== null ? { language: lang, code } : undefined;
+    return new SimHandle(inner, source, { seed, agent: inner.agent(), noise: 1, user });
+  }
+
+  /** A user agent's run opened from a file: the keyframes its re-run must meet (else empty). */
+  replayKeyframes(): { cycle: number; digest: string }[] {
+    return this.inner.replayKeyframes() as { cycle: number; digest: string }[];
   }
 
   step(n: number): number {
@@ -258,7 +266,7 @@ export class SimHandle {
   }
   /** The run so far as a `.ratorun` replay file (JSON text). */
   runFile(noise: string): string {
-    return this.inner.runFile(noise);
+    return this.inner.runFile(noise, this.config.user?.language, this.config.user?.code);
   }
   /** The scoring mode in effect. */
   get scoring(): number {

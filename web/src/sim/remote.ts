@@ -143,11 +143,17 @@ export class RemoteSim {
    * (truncated, edited, future version, not reproduced) and keeps the old run.
    */
   async openRun(file: string, text: string): Promise<void> {
-    const r = await this.request({ type: "openRun", file, text });
-    if (!r.info?.opened) throw new Error("the worker sent no run info");
-    this.info = r.info;
-    this.source = r.info.opened.source;
-    this.config = r.info.opened.config;
+    // A user agent's run is replayed by re-running its code: watched like a starting agent.
+    this.starting = userRunFile(text);
+    try {
+      const r = await this.request({ type: "openRun", file, text });
+      if (!r.info?.opened) throw new Error("the worker sent no run info");
+      this.info = r.info;
+      this.source = r.info.opened.source;
+      this.config = r.info.opened.config;
+    } finally {
+      this.starting = false;
+    }
   }
 
   /** Shows cycle `cycle` of the run so far (the worker stops running); resolves with its snapshot. */
@@ -284,5 +290,14 @@ export class RemoteSim {
     this.pending.clear();
     this.worker.terminate();
     this.onFatal(message);
+  }
+}
+
+/** Whether a replay file's text is a user agent's run (its code re-runs in the worker). */
+function userRunFile(text: string): boolean {
+  try {
+    return (JSON.parse(text) as { agent?: { profile?: unknown } }).agent?.profile === "user";
+  } catch {
+    return false; // the worker reports what is wrong with it
   }
 }

@@ -195,6 +195,23 @@ async function userRun(s: SimHandle, config: RunConfig): Promise<UserRun> {
   return UserRun.create(config.user, s, PY_BASE, (p) => port.postMessage({ type: "progress", ...p }));
 }
 
+/**
+ * Replays a user agent's run opened from a file: re-runs its embedded code from cycle 0 and
+ * checks every keyframe digest of the file (throws the first mismatch, located).
+ */
+async function replayUser(s: SimHandle, u: UserRun, file: string): Promise<void> {
+  for (const k of s.replayKeyframes()) {
+    if (k.cycle > s.cycle) await u.stepAsync(s, k.cycle - s.cycle);
+    const actual = s.digest();
+    if (s.cycle !== k.cycle || actual !== k.digest) {
+      throw new Error(
+        `${file}: error: the agent's code does not reproduce this run: at keyframe cycle ${k.cycle} the file has digest ${k.digest}, ` +
+          `the re-run ${actual} at cycle ${s.cycle} (does the code use Math.random(), Date or other state from outside its Measures? or the simulator changed since the file was written)`,
+      );
+    }
+  }
+}
+
 function schedule(): void {
   if (scheduled) return;
   scheduled = true;
@@ -280,8 +297,19 @@ async function handle(req: Request): Promise<Payload | undefined> {
       // Parsed, re-simulated and checked before the current run is touched: on an error the
       // old run stays as it was.
       const next = SimHandle.fromRunFile(req.file, req.text);
+      let nextUser: UserRun | null = null;
+      if (usesUser(next.config)) {
+        try {
+          nextUser = await userRun(next, next.config);
+          await replayUser(next, nextUser, req.file);
+        } catch (e) {
+          nextUser?.dispose();
+          next.free();
+          throw e;
+        }
+      }
       user?.dispose();
-      user = null;
+      user = nextUser;
       const info = install(next);
       info.opened = { source: next.source, config: next.config };
       return { info, snapshot: snapshot() };
@@ -292,6 +320,10 @@ async function handle(req: Request): Promise<Payload | undefined> {
       return { ghost: current().ghost() };
     case "compare": {
       const next = SimHandle.fromRunFile(req.file, req.text); // parsed, re-simulated, checked
+      if (usesUser(next.config)) {
+        next.free();
+        throw new Error(`${req.file}: error: a run of a user agent cannot be compared yet (its code would have to run next to the current run); open it instead to watch it`);
+      }
       const [, lab, grid] = next.mazeXml();
       const [, myLab, myGrid] = current().mazeXml();
       if (lab !== myLab || grid !== myGrid) {
