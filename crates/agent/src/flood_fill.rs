@@ -63,10 +63,10 @@ pub fn nearest_unknown_in(
         return None;
     }
     s.begin(n);
-    s.push(start, 0, 0, start);
+    s.push_fifo(start, 0, start);
     // (score, cell, cost of the first goal found)
     let mut best: Option<(u32, usize, u32)> = None;
-    while let Some(i) = s.pop_open() {
+    while let Some(i) = s.pop_fifo() {
         let g = s.g[i];
         if let (Some((_, _, g0)), Some(p)) = (best, prefer) {
             if g > g0 + p.window {
@@ -88,15 +88,14 @@ pub fn nearest_unknown_in(
         let (x, y) = ((i % w) as isize, (i / w) as isize);
         for (dx, dy) in NEIGHBOURS {
             let (nx, ny) = (x + dx, y + dy);
-            if !s.in_window(nx, ny) {
+            let Some(j) = s.unseen(grid, nx, ny) else {
                 continue;
-            }
+            };
             let r = if g < relax { 0 } else { clearance };
             if !passable(grid, nx, ny, mode, r) {
                 continue;
             }
-            let j = ny as usize * w + nx as usize;
-            s.offer(j, g + 1, 0, i);
+            s.push_fifo(j, g + 1, i);
         }
     }
     best.map(|(_, i, _)| s.path(start, i))
@@ -142,8 +141,8 @@ pub fn nearest_uncovered(
         return None;
     }
     s.begin(n);
-    s.push(start, 0, 0, start);
-    while let Some(i) = s.pop_open() {
+    s.push_fifo(start, 0, start);
+    while let Some(i) = s.pop_fifo() {
         let g = s.g[i];
         if i != start && goal(i) {
             return Some(s.path(start, i));
@@ -154,19 +153,16 @@ pub fn nearest_uncovered(
         let (x, y) = ((i % w) as isize, (i / w) as isize);
         for (dx, dy) in NEIGHBOURS {
             let (nx, ny) = (x + dx, y + dy);
-            if !s.in_window(nx, ny) {
+            let Some(j) = s.unseen(grid, nx, ny) else {
                 continue;
-            }
+            };
             let r = if g < relax { 0 } else { clearance };
-            let inside = nx >= 0 && ny >= 0 && (nx as usize) < w && (ny as usize) < grid.height();
             // A cell the robot centre stood in is passable whatever the (over-marked) walls
             // around it say.
-            let visited = inside && grid.is_visited(ny as usize * w + nx as usize);
-            if !visited && !passable(grid, nx, ny, Traverse::Optimistic, r) {
+            if !grid.is_visited(j) && !passable(grid, nx, ny, Traverse::Optimistic, r) {
                 continue;
             }
-            let j = ny as usize * w + nx as usize;
-            s.offer(j, g + 1, 0, i);
+            s.push_fifo(j, g + 1, i);
         }
     }
     None

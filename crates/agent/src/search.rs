@@ -9,7 +9,7 @@
 //! search in that neighbour order.
 
 use std::cmp::Ordering;
-use std::collections::BinaryHeap;
+use std::collections::{BinaryHeap, VecDeque};
 
 use rato_types::CellState;
 
@@ -60,6 +60,8 @@ pub struct SearchScratch {
     pub(crate) g: Vec<u32>,
     pub(crate) parent: Vec<u32>,
     pub(crate) heap: BinaryHeap<Open>,
+    /// The open list of unit-cost searches without a heuristic (breadth first, FIFO).
+    queue: VecDeque<u32>,
     pub(crate) seq: u32,
     /// Cells expanded by the last search (for tests and benchmarks).
     pub expanded: usize,
@@ -86,6 +88,7 @@ impl SearchScratch {
             self.gen = 1;
         }
         self.heap.clear();
+        self.queue.clear();
         self.seq = 0;
         self.expanded = 0;
     }
@@ -146,6 +149,40 @@ impl SearchScratch {
             return;
         }
         self.push(j, g, h, parent);
+    }
+
+    /// Breadth-first searches (unit cost, no heuristic): records `g` and `parent` for cell `i`
+    /// and queues it. With every move costing one and `h = 0`, the heap's order (smallest
+    /// `(g, seq)`) is the push order, so a FIFO queue pops the same cells in the same order for
+    /// a fraction of the cost.
+    pub(crate) fn push_fifo(&mut self, i: usize, g: u32, parent: usize) {
+        self.stamp[i] = self.gen;
+        self.g[i] = g;
+        self.parent[i] = parent as u32;
+        self.queue.push_back(i as u32);
+    }
+
+    /// Pops the oldest queued cell (breadth first), closes it and counts it as expanded.
+    pub(crate) fn pop_fifo(&mut self) -> Option<usize> {
+        let i = self.queue.pop_front()? as usize;
+        self.close(i);
+        self.expanded += 1;
+        Some(i)
+    }
+
+    /// A breadth-first search's next candidate: the index of cell (`x`, `y`) when it lies in
+    /// the grid and the window and was not reached yet (costs never decrease along the queue,
+    /// so an earlier reach is never more expensive). Asked before the passability test, which
+    /// then runs once per cell instead of once per neighbour.
+    #[inline]
+    pub(crate) fn unseen(&self, grid: &OccupancyGrid, x: isize, y: isize) -> Option<usize> {
+        let inside =
+            x >= 0 && y >= 0 && (x as usize) < grid.width() && (y as usize) < grid.height();
+        if !inside || !self.in_window(x, y) {
+            return None;
+        }
+        let j = y as usize * grid.width() + x as usize;
+        (!self.seen(j)).then_some(j)
     }
 
     /// The parent chain from `goal` back to `start`, returned start first.
