@@ -238,6 +238,32 @@ impl OccupancyGrid {
         (x < self.width && y < self.height).then_some((x, y))
     }
 
+    /// How many of the points `p + k·step` (k = 1, 2, …) surely lie in the same cell as `p`
+    /// (`p` inside the grid): the run is cut 10⁻⁶ of a cell short of the boundary, far beyond
+    /// the rounding of a point computed afresh, so a caller that skips them and tests the next
+    /// point with [`Self::index_of`] sees exactly the cells that testing every point sees.
+    pub fn same_cell_run(&self, p: Point, step: (f64, f64)) -> usize {
+        const EPS: f64 = 1e-6;
+        let axis = |v: f64, o: f64, d: f64| -> f64 {
+            let f = (v - o) / self.cell_size;
+            let df = d / self.cell_size;
+            let cell = libm::floor(f);
+            if df > 0.0 {
+                (cell + 1.0 - EPS - f) / df
+            } else if df < 0.0 {
+                (f - cell - EPS) / -df
+            } else {
+                f64::INFINITY
+            }
+        };
+        let m = axis(p.x, self.origin.x, step.0).min(axis(p.y, self.origin.y, step.1));
+        if m >= 1.0 {
+            (libm::floor(m) as usize).min(1 << 20)
+        } else {
+            0
+        }
+    }
+
     /// Flat index of the cell containing `p`.
     pub fn index_of(&self, p: Point) -> Option<usize> {
         self.cell_of(p).map(|(x, y)| y * self.width + x)
