@@ -114,16 +114,21 @@ fn search(
                 continue;
             }
             let j = ny as usize * w + nx as usize;
-            let r = if g / costs.step < relax { 0 } else { clearance };
-            if j != goal && !passable(grid, nx, ny, mode, r) {
-                continue;
-            }
             let extra = if costs.unknown > 0 && grid.state(j) == rato_types::CellState::Unknown {
                 costs.unknown
             } else {
                 0
             };
-            s.offer(j, g.saturating_add(costs.step + extra), h(nx, ny), i);
+            let gj = g.saturating_add(costs.step + extra);
+            // What `offer` would refuse is refused before the (dearer) passability test.
+            if !s.improves(j, gj) {
+                continue;
+            }
+            let r = if g / costs.step < relax { 0 } else { clearance };
+            if j != goal && !passable(grid, nx, ny, mode, r) {
+                continue;
+            }
+            s.push(j, gj, h(nx, ny), i);
         }
     }
     None

@@ -142,13 +142,11 @@ impl SearchScratch {
         None
     }
 
-    /// Offers cell `j` at cost `g` (heuristic `h`) from `parent`: pushed unless it is closed or
-    /// already reached at a cost no higher.
-    pub(crate) fn offer(&mut self, j: usize, g: u32, h: u32, parent: usize) {
-        if self.is_closed(j) || (self.seen(j) && self.g[j] <= g) {
-            return;
-        }
-        self.push(j, g, h, parent);
+    /// Whether reaching cell `j` at cost `g` would be pushed: it is not closed and not already
+    /// reached at a cost no higher.
+    #[inline]
+    pub(crate) fn improves(&self, j: usize, g: u32) -> bool {
+        !(self.is_closed(j) || (self.seen(j) && self.g[j] <= g))
     }
 
     /// Breadth-first searches (unit cost, no heuristic): records `g` and `parent` for cell `i`

@@ -2,12 +2,14 @@
 //! mazes — one run at a time on one thread, so the timings are the agent's alone.
 //!
 //! `cargo run --release -p rato-session --example think -- MANIFEST.json… [--agent NAME]…
-//! [--seeds N] [--first-seed S] [--noise maze|default|double] [--per-run]`
+//! [--seeds N] [--first-seed S] [--noise maze|default|double] [--per-run] [--by-state]`
 //!
 //! Each agent's `step` is timed with a wrapper (the clock is read here, never inside the agent
 //! or the session). Prints, per agent: success, runs without collision, median and 90th
 //! percentile return ratio, median cycles to FINISHED, and the per-cycle thinking time (median,
-//! 99.9th percentile, maximum, µs) over every cycle of every run.
+//! 99.9th percentile, maximum, µs) over every cycle of every run. `--by-state` adds, per agent
+//! state, the cycles spent in it and their thinking time (median, 99.9th percentile, maximum,
+//! total).
 
 use std::sync::{Arc, Mutex};
 
@@ -57,6 +59,7 @@ fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let (mut manifests, mut names) = (Vec::new(), Vec::new());
     let (mut seeds, mut first, mut noise, mut per_run) = (5u64, 1u64, "default".to_string(), false);
+    let mut by_state = false;
     let mut it = args.iter();
     while let Some(a) = it.next() {
         let mut value = || it.next().expect("option value").clone();
@@ -66,6 +69,7 @@ fn main() {
             "--first-seed" => first = value().parse().expect("first seed"),
             "--noise" => noise = value(),
             "--per-run" => per_run = true,
+            "--by-state" => by_state = true,
             f => manifests.push(f.to_string()),
         }
     }
@@ -116,6 +120,7 @@ fn main() {
     }
     for agent in &names {
         let (mut ratios, mut finish, mut micros) = (Vec::new(), Vec::new(), Vec::new());
+        let mut states: std::collections::BTreeMap<String, Vec<f64>> = Default::default();
         let (mut runs, mut ok, mut clean, mut worst) = (0, 0, 0, (0.0f64, String::new()));
         for (name, maze) in &mazes {
             for seed in first..first + seeds {
@@ -157,6 +162,25 @@ fn main() {
                     worst = (run_max, format!("{name} seed {seed} cycle {arg}"));
                 }
                 micros.extend(m.iter().map(|&x| x as f64));
+                if by_state {
+                    // The state of cycle k: the last transition at or before it.
+                    let mut changes: Vec<(u32, String)> = vec![(0, String::new())];
+                    for e in s.events() {
+                        if let rato_session::EventKind::State { to, .. } = &e.kind {
+                            changes.push((e.cycle, to.clone()));
+                        }
+                    }
+                    let mut at = 0;
+                    for (k, &x) in m.iter().enumerate() {
+                        while at + 1 < changes.len() && changes[at + 1].0 as usize <= k {
+                            at += 1;
+                        }
+                        states
+                            .entry(changes[at].1.clone())
+                            .or_default()
+                            .push(x as f64);
+                    }
+                }
                 if per_run && st.collisions > 0 {
                     let mut state = String::new();
                     for e in s.events() {
@@ -182,6 +206,17 @@ fn main() {
                     );
                 }
             }
+        }
+        for (state, v) in &mut states {
+            let total: f64 = v.iter().sum();
+            println!(
+                "  {state:24} cycles {:8}  µs median {:7.1} p99.9 {:7.0} max {:7.0}  total {:8.1} ms",
+                v.len(),
+                quantile(v, 0.5),
+                quantile(v, 0.999),
+                quantile(v, 1.0),
+                total / 1000.0
+            );
         }
         let pct = |n: usize| 100.0 * n as f64 / runs.max(1) as f64;
         println!(
