@@ -1,5 +1,5 @@
 //! A* (paper §VII-B.1): 4-connected, unit cost, Manhattan heuristic, over GROUND only (the known
-//! path) or GROUND + UNKNOWN (the optimistic path). Binary heap and flat arrays; tie-break in
+//! path) or GROUND + UNKNOWN (the optimistic path). Banded open list ([`crate::search::OpenList`]) and flat arrays; tie-break in
 //! [`crate::search`]. The start and goal cells are always enterable; cells within `relax`
 //! moves of the start need no clearance.
 
@@ -93,6 +93,7 @@ fn search(
         ((x - gx).unsigned_abs() + (y - gy).unsigned_abs()) as u32 * costs.step
     };
     s.begin(n);
+    s.set_band_shift(costs.step.max(1).ilog2());
     s.push(
         start,
         0,

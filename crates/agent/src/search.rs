@@ -2,6 +2,11 @@
 //! (generation stamps instead of clearing), a binary-heap open list, the neighbour order and the
 //! passability rule.
 //!
+//! The A* open list ([`OpenList`]) keeps the current band of priorities in a binary heap and
+//! later bands in plain vectors: with a consistent heuristic most of the open cells wait in a
+//! later band, so they cost a vector push instead of a heap sift, and each heap holds one
+//! contour of the search instead of all of it.
+//!
 //! **Tie-break (documented, reproducible):** the open list pops the smallest `f = g + h`; among
 //! equal `f`, the smallest `h` (the node nearer the goal); among those, the earliest pushed
 //! (FIFO). Neighbours are pushed east (+x), west (−x), south (−y), north (+y) — the original's
@@ -51,6 +56,77 @@ impl PartialOrd for Open {
     }
 }
 
+/// A priority queue of [`Open`] cells popping the smallest `(f, h, seq)` first, like one binary
+/// heap, built for A*: priorities are grouped in bands of `2^shift` (`f >> shift`; the shift is
+/// the log of the move cost, so a band is one contour `moves + manhattan`). The current band
+/// and any lower one live in a heap; later bands wait unordered in vectors until the heap
+/// runs dry, then the next non-empty band is heapified. Any push order is served exactly as
+/// one heap would serve it: every cell in the heap has a band ≤ the current one, every cell
+/// waiting has a later band.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct OpenList {
+    shift: u32,
+    /// The band being served, and the band of `later[0]`; `None` before the first push.
+    band: Option<(u32, u32)>,
+    cur: BinaryHeap<Open>,
+    later: Vec<Vec<Open>>,
+    /// Cells waiting in `later`, and one past the highest index used since the last clear.
+    waiting: usize,
+    used: usize,
+}
+
+impl OpenList {
+    /// Empties the list; bands become `2^shift` priorities wide.
+    pub(crate) fn clear(&mut self, shift: u32) {
+        self.shift = shift.min(31);
+        self.band = None;
+        self.cur.clear();
+        for v in &mut self.later[..self.used] {
+            v.clear();
+        }
+        self.waiting = 0;
+        self.used = 0;
+    }
+
+    pub(crate) fn push(&mut self, o: Open) {
+        let b = o.f >> self.shift;
+        let (band, base) = *self.band.get_or_insert((b, b));
+        if b <= band {
+            self.cur.push(o);
+            return;
+        }
+        let k = (b - base) as usize;
+        if self.later.len() <= k {
+            self.later.resize_with(k + 1, Vec::new);
+        }
+        self.later[k].push(o);
+        self.waiting += 1;
+        self.used = self.used.max(k + 1);
+    }
+
+    pub(crate) fn pop(&mut self) -> Option<Open> {
+        loop {
+            if let Some(o) = self.cur.pop() {
+                return Some(o);
+            }
+            let (band, base) = self.band?;
+            if self.waiting == 0 {
+                return None;
+            }
+            let mut k = (band - base) as usize + 1;
+            while self.later[k].is_empty() {
+                k += 1;
+            }
+            self.waiting -= self.later[k].len();
+            self.band = Some((base + k as u32, base));
+            // Swap buffers: the emptied heap's vector becomes the band's, so nothing is
+            // reallocated from search to search.
+            let spare = std::mem::take(&mut self.cur).into_vec();
+            self.cur = BinaryHeap::from(std::mem::replace(&mut self.later[k], spare));
+        }
+    }
+}
+
 /// Reusable search memory for one grid size.
 #[derive(Debug, Clone, Default)]
 pub struct SearchScratch {
@@ -59,7 +135,7 @@ pub struct SearchScratch {
     gen: u32,
     pub(crate) g: Vec<u32>,
     pub(crate) parent: Vec<u32>,
-    pub(crate) heap: BinaryHeap<Open>,
+    pub(crate) open: OpenList,
     /// The open list of unit-cost searches without a heuristic (breadth first, FIFO).
     queue: VecDeque<u32>,
     pub(crate) seq: u32,
@@ -87,7 +163,7 @@ impl SearchScratch {
             self.closed.fill(0);
             self.gen = 1;
         }
-        self.heap.clear();
+        self.open.clear(0);
         self.queue.clear();
         self.seq = 0;
         self.expanded = 0;
@@ -113,12 +189,18 @@ impl SearchScratch {
         self.closed[i] = self.gen;
     }
 
+    /// Open-list bands `2^shift` priorities wide for the search just begun (A*: the log of its
+    /// move cost).
+    pub(crate) fn set_band_shift(&mut self, shift: u32) {
+        self.open.clear(shift);
+    }
+
     /// Records `g` and `parent` for cell `i` and pushes it with priority `f`, `h`.
     pub(crate) fn push(&mut self, i: usize, g: u32, h: u32, parent: usize) {
         self.stamp[i] = self.gen;
         self.g[i] = g;
         self.parent[i] = parent as u32;
-        self.heap.push(Open {
+        self.open.push(Open {
             f: g + h,
             h,
             seq: self.seq,
@@ -130,7 +212,7 @@ impl SearchScratch {
     /// Pops the open cell with the smallest priority that is not closed yet, closes it and counts
     /// it as expanded; `None` when the open list is exhausted.
     pub(crate) fn pop_open(&mut self) -> Option<usize> {
-        while let Some(o) = self.heap.pop() {
+        while let Some(o) = self.open.pop() {
             let i = o.idx as usize;
             if self.is_closed(i) {
                 continue;
