@@ -12,6 +12,11 @@ use crate::search::{moves, passable, SearchScratch, Traverse};
 
 /// Cycles between refreshes of the robot → objective distance used by the time-left check.
 const TIME_CHECK_REFRESH: u32 = 10;
+/// Cycles between refreshes of swift's known objective → start length in the time-left check.
+/// It changes only as the map does, far slower than the robot's own distance, and one search
+/// of the whole known map every 10 cycles was a third of swift's thinking after the visit
+/// (BENCH.md); 50 cycles of staleness is under 1 % of a 12 000-cycle budget.
+const KNOWN_RETURN_REFRESH: u32 = 50;
 
 /// The planner's state.
 #[derive(Debug, Clone, Default)]
@@ -33,8 +38,9 @@ pub struct Planner {
     /// swift's objective → start path preferring known cells, with the clearance it was found
     /// with and the grid's wall-removal count then (see `refresh_paths_prefer_known`).
     final_path: Option<(Vec<usize>, usize, u64)>,
-    /// Moves of the known way back, refreshed with `to_objective` (swift's one-search test).
+    /// Moves of the known way back (swift's one-search test), and when they were measured.
     known_return_moves: usize,
+    known_return_at: Option<u32>,
     /// Replans so far.
     pub replans: u64,
     /// Why the agent last replanned.
@@ -193,10 +199,14 @@ impl Planner {
         if stale {
             let n = moves(&self.path_to_objective(b, c));
             self.to_objective = Some((now, n));
-            if c.planning.prefer_known_paths {
+            let due = self
+                .known_return_at
+                .is_none_or(|t| now >= t + KNOWN_RETURN_REFRESH);
+            if c.planning.prefer_known_paths && due {
                 // The one-search test leaves the known path empty until it is proven: measure
-                // the known way back here, at the time check's own pace.
+                // the known way back here, at its own slower pace.
                 self.known_return_moves = self.known_return_length(b, c);
+                self.known_return_at = Some(now);
             }
         }
         let to_obj = self.to_objective.map_or(0, |(_, n)| n);
