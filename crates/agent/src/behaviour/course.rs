@@ -13,6 +13,11 @@ use rato_types::Point;
 use super::{exploring, Cmd, Ctx, Mode, STOP};
 use crate::course::{self, tour::cell_path, Challenge, CourseRun};
 
+/// Cycles allowed per maze cell of a leg to a cell not driven over yet, plus a slack.
+const LEG_CYCLES_PER_CELL: u32 = 30;
+/// See [`LEG_CYCLES_PER_CELL`].
+const LEG_SLACK: u32 = 60;
+
 /// The first state of a course run.
 pub(crate) fn first_mode(challenge: Challenge, c: &crate::config::AgentConfig) -> Mode {
     Mode::CourseExploring(Box::new(CourseRun::new(challenge, c)))
@@ -21,6 +26,7 @@ pub(crate) fn first_mode(challenge: Challenge, c: &crate::config::AgentConfig) -
 /// Exploring every reachable cell (EXPLORING_OBJECTIVE's machinery).
 pub(super) fn exploring(cx: &mut Ctx, mut run: Box<CourseRun>) -> (Mode, Cmd) {
     let square = cx.c.mapping.square_size;
+    run.passed(cx.robot(), square);
     let mut visiting = false;
     if cx.p.ground >= 0 {
         visiting = !run.votes.keys().any(|&(k, _, _)| k == cx.p.ground);
@@ -57,8 +63,7 @@ pub(super) fn exploring(cx: &mut Ctx, mut run: Box<CourseRun>) -> (Mode, Cmd) {
 fn explored(cx: &mut Ctx, mut run: Box<CourseRun>) -> (Mode, Cmd) {
     cx.leds.end = None;
     cx.leds.visiting = Some(false);
-    let map = course::current_map(None, &cx.b.grid, cx.c);
-    run.map = Some(map.clone());
+    run.map = Some(course::current_map(None, &cx.b.grid, cx.c));
     cx.d.waypoints.clear();
     match run.challenge {
         Challenge::Mapping => {
@@ -67,17 +72,55 @@ fn explored(cx: &mut Ctx, mut run: Box<CourseRun>) -> (Mode, Cmd) {
             (cx.enter(Mode::CourseDone(run)), STOP)
         }
         Challenge::Planning => {
-            let tour = course::shortest_tour(&map, &run.targets());
-            let square = cx.c.mapping.square_size;
-            let here = course::maze_cell(cx.robot(), square);
-            let mut cells = cell_path(&map, here, (0, 0)).unwrap_or_default();
-            cells.extend(tour.cells.iter().skip(1));
-            cx.d.waypoints = corners(&cells, square);
-            run.tour = Some(tour);
-            cx.replanned("targets found: driving the shortest tour");
+            cx.replanned("map complete: passing over the cells not driven over yet");
             (cx.enter(Mode::CourseTour(run)), STOP)
         }
     }
+}
+
+/// Planning after exploration: the ground sensor has not been over every free cell yet (a
+/// dead end seen from outside may hold a target), so the nearest such cell is driven to, over
+/// the map, until none is left; then the shortest tour through the targets is computed and
+/// driven (home first).
+fn next_leg(cx: &mut Ctx, run: &mut CourseRun) -> bool {
+    let square = cx.c.mapping.square_size;
+    let Some(map) = run.map.clone() else {
+        return false;
+    };
+    let here = course::maze_cell(cx.robot(), square);
+    if run.tour.is_none() {
+        let mut best: Option<Vec<(i64, i64)>> = None;
+        for goal in run.unvisited(&map) {
+            if let Some(p) = cell_path(&map, here, goal) {
+                if best.as_ref().is_none_or(|b| p.len() < b.len()) {
+                    best = Some(p);
+                }
+            }
+        }
+        if let Some(p) = best {
+            let goal = p[p.len() - 1];
+            run.leg = Some((
+                goal,
+                cx.p.time,
+                LEG_CYCLES_PER_CELL * p.len() as u32 + LEG_SLACK,
+            ));
+            cx.d.waypoints = corners(&p, square);
+            if cx.d.waypoints.is_empty() {
+                // Standing in that cell already, off its centre: drive to the centre.
+                let c = p[p.len() - 1];
+                cx.d.waypoints = vec![Point::new(c.0 as f64 * square, c.1 as f64 * square)];
+            }
+            return true;
+        }
+        let tour = course::shortest_tour(&map, &run.targets());
+        let mut cells = cell_path(&map, here, (0, 0)).unwrap_or_default();
+        cells.extend(tour.cells.iter().skip(1));
+        cx.d.waypoints = corners(&cells, square);
+        run.tour = Some(tour);
+        cx.replanned("targets found: driving the shortest tour");
+        return !cx.d.waypoints.is_empty();
+    }
+    false
 }
 
 /// The turning points of a walk of maze cells (and its end), as agent-frame points.
@@ -96,9 +139,30 @@ fn corners(cells: &[(i64, i64)], square: f64) -> Vec<Point> {
     out
 }
 
-/// Driving home and the tour; done at the start.
-pub(super) fn touring(cx: &mut Ctx, run: Box<CourseRun>) -> (Mode, Cmd) {
-    if cx.d.waypoints.is_empty() {
+/// Passing over the cells not driven over yet, then driving home and the tour; done at the
+/// start.
+pub(super) fn touring(cx: &mut Ctx, mut run: Box<CourseRun>) -> (Mode, Cmd) {
+    let square = cx.c.mapping.square_size;
+    run.passed(cx.robot(), square);
+    let mut visiting = false;
+    if cx.p.ground >= 0 {
+        visiting = !run.votes.keys().any(|&(k, _, _)| k == cx.p.ground);
+        run.saw_target(cx.p.ground, cx.robot(), square);
+    }
+    cx.leds.visiting = Some(visiting);
+    if let Some((goal, since, budget)) = run.leg {
+        if run.visited.contains(&goal) {
+            run.leg = None;
+        } else if cx.p.time.saturating_sub(since) > budget {
+            // Not reached in time (a cell the map shows free that the robot cannot enter):
+            // given up, so the tour is not held up.
+            run.visited.insert(goal);
+            run.leg = None;
+            cx.d.waypoints.clear();
+            cx.replanned("cell not reached: given up");
+        }
+    }
+    if cx.d.waypoints.is_empty() && !next_leg(cx, &mut run) {
         cx.leds.end = Some(true);
         return (cx.enter(Mode::CourseDone(run)), STOP);
     }

@@ -55,7 +55,8 @@ pub enum Mode {
     TargetUnreachable,
     /// Course challenge (C2–C4): exploring every reachable cell, noting the targets.
     CourseExploring(Box<crate::course::CourseRun>),
-    /// Course challenge (C3/C4): driving home, then the shortest tour through the targets.
+    /// Course challenge (C3/C4): passing over the cells not driven over yet (the ground sensor
+    /// finds targets only there), then driving home and the shortest tour through the targets.
     CourseTour(Box<crate::course::CourseRun>),
     /// Course challenge: the map or tour is handed in.
     CourseDone(Box<crate::course::CourseRun>),
@@ -126,6 +127,7 @@ impl Mode {
             Mode::Finished => AgentState::Finished,
             Mode::TargetUnreachable => AgentState::TargetUnreachable,
             Mode::CourseExploring(_) => AgentState::ExploringObjective,
+            Mode::CourseTour(r) if r.tour.is_none() => AgentState::ExploringObjective,
             Mode::CourseTour(_) => AgentState::ReturnToStart,
             Mode::CourseDone(_) => AgentState::Finished,
         }

@@ -80,9 +80,10 @@ impl AgentMap {
 
 /// The boundary between cell (`i`, `j`) and its neighbour (`i + di`, `j + dj`) (one of the
 /// four axis steps), from the 8 grid cells astride the boundary line within half a unit of
-/// the line joining the centres (the posts' wall arcs at the ends of a gap stay out): three
-/// WALL cells make a wall (a wall face seen from one side is a row of four); no WALL and at
-/// least three GROUND cells among the middle four make it open; anything else is unknown.
+/// the line joining the centres (the posts' wall arcs at the ends of a gap stay mostly out):
+/// no WALL and at least three GROUND cells among the middle four make it open (a post's arc
+/// may still reach the ends); else three WALL cells make a wall (a wall face seen from one
+/// side is a row of four); anything else is unknown.
 pub fn side(grid: &OccupancyGrid, square: f64, i: i64, j: i64, di: i64, dj: i64) -> Side {
     let mid = Point::new(
         (i as f64 + di as f64 / 2.0) * square,
@@ -108,10 +109,10 @@ pub fn side(grid: &OccupancyGrid, square: f64, i: i64, j: i64, di: i64, dj: i64)
             }
         }
     }
-    if walls >= 3 {
-        Side::Wall
-    } else if middle_walls == 0 && middle_ground >= 3 {
+    if middle_walls == 0 && middle_ground >= 3 {
         Side::Open
+    } else if walls >= 3 {
+        Side::Wall
     } else {
         Side::Unknown
     }

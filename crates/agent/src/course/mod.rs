@@ -9,7 +9,7 @@
 pub mod map;
 pub mod tour;
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 
 use rato_types::{CourseOutput, Point};
 
@@ -55,6 +55,11 @@ pub struct CourseRun {
     pub explore_config: AgentConfig,
     /// Ground-sensor reports: (target index, maze cell i, j) → cycles seen there.
     pub votes: BTreeMap<(i32, i64, i64), u32>,
+    /// Maze cells whose centre the robot has passed within [`VISIT_RADIUS`] (the ground sensor
+    /// has seen them: a course target fills its cell).
+    pub visited: BTreeSet<(i64, i64)>,
+    /// The cell being driven to after exploration, the cycle the leg began and its budget.
+    pub leg: Option<((i64, i64), u32, u32)>,
     /// The map, once exploration is over.
     pub map: Option<AgentMap>,
     /// The tour, once computed (planning).
@@ -71,6 +76,8 @@ impl CourseRun {
             search: Search::default(),
             explore_config,
             votes: BTreeMap::new(),
+            visited: BTreeSet::new(),
+            leg: None,
             map: None,
             tour: None,
         }
@@ -80,6 +87,30 @@ impl CourseRun {
     pub fn saw_target(&mut self, index: i32, robot: Point, square: f64) {
         let cell = maze_cell(robot, square);
         *self.votes.entry((index, cell.0, cell.1)).or_default() += 1;
+    }
+
+    /// Notes the maze cell the robot at `robot` stands in, if it is near its centre.
+    pub fn passed(&mut self, robot: Point, square: f64) {
+        let cell = maze_cell(robot, square);
+        let centre = Point::new(cell.0 as f64 * square, cell.1 as f64 * square);
+        if robot.distance(centre) <= VISIT_RADIUS {
+            self.visited.insert(cell);
+        }
+    }
+
+    /// The free cells of `map` the robot has not passed over, in row-major order.
+    pub fn unvisited(&self, map: &AgentMap) -> Vec<(i64, i64)> {
+        let (cx, cy) = map.centre();
+        let mut out = Vec::new();
+        for ly in (cy % 2..map.height as i64).step_by(2) {
+            for lx in (cx % 2..map.width as i64).step_by(2) {
+                let cell = ((lx - cx) / 2, (ly - cy) / 2);
+                if matches!(map.get(lx, ly), Some(b'X' | b'I')) && !self.visited.contains(&cell) {
+                    out.push(cell);
+                }
+            }
+        }
+        out
     }
 
     /// Each reported target's cell (the one it was reported from most often), by index.
@@ -94,6 +125,10 @@ impl CourseRun {
         best.values().map(|&(c, _)| c).collect()
     }
 }
+
+/// A maze cell counts as passed over when the robot centre comes this close to its centre
+/// (units; the course targets have radius 1, the ground sensor fires inside).
+pub const VISIT_RADIUS: f64 = 0.6;
 
 /// The maze cell (i, j) relative to the start of a point of the agent frame.
 pub fn maze_cell(p: Point, square: f64) -> (i64, i64) {
