@@ -102,6 +102,16 @@ test("the Python wall follower template runs through Pyodide from the built app 
   await page.waitForFunction(() => window.__rato!.summary().robots[0]!.agent === "user", null, { timeout: 90_000 });
   await page.waitForFunction(() => window.__rato!.summary().robots[0]!.visited, null, { timeout: 60_000 });
   expect((await robot(page)).true_pose.x).toBeGreaterThan(20);
+  // Reset restarts the program; Step and Step ×50 drive its readSensors() loop exactly.
+  await page.getByTestId("reset").click();
+  await page.waitForFunction(() => window.__rato!.cycle() === 0);
+  await page.getByTestId("step").click();
+  await page.waitForFunction(() => window.__rato!.cycle() === 1);
+  await page.getByTestId("step-n").click(); // 50 cycles
+  await page.waitForFunction(() => window.__rato!.cycle() === 51);
+  await page.getByTestId("step").click();
+  await page.waitForFunction(() => window.__rato!.cycle() === 52);
+  expect((await robot(page)).true_pose.x).toBeGreaterThan(5.5); // it drove off the start (5, 7)
   assertNoErrors(await b);
 });
 

@@ -52,19 +52,20 @@ export class Scheduler {
 
 /**
  * {@link Scheduler.tick} for a run whose cycles finish asynchronously (a Python agent answers
- * through a promise): the same pacing, awaiting `run`.
+ * through a promise): the same pacing, awaiting `run(n, deadline)`, which runs up to `n`
+ * cycles and stops at the `deadline` (a `now()` value; at "max", the end of the slice).
  */
 export async function tickAsync(
   s: Scheduler,
   dtMs: number,
-  run: (n: number) => Promise<number>,
+  run: (n: number, deadline: number) => Promise<number>,
   now: () => number = () => performance.now(),
 ): Promise<number> {
   if (s.speed === "max") {
     const t0 = now();
     let total = 0;
     do {
-      const ran = await run(1);
+      const ran = await run(Number.MAX_SAFE_INTEGER, t0 + Scheduler.SLICE_MS);
       total += ran;
       if (ran < 1) break;
     } while (now() - t0 < Scheduler.SLICE_MS);
@@ -76,7 +77,7 @@ export async function tickAsync(
     return n;
   });
   if (due <= 0) return 0;
-  const ran = await run(due);
+  const ran = await run(due, Infinity);
   if (ran < due) s.clear();
   return ran;
 }

@@ -174,7 +174,7 @@ async function loopAsync(s: SimHandle, u: UserRun, dt: number): Promise<void> {
   try {
     // Not `ran += await …`: that would add to the value read before the await, undoing a
     // snapshot's reset of `ran` meanwhile (the cycles would be counted twice).
-    const n = await tickAsync(scheduler, dt, (k) => u.stepAsync(s, k));
+    const n = await tickAsync(scheduler, dt, (k, deadline) => u.stepAsync(s, k, deadline));
     ran += n;
   } catch (err) {
     return failed(err, null);

@@ -59,7 +59,9 @@ class CRobLink:
     def readSensors(self):
         left, right, visiting, returning, end = self._cmd
         self._cmd = [None] * 5
-        got = run_sync(_bridge.cycle(left, right, visiting, returning, end))
+        got = _bridge.cycle(left, right, visiting, returning, end)
+        if hasattr(got, "then"):  # not this cycle's Measures at once: wait for them
+            got = run_sync(got)
         if got is None:
             raise _RatoStop()
         v = got.to_py()

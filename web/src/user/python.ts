@@ -74,6 +74,12 @@ export class PyAgent {
   /** Set once the program has ended (returned, quit() or raised). */
   private ended: UserCodeError | null = null;
   private firstCall: (() => void) | null = null;
+  /**
+   * Set by the run while it steps: takes the program's answer synchronously (applies it, runs
+   * the cycle) and returns the next Measures, so readSensors() returns without suspending;
+   * null when the program must wait for them (the answer then goes through `step`'s promise).
+   */
+  fast: ((a: UserActions) => Vec) | null = null;
 
   private constructor() {}
 
@@ -118,8 +124,13 @@ export class PyAgent {
     wake?.(null);
   }
 
-  /** Python's readSensors(): the commands of the cycle that ends, then wait for the next one. */
-  private cycle(a: UserActions): Promise<Vec> {
+  /**
+   * Python's readSensors(): the commands of the cycle that ends; the next Measures at once
+   * (the fast path) or a promise of them (readSensors() suspends in run_sync).
+   */
+  private cycle(a: UserActions): Vec | Promise<Vec> {
+    const next = this.answer && !this.ended ? (this.fast?.(a) ?? null) : null;
+    if (next) return next;
     const answer = this.answer;
     this.answer = null;
     answer?.resolve(a);

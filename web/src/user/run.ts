@@ -16,6 +16,8 @@ export interface UserCode {
 
 interface Runtime {
   readonly async: boolean;
+  /** Python: takes the program's next answers synchronously while set (see PyAgent.fast). */
+  fast?: ((a: UserActions) => number[] | null) | null;
   init(info: UserInfo): void;
   step(m: UserMeasures, raw?: Float64Array): UserActions | Promise<UserActions>;
   dispose(): void;
@@ -71,8 +73,14 @@ export class UserRun {
     return ran;
   }
 
-  /** Runs up to `n` cycles of any agent (awaiting a Python agent's answers). */
-  async stepAsync(sim: SimHandle, n: number): Promise<number> {
+  /**
+   * Runs up to `n` cycles of any agent (awaiting a Python agent's answers), stopping at
+   * `deadline` (a `performance.now()` value). A Python program suspends in readSensors() only
+   * when the worker must get control back (the `n` cycles or the deadline reached, the run
+   * over): until then each answer is applied and the next Measures returned synchronously
+   * (the agent's `fast` path), so a cycle costs no suspension.
+   */
+  async stepAsync(sim: SimHandle, n: number, deadline = Infinity): Promise<number> {
     if (!this.agent.async) return this.stepSync(sim, n);
     let ran = 0;
     while (ran < n && !sim.isOver) {
@@ -81,11 +89,43 @@ export class UserRun {
         ran += sim.step(1); // replayed from the logged answers (see stepSync)
         continue;
       }
-      const t0 = performance.now();
-      const a = await this.agent.step(decodeMeasures(raw), raw);
-      this.checkTime(performance.now() - t0, raw);
+      // The Measures Python answers now, and when it got them.
+      let asked = raw;
+      let handed = performance.now();
+      /** The answer awaited below was applied by the fast path (the run ended with it). */
+      let applied = false;
+      let failure: unknown = null;
+      this.agent.fast = (a) => {
+        if (ran + 1 >= n || performance.now() >= deadline) return null; // the last one: below
+        try {
+          this.checkTime(performance.now() - handed, asked);
+          this.apply(sim, a);
+        } catch (e) {
+          failure = e; // not applied: thrown below, outside Python
+          return null;
+        }
+        ran += sim.step(1);
+        const next = sim.isOver ? undefined : sim.userMeasures();
+        if (!next) {
+          applied = true;
+          return null;
+        }
+        asked = next;
+        handed = performance.now();
+        return Array.from(next);
+      };
+      let a: UserActions;
+      try {
+        a = await this.agent.step(decodeMeasures(raw), raw);
+      } finally {
+        this.agent.fast = null;
+      }
+      if (failure) throw failure;
+      if (applied) continue;
+      this.checkTime(performance.now() - handed, asked);
       this.apply(sim, a);
       ran += sim.step(1);
+      if (performance.now() >= deadline) break;
     }
     return ran;
   }
