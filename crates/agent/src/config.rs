@@ -348,6 +348,10 @@ pub struct GuardConfig {
     /// with a contact every 2–3 cycles never makes 8 in a row). `None` = consecutive contacts
     /// only (paper, tuned). `swift`: (20, 4).
     pub contact_guard: Option<(u32, u32)>,
+    /// Before giving up on an unreachable-looking target, look from up close at the lattice
+    /// walls that close the explored region (`behaviour::second_look`; walls on the lattice
+    /// only). Default false; `swift`: true.
+    pub second_look: bool,
 }
 
 impl Default for GuardConfig {
@@ -359,6 +363,7 @@ impl Default for GuardConfig {
             blocked_path_guard: true,
             stuck_cycles: 60,
             contact_guard: None,
+            second_look: false,
         }
     }
 }
@@ -490,6 +495,7 @@ impl AgentConfig {
         c.control.pursuit = Some(crate::pursuit::PursuitConfig::default());
         c.control.home_reached = 0.5;
         c.guards.contact_guard = Some((20, 4));
+        c.guards.second_look = true;
         c.course.enabled = true;
         c
     }

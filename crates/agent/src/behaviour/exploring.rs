@@ -10,7 +10,7 @@
 use rato_types::{CellState, Point};
 
 use super::guards::{blocked_ahead, replan_trigger, stuck};
-use super::{returning, Cmd, Ctx, FinalPath, Mode, Probe, Search, STOP};
+use super::{returning, second_look, Cmd, Ctx, FinalPath, Mode, Probe, Search, STOP};
 use crate::flood_fill::nearest_unknown_with_fallback;
 use crate::path::snap;
 use crate::search::{moves, Traverse};
@@ -27,6 +27,13 @@ pub(super) fn objective(cx: &mut Ctx, mut s: Search) -> (Mode, Cmd) {
         cx.leds.visiting = Some(true);
         let next = cx.enter(Mode::ExploringFinalPath(FinalPath::default()));
         return (next, STOP);
+    }
+    if let Some(look) = s.look.as_mut() {
+        if let Some(out) = second_look::drive(cx, look) {
+            return (Mode::ExploringObjective(s), out);
+        }
+        s.look = None;
+        cx.d.waypoints.clear();
     }
     stuck(cx, &mut s.probe);
     if let Some(out) = probing(cx, &mut s.probe) {
@@ -89,6 +96,12 @@ pub(super) fn objective(cx: &mut Ctx, mut s: Search) -> (Mode, Cmd) {
                 return (Mode::ExploringObjective(s), STOP);
             }
             None => {
+                if c.guards.second_look {
+                    if let Some(look) = second_look::start(cx, &mut s.looked) {
+                        s.look = Some(look);
+                        return (Mode::ExploringObjective(s), STOP);
+                    }
+                }
                 cx.d.waypoints.clear();
                 cx.plan.exploration_cells.clear();
                 cx.replanned("nothing left to explore");

@@ -7,6 +7,7 @@
 //!   known-versus-unknown test, probes in place);
 //! - `returning`: the legs back to the target and home, PREPARE_TO_RETURN;
 //! - `guards`: the stuck, blocked-path and contact guards;
+//! - `second_look`: a close look at the walls closing the explored region before giving up;
 //! - `drive`: the waypoint follower shared by all states;
 //! - `course`: the course challenges' states (C2 mapping, C3/C4 planning; [`crate::course`]).
 
@@ -15,6 +16,7 @@ mod drive;
 mod exploring;
 mod guards;
 mod returning;
+mod second_look;
 
 pub use drive::Drive;
 
@@ -71,6 +73,10 @@ pub struct Search {
     pub empty_floods: u32,
     /// Trips through weak walls since the last ordinary exploration goal.
     pub hopeful_trips: u32,
+    /// The second look at a closing wall, while one runs (`swift`; `second_look`).
+    pub look: Option<second_look::Look>,
+    /// The wall segments looked at so far.
+    pub looked: second_look::Looked,
 }
 
 /// EXPLORING_FINAL_PATH's data.
