@@ -159,3 +159,75 @@ fn candidates(cx: &Ctx, looked: &Looked) -> Vec<(Look, (i64, i64))> {
     }
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use rato_types::{Agent, Measures, Point};
+
+    use super::{start, Looked, MAX_LOOKS};
+    use crate::behaviour::Leds;
+    use crate::{AgentConfig, PathfinderAgent};
+
+    /// A swift agent at the start, its map holding GROUND around the robot and east to x = 2.6,
+    /// a painted wall band across the east side (x = 1, open in truth), the east cell's centre
+    /// (2, 0) UNKNOWN, and a wall band across the west side with nothing observed behind it.
+    fn scene() -> PathfinderAgent {
+        let mut a = PathfinderAgent::new(AgentConfig::swift());
+        a.step(&Measures {
+            time: 1,
+            compass: Some(0.0),
+            ..Measures::default()
+        });
+        let g = &mut a.belief.grid;
+        let mut paint = |x0: f64, x1: f64, y0: f64, y1: f64, wall: bool| {
+            let (mut y, cs) = (y0, g.cell_size());
+            while y <= y1 {
+                let mut x = x0;
+                while x <= x1 {
+                    if let Some(i) = g.index_of(Point::new(x, y)) {
+                        for _ in 0..20 {
+                            if wall {
+                                g.add_wall(i)
+                            } else {
+                                g.add_ground(i)
+                            }
+                        }
+                    }
+                    x += cs;
+                }
+                y += cs;
+            }
+        };
+        paint(-0.6, 0.6, -0.6, 0.6, false);
+        paint(0.8, 1.2, -0.9, 0.9, true);
+        paint(-1.2, -0.8, -0.9, 0.9, true);
+        paint(2.55, 2.65, -0.1, 0.1, false);
+        a
+    }
+
+    #[test]
+    fn the_closing_wall_inside_the_seen_region_is_looked_at_and_the_border_is_not() {
+        let mut a = scene();
+        let p = a.senses.perceive(&Measures::default());
+        let mut looked = Looked::new();
+        let look = a.with_ctx(&p, &mut Leds::default(), |cx| start(cx, &mut looked));
+        let look = look.expect("the east side is a candidate");
+        assert_eq!(
+            (look.stand, look.face),
+            (Point::new(0.0, 0.0), Point::new(1.0, 0.0))
+        );
+        // Looked at once only; the west side (nothing seen behind it) never.
+        let again = a.with_ctx(&p, &mut Leds::default(), |cx| start(cx, &mut looked));
+        assert_eq!(again, None);
+        assert_eq!(looked.len(), 1);
+    }
+
+    #[test]
+    fn looks_stop_at_the_cap() {
+        let mut a = scene();
+        let p = a.senses.perceive(&Measures::default());
+        let mut looked: Looked = (0..MAX_LOOKS as i64).map(|k| (100 + k, 0)).collect();
+        let look = a.with_ctx(&p, &mut Leds::default(), |cx| start(cx, &mut looked));
+        assert_eq!(look, None);
+    }
+}
