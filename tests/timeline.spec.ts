@@ -196,30 +196,42 @@ test("a share link carries the run; bad replay files are reported and the run st
   expect(errors, errors.join("\n")).toEqual([]);
 });
 
-test("jumps on the longest built-in run: latency and keyframe memory (logged)", async ({ page }, info) => {
-  test.setTimeout(180_000);
-  const b = await boot(page, "/?maze=unreachable-target&seed=1&agent=swift&noise=1");
-  await playToEnd(page);
+/** The run the jump figures are measured on (CI: unreachable-target; `TIMELINE_PERF_MAZE=gallery:taiwan2011f` for the longest built-in run, 10 917 cycles). */
+const PERF_MAZE = process.env.TIMELINE_PERF_MAZE ?? "unreachable-target";
+
+test("jumps on a long built-in run: latency and keyframe memory (logged)", async ({ page }, info) => {
+  test.setTimeout(600_000);
+  const b = await boot(page, `/?maze=${PERF_MAZE}&seed=1&agent=swift&noise=1`);
+  await page.getByTestId("speed").selectOption("max");
+  await page.getByTestId("play").click();
+  await expect(page.getByTestId("mode")).toHaveText("Finished", { timeout: 300_000 });
   const end = await state(page);
   expect(end.cycle).toBeGreaterThan(3500);
-  // Jumps to pseudo-random cycles, each timed from the input event to the snapshot that shows it.
+  // Jumps to pseudo-random cycles, each timed from the input event to the snapshot that shows it,
+  // each followed by one cycle back (←).
   const times = await page.evaluate(async (horizon) => {
     const range = document.querySelector<HTMLInputElement>('[data-testid="timeline"]')!;
     const out: number[] = [];
     const worker: number[] = [];
-    let x = 12345;
-    for (let i = 0; i < 30; i++) {
-      x = (x * 1103515245 + 12345) % 2147483648;
-      let target = x % (horizon + 1);
-      if (target === window.__rato!.cycle()) target = (target + 1) % (horizon + 1);
+    const back: number[] = [];
+    const backWorker: number[] = [];
+    const jump = async (target: number, shown: number[], inWorker: number[]) => {
       const t0 = performance.now();
       range.value = String(target);
       range.dispatchEvent(new Event("input", { bubbles: true }));
       while (window.__rato!.cycle() !== target) await new Promise((r) => setTimeout(r, 0));
-      out.push(performance.now() - t0);
-      worker.push(window.__rato!.lastSeekMs());
+      shown.push(performance.now() - t0);
+      inWorker.push(window.__rato!.lastSeekMs());
+    };
+    let x = 12345;
+    for (let i = 0; i < 40; i++) {
+      x = (x * 1103515245 + 12345) % 2147483648;
+      let target = x % (horizon + 1);
+      if (target === window.__rato!.cycle()) target = (target + 1) % (horizon + 1);
+      await jump(target, out, worker);
+      if (target > 0) await jump(target - 1, back, backWorker);
     }
-    return { out, worker };
+    return { out, worker, back, backWorker };
   }, end.cycle);
   const stat = (xs: number[]) => {
     const s = [...xs].sort((a, b) => a - b);
@@ -231,10 +243,20 @@ test("jumps on the longest built-in run: latency and keyframe memory (logged)", 
   const worker = stat(times.worker);
   const max = shown.max;
   const k = await page.evaluate(() => window.__rato!.keyframes());
-  const figures = { project: info.project.name, cycles: end.cycle, jumps: times.out.length, shownMs: shown, workerMs: worker, keyframes: k };
-  console.log(`[${info.project.name}] timeline jumps on unreachable-target (${end.cycle} cycles): ${JSON.stringify(figures)}`);
+  const figures = {
+    project: info.project.name,
+    maze: PERF_MAZE,
+    cycles: end.cycle,
+    jumps: times.out.length,
+    shownMs: shown,
+    workerMs: worker,
+    backShownMs: stat(times.back),
+    backWorkerMs: stat(times.backWorker),
+    keyframes: k,
+  };
+  console.log(`[${info.project.name}] timeline jumps on ${PERF_MAZE} (${end.cycle} cycles): ${JSON.stringify(figures)}`);
   mkdirSync("test-results/perf", { recursive: true });
-  writeFileSync(`test-results/perf/timeline-${info.project.name}.json`, JSON.stringify(figures, null, 2));
+  writeFileSync(`test-results/perf/timeline-${PERF_MAZE.replace(/\W+/g, "_")}-${info.project.name}.json`, JSON.stringify(figures, null, 2));
   expect(k.bytes).toBeLessThanOrEqual(64 * 1024 * 1024);
   expect(max).toBeLessThan(5000); // a sanity bound; the figure itself is machine-dependent
   assertNoErrors(b);

@@ -1,13 +1,16 @@
 //! Measures the time-travel figures of issue 14 natively: keyframe size (live heap bytes each
 //! checkpoint adds, counted by a `cap` allocator as the browser's module does), the keyframes
-//! and bytes kept under the budget, and the time of random jumps.
+//! and bytes kept under the budget, and the time of random jumps (each followed by one cycle
+//! back, as ← does) with their median and maximum.
 //!
 //! `cargo run --release -p rato-session --example timeline -- LAB [GRID [PARAMS]] [--agent NAME]
-//! [--seed N] [--interval N] [--budget-mb M] [--jumps N] [--max-cycles N]`
+//! [--seed N] [--interval N] [--split-ms X] [--budget-mb M] [--near-mb M] [--no-clock]
+//! [--jumps N] [--max-cycles N]` (`--no-clock`: keyframes by cycles, as without a clock).
 //! (LAB: Lab XML or micromouse text, e.g. `../shared/micromouse/halfsize/japan2010hef.txt`).
 
 use std::alloc::System;
 use std::process::ExitCode;
+use std::sync::OnceLock;
 use std::time::Instant;
 
 use cap::Cap;
@@ -20,6 +23,20 @@ static ALLOC: Cap<System> = Cap::new(System, usize::MAX);
 
 fn live() -> usize {
     ALLOC.allocated()
+}
+
+/// Milliseconds since the first call (the timeline's clock, as `performance.now` in the page).
+fn now_ms() -> f64 {
+    static START: OnceLock<Instant> = OnceLock::new();
+    START.get_or_init(Instant::now).elapsed().as_secs_f64() * 1e3
+}
+
+fn stats(mut xs: Vec<f64>) -> (f64, f64) {
+    xs.sort_by(f64::total_cmp);
+    match xs.last() {
+        Some(&max) => (xs[xs.len() / 2], max),
+        None => (0.0, 0.0),
+    }
 }
 
 fn main() -> ExitCode {
@@ -42,6 +59,8 @@ fn run() -> Result<(), String> {
         200u32,
     );
     let mut max_cycles = None;
+    let (mut split_ms, mut near_mb, mut clock) =
+        (TimelineOptions::default().split_ms, 8usize, true);
     let mut it = std::env::args().skip(1);
     while let Some(a) = it.next() {
         let mut value = || it.next().ok_or(format!("{a} needs a value"));
@@ -51,6 +70,12 @@ fn run() -> Result<(), String> {
             "--seed" => seed = num(value()?)?,
             "--interval" => interval = num(value()?)? as u32,
             "--budget-mb" => budget_mb = num(value()?)? as usize,
+            "--near-mb" => near_mb = num(value()?)? as usize,
+            "--split-ms" => {
+                let v = value()?;
+                split_ms = v.parse().map_err(|e| format!("{a} {v}: {e}"))?;
+            }
+            "--no-clock" => clock = false,
             "--jumps" => jumps = num(value()?)? as u32,
             "--max-cycles" => max_cycles = Some(num(value()?)? as u32),
             f if f.starts_with("--") => return Err(format!("unknown option {f}")),
@@ -79,7 +104,9 @@ fn run() -> Result<(), String> {
         .value;
     let options = TimelineOptions {
         interval,
+        split_ms,
         budget_bytes: budget_mb * 1024 * 1024,
+        near_bytes: near_mb * 1024 * 1024,
         ..TimelineOptions::default()
     };
     let name = agent.clone();
@@ -93,6 +120,9 @@ fn run() -> Result<(), String> {
     let before = live();
     let t0 = Instant::now();
     let mut t = Timeline::new(Box::new(build), options, Some(live)).map_err(|e| e.to_string())?;
+    if clock {
+        t.set_clock(now_ms);
+    }
     let mut sizes = Vec::new();
     let mut last = (t.keyframe_count(), t.keyframe_bytes());
     while !t.session().is_over() {
@@ -119,11 +149,17 @@ fn run() -> Result<(), String> {
         mb(sizes[sizes.len() - 1]),
         sizes.len()
     );
+    let unit = if clock { "ms" } else { "cycles" };
     println!(
-        "kept           {} keyframes, {:.1} MB (budget {budget_mb} MB), interval {} (from {interval})",
+        "kept           {} keyframes, {:.1} MB (budget {budget_mb} MB, {near_mb} MB of it near the shown cycle), widest gap {} cycles, dearest gap {:.1} {unit} to re-simulate",
         t.keyframe_count(),
         mb(t.keyframe_bytes()),
-        t.interval()
+        t.interval(),
+        t.max_gap_cost()
+    );
+    println!(
+        "run cost       {:.0} {unit} in all (each cycle timed once, when first computed)",
+        t.costs().between(0, end)
     );
     println!(
         "heap           {:.1} MB live in all (timeline, session, maze)",
@@ -131,7 +167,7 @@ fn run() -> Result<(), String> {
     );
     // Deterministic pseudo-random jump targets (SplitMix64).
     let mut state = 0x9E37_79B9_7F4A_7C15u64;
-    let mut times = Vec::new();
+    let (mut times, mut backs) = (Vec::new(), Vec::new());
     for _ in 0..jumps {
         state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
         let mut z = state;
@@ -141,13 +177,16 @@ fn run() -> Result<(), String> {
         let j0 = Instant::now();
         t.seek(target).map_err(|e| e.to_string())?;
         times.push(j0.elapsed().as_secs_f64() * 1e3);
+        let j1 = Instant::now();
+        t.seek(target.saturating_sub(1))
+            .map_err(|e| e.to_string())?;
+        backs.push(j1.elapsed().as_secs_f64() * 1e3);
     }
-    times.sort_by(f64::total_cmp);
-    if !times.is_empty() {
+    if jumps > 0 {
+        let ((m, x), (bm, bx)) = (stats(times), stats(backs));
         println!(
-            "jumps          {jumps}: median {:.1} ms, max {:.1} ms (native)",
-            times[times.len() / 2],
-            times[times.len() - 1]
+            "jumps          {jumps}: median {m:.1} ms, max {x:.1} ms; one cycle back after each: median {bm:.1} ms, max {bx:.1} ms (native; {} near keyframes held)",
+            t.near_count()
         );
     }
     Ok(())

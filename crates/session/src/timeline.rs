@@ -1,5 +1,5 @@
-//! Time travel over one run: a [`Session`] plus keyframes ([`Checkpoint`]s every `interval`
-//! cycles), the run's whole event trace and the keyframe digests of its replay file.
+//! Time travel over one run: a [`Session`] plus keyframes ([`Checkpoint`]s), the run's whole
+//! event trace and the keyframe digests of its replay file.
 //!
 //! The *horizon* is the furthest cycle computed. [`Timeline::seek`] goes to any cycle up to it:
 //! forward by stepping when no later keyframe is closer, otherwise by restoring the last
@@ -7,13 +7,28 @@
 //! uninterrupted run's at that cycle (the session is deterministic). Stepping from a cycle
 //! before the horizon recomputes the same future, so the horizon's events and keyframes stay.
 //!
-//! Memory: the keyframes' bytes are measured with a probe of the allocator's live bytes
-//! (before and after each checkpoint; the browser's module counts them) and kept under a
-//! budget: when a new keyframe would pass it, the interval doubles and the keyframes off the
-//! new interval are dropped, so a run of any length fits and the farthest re-simulation is one
-//! (doubled) interval. Cycle 0 needs no keyframe: the run is rebuilt. An agent that cannot be
-//! copied ([`rato_types::Agent::snapshot`] `None`, found at the first keyframe) gets no
-//! keyframes: a jump back rebuilds the run and re-simulates from cycle 0
+//! **Where the keyframes go.** A jump costs the re-simulation from the keyframe before it, and
+//! cycles cost very different amounts (the agent's planning: one cycle may cost a thousand
+//! quiet ones), so keyframes are spaced by *cost*, not by cycles. With a clock
+//! ([`Timeline::set_clock`], ms) each new cycle's step is timed once, when first computed, into
+//! a [`CostProfile`]; without one every cycle costs 1 (keyframes then fall every `interval`
+//! cycles). A keyframe is taken when the cost since the last one reaches the split cost (at
+//! first `interval` cycles or `split_ms`). The keyframes' bytes are measured with a probe of
+//! the allocator's live bytes (before and after each checkpoint; the browser's module counts
+//! them) and kept under the budget: while over it, the keyframe whose removal leaves the
+//! cheapest merged gap is dropped (bottom-up merging: the dearest gap, which bounds a jump's
+//! re-simulation, stays as small as the budget allows), and the split cost rises to half that
+//! merged gap, so new keyframes come about as often as the kept ones. Cycle 0 needs no
+//! keyframe: the run is rebuilt.
+//!
+//! **Near the shown cycle** a part of the budget (`near_bytes`) holds keyframes taken during
+//! the re-simulations themselves: a jump whose re-simulation costs more than a split also
+//! copies the state at about one and two splits of cost before its target, so the next jumps
+//! around it (←, dragging, Shift+←) re-simulate at most about one split. The oldest near
+//! keyframes are dropped first.
+//!
+//! An agent that cannot be copied ([`rato_types::Agent::snapshot`] `None`, found at the first
+//! keyframe) gets no keyframes: a jump back rebuilds the run and re-simulates from cycle 0
 //! ([`Timeline::keyframes_available`] says so).
 
 use crate::checkpoint::Checkpoint;
@@ -25,12 +40,17 @@ use crate::session::{Session, SessionError};
 pub type Rebuild = Box<dyn Fn() -> Result<Session, SessionError>>;
 
 /// Keyframe settings.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TimelineOptions {
-    /// Cycles between keyframes at first (doubles when the budget is reached).
+    /// Without a clock: cycles between keyframes at first (the split cost, each cycle costing
+    /// 1).
     pub interval: u32,
-    /// Most bytes of keyframes kept (as the probe measures them).
+    /// With a clock: ms of stepping between keyframes at first.
+    pub split_ms: f64,
+    /// Most bytes of keyframes kept (as the probe measures them), near ones included.
     pub budget_bytes: usize,
+    /// The part of the budget for keyframes near the shown cycle (see the module docs).
+    pub near_bytes: usize,
     /// Cycles between the replay file's digests (fixed for the run).
     pub digest_interval: u32,
 }
@@ -39,15 +59,93 @@ impl Default for TimelineOptions {
     fn default() -> Self {
         Self {
             interval: 100,
+            split_ms: 8.0,
             budget_bytes: 64 * 1024 * 1024,
+            near_bytes: 8 * 1024 * 1024,
             digest_interval: crate::runfile::DEFAULT_KEYFRAME_INTERVAL,
         }
+    }
+}
+
+/// Most bins of a [`CostProfile`] (4 bytes each): beyond, bins are merged in pairs.
+const MAX_BINS: usize = 1 << 18;
+
+/// What each cycle of the run cost to compute (ms with a clock, else 1 a cycle), in bins of a
+/// power-of-two number of cycles (1 until the run passes [`MAX_BINS`] cycles): bounded memory
+/// for a run of any length.
+#[derive(Debug, Clone, Default)]
+pub struct CostProfile {
+    bins: Vec<f32>,
+    /// log2 of the cycles per bin.
+    shift: u32,
+    /// Cycles recorded (cycle k, 1-based, is the step that produced cycle k).
+    cycles: u32,
+}
+
+impl CostProfile {
+    /// Records the cost of the next cycle.
+    pub fn push(&mut self, cost: f64) {
+        let bin = (self.cycles >> self.shift) as usize;
+        if bin == self.bins.len() {
+            if self.bins.len() == MAX_BINS {
+                self.bins = self.bins.chunks(2).map(|p| p.iter().sum()).collect();
+                self.shift += 1;
+            }
+            self.bins.push(0.0);
+        }
+        let bin = (self.cycles >> self.shift) as usize;
+        if let Some(b) = self.bins.get_mut(bin) {
+            *b += cost as f32;
+        }
+        self.cycles += 1;
+    }
+
+    /// The cost of stepping from cycle `from` to cycle `to` (cycles `from + 1 ..= to`; a bin
+    /// cut by a bound counts in proportion).
+    pub fn between(&self, from: u32, to: u32) -> f64 {
+        let (from, to) = (from.min(self.cycles), to.min(self.cycles));
+        if to <= from {
+            return 0.0;
+        }
+        // Step k (producing cycle k) is entry k − 1: the steps are entries a .. b.
+        let per = 1u32 << self.shift;
+        let (a, b) = (from, to);
+        let (first, last) = ((a >> self.shift) as usize, ((b - 1) >> self.shift) as usize);
+        let mut sum = 0.0;
+        for (i, &c) in self.bins.iter().enumerate().take(last + 1).skip(first) {
+            let (start, stop) = (i as u32 * per, ((i as u32 + 1) * per).min(self.cycles));
+            let (lo, hi) = (start.max(a), stop.min(b));
+            sum += f64::from(c) * f64::from(hi - lo) / f64::from(stop - start);
+        }
+        sum
+    }
+
+    /// The latest cycle `c ≤ to` with `between(c, to) ≥ cost` (`None`: not before `from`).
+    pub fn back_from(&self, to: u32, cost: f64, from: u32) -> Option<u32> {
+        let mut c = to;
+        let mut sum = 0.0;
+        while c > from {
+            sum += self.between(c - 1, c);
+            c -= 1;
+            if sum >= cost {
+                return Some(c);
+            }
+        }
+        None
     }
 }
 
 struct Keyframe {
     checkpoint: Checkpoint,
     bytes: usize,
+    /// Cost of the steps from the previous spread keyframe (or cycle 0) to this one.
+    cost_before: f64,
+}
+
+impl Keyframe {
+    fn time(&self) -> u32 {
+        self.checkpoint.time()
+    }
 }
 
 /// A run that can be scrubbed back and forth (see the module docs).
@@ -55,10 +153,17 @@ pub struct Timeline {
     session: Session,
     rebuild: Rebuild,
     probe: Option<fn() -> usize>,
+    clock: Option<fn() -> f64>,
     options: TimelineOptions,
-    interval: u32,
+    /// Cost since the last keyframe at which the next one is taken.
+    split: f64,
+    /// Cost of the steps since the newest spread keyframe (or cycle 0).
+    since: f64,
+    /// The keyframes spread over the run, ascending.
     keyframes: Vec<Keyframe>,
-    bytes: usize,
+    /// Keyframes taken by re-simulations, oldest first.
+    near: Vec<Keyframe>,
+    costs: CostProfile,
     snapshots: bool,
     horizon: u32,
     events: Vec<Event>,
@@ -82,14 +187,24 @@ impl Timeline {
             session,
             rebuild,
             probe,
+            clock: None,
+            split: f64::from(options.interval.max(1)),
+            since: 0.0,
             options,
-            interval: options.interval.max(1),
             keyframes: Vec::new(),
-            bytes: 0,
+            near: Vec::new(),
+            costs: CostProfile::default(),
             snapshots: true,
             events,
             recorder,
         })
+    }
+
+    /// Times each new cycle with `clock` (ms; e.g. `performance.now`), so keyframes are spaced
+    /// by what re-simulating costs (see the module docs). Call before the first step.
+    pub fn set_clock(&mut self, clock: fn() -> f64) {
+        self.clock = Some(clock);
+        self.split = self.options.split_ms.max(f64::MIN_POSITIVE);
     }
 
     /// The session at the shown cycle.
@@ -123,26 +238,58 @@ impl Timeline {
         self.snapshots
     }
 
-    /// Keyframes held.
+    /// Keyframes held (spread and near ones).
     pub fn keyframe_count(&self) -> usize {
-        self.keyframes.len()
+        self.keyframes.len() + self.near.len()
     }
 
-    /// Bytes of the keyframes held (as measured by the probe).
+    /// Near keyframes held (taken by re-simulations).
+    pub fn near_count(&self) -> usize {
+        self.near.len()
+    }
+
+    /// Bytes of the keyframes held (as measured by the probe), near ones included.
     pub fn keyframe_bytes(&self) -> usize {
-        self.bytes
+        bytes(&self.keyframes) + bytes(&self.near)
     }
 
-    /// The current keyframe interval (the initial one, doubled at each thinning).
+    /// The cycles of the spread keyframes, ascending.
+    pub fn keyframe_cycles(&self) -> Vec<u32> {
+        self.keyframes.iter().map(Keyframe::time).collect()
+    }
+
+    /// The widest gap between spread keyframes (cycle 0 and the horizon included), cycles.
     pub fn interval(&self) -> u32 {
-        self.interval
+        self.gaps().map(|(a, b)| b - a).max().unwrap_or(0)
+    }
+
+    /// The dearest gap between spread keyframes (cycle 0 and the horizon included): ms of
+    /// stepping with a clock, else cycles. A jump re-simulates at most that.
+    pub fn max_gap_cost(&self) -> f64 {
+        self.gaps()
+            .map(|(a, b)| self.costs.between(a, b))
+            .fold(0.0, f64::max)
+    }
+
+    /// What each cycle cost when first computed.
+    pub fn costs(&self) -> &CostProfile {
+        &self.costs
+    }
+
+    fn gaps(&self) -> impl Iterator<Item = (u32, u32)> + '_ {
+        let cycles = std::iter::once(0)
+            .chain(self.keyframes.iter().map(Keyframe::time))
+            .chain(std::iter::once(self.horizon));
+        cycles.clone().zip(cycles.skip(1))
     }
 
     /// Changes the keyframe budget (thinning at once if the keyframes held pass it); 0 keeps
     /// none (a throwaway run that is never scrubbed).
     pub fn set_budget(&mut self, bytes: usize) {
         self.options.budget_bytes = bytes;
+        self.options.near_bytes = self.options.near_bytes.min(bytes);
         self.thin();
+        self.thin_near();
     }
 
     /// One cycle from the shown one (no-op once the run is over).
@@ -150,16 +297,31 @@ impl Timeline {
         if self.session.is_over() {
             return;
         }
+        let t = self.session.time() + 1;
+        if t <= self.horizon {
+            // The known future, recomputed: its events and keyframes are held already.
+            self.session.step();
+            self.session.take_events();
+            return;
+        }
+        let t0 = self.clock.map(|c| c());
         self.session.step();
+        let cost = match (self.clock, t0) {
+            (Some(c), Some(t0)) => (c() - t0).max(0.0),
+            _ => 1.0,
+        };
         let events = self.session.take_events();
         let t = self.session.time();
-        if t <= self.horizon {
-            return; // the known future, recomputed: its events and keyframes are held already
+        // Cycles the step skipped (none in practice) cost nothing.
+        while self.costs.cycles + 1 < t {
+            self.costs.push(0.0);
         }
+        self.costs.push(cost);
+        self.since += cost;
         self.horizon = t;
         self.events.extend(events);
         self.recorder.observe(&self.session);
-        if t.is_multiple_of(self.interval) {
+        if self.since >= self.split {
             self.take_keyframe();
         }
     }
@@ -192,52 +354,174 @@ impl Timeline {
         let base = self
             .keyframes
             .iter()
-            .rev()
-            .find(|k| k.checkpoint.time() <= target);
-        let base_cycle = base.map_or(0, |k| k.checkpoint.time());
+            .chain(&self.near)
+            .filter(|k| k.time() <= target)
+            .max_by_key(|k| k.time());
+        let base_cycle = base.map_or(0, Keyframe::time);
         if target < now || base_cycle > now {
             match base {
                 Some(k) => {
-                    let restored = self.session.restore(&k.checkpoint);
-                    if restored.is_err() {
+                    if self.session.restore(&k.checkpoint).is_err() {
                         self.session = (self.rebuild)()?;
                     }
                 }
                 None => self.session = (self.rebuild)()?,
             }
         }
+        // A long re-simulation leaves near keyframes about one and two splits before the
+        // target, for the jumps around it that usually follow.
+        let from = self.session.time();
+        let mut stops = Vec::new();
+        if self.snapshots && self.options.near_bytes > 0 {
+            let split = self.split_near();
+            if let Some(one) = self.costs.back_from(target, split, from + 1) {
+                if let Some(two) = self.costs.back_from(one, split, from + 1) {
+                    stops.push(two);
+                }
+                stops.push(one);
+            }
+        }
+        for stop in stops {
+            self.run_to(stop);
+            self.take_near();
+        }
+        self.run_to(target);
+        Ok(self.session.time())
+    }
+
+    /// The near keyframes' split cost: the first split (one near keyframe per split of cost).
+    fn split_near(&self) -> f64 {
+        if self.clock.is_some() {
+            self.options.split_ms
+        } else {
+            f64::from(self.options.interval.max(1))
+        }
+    }
+
+    /// Steps the session (inside the computed part) to `target`.
+    fn run_to(&mut self, target: u32) {
         while self.session.time() < target && !self.session.is_over() {
             self.session.step();
         }
         self.session.take_events();
-        Ok(self.session.time())
     }
 
-    fn take_keyframe(&mut self) {
+    /// A checkpoint of the session and the live bytes it took; `None` (and no more keyframes
+    /// for this run) when an agent cannot be copied.
+    fn checkpoint(&mut self) -> Option<Keyframe> {
         if !self.snapshots {
-            return;
+            return None;
         }
         let before = self.probe.map_or(0, |p| p());
         let Some(checkpoint) = self.session.checkpoint() else {
             self.snapshots = false;
             self.keyframes.clear();
-            self.bytes = 0;
-            return;
+            self.near.clear();
+            return None;
         };
         let bytes = self.probe.map_or(0, |p| p().saturating_sub(before));
-        self.bytes += bytes;
-        self.keyframes.push(Keyframe { checkpoint, bytes });
-        self.thin();
+        Some(Keyframe {
+            checkpoint,
+            bytes,
+            cost_before: 0.0,
+        })
     }
 
-    /// Doubles the interval and drops the keyframes off it while over the budget.
-    fn thin(&mut self) {
-        while self.bytes > self.options.budget_bytes && !self.keyframes.is_empty() {
-            self.interval = self.interval.saturating_mul(2);
-            let interval = self.interval;
-            self.keyframes
-                .retain(|k| k.checkpoint.time().is_multiple_of(interval));
-            self.bytes = self.keyframes.iter().map(|k| k.bytes).sum();
+    fn take_keyframe(&mut self) {
+        if self.options.budget_bytes == 0 {
+            return;
         }
+        if let Some(mut k) = self.checkpoint() {
+            k.cost_before = std::mem::take(&mut self.since);
+            self.keyframes.push(k);
+            self.thin();
+        }
+    }
+
+    fn take_near(&mut self) {
+        let t = self.session.time();
+        if self
+            .keyframes
+            .iter()
+            .chain(&self.near)
+            .any(|k| k.time() == t)
+        {
+            return;
+        }
+        if let Some(k) = self.checkpoint() {
+            self.near.push(k);
+            self.thin_near();
+        }
+    }
+
+    /// Drops the oldest near keyframes while they pass their part of the budget.
+    fn thin_near(&mut self) {
+        let cap = self.options.near_bytes.min(self.options.budget_bytes);
+        while bytes(&self.near) > cap && !self.near.is_empty() {
+            self.near.remove(0);
+        }
+    }
+
+    /// While the spread keyframes pass their part of the budget, drops the one whose removal
+    /// leaves the cheapest merged gap (see the module docs).
+    fn thin(&mut self) {
+        let cap = self
+            .options
+            .budget_bytes
+            .saturating_sub(self.options.near_bytes.min(self.options.budget_bytes));
+        while bytes(&self.keyframes) > cap && !self.keyframes.is_empty() {
+            // The newest keyframe stays (dropping it would only bring the next one sooner),
+            // unless it is the only one.
+            let k = &self.keyframes;
+            let (mut best, mut best_cost) = (0, f64::INFINITY);
+            for i in 0..k.len().saturating_sub(1) {
+                let merged = k[i].cost_before + k[i + 1].cost_before;
+                if merged < best_cost {
+                    (best, best_cost) = (i, merged);
+                }
+            }
+            let gone = self.keyframes.remove(best);
+            match self.keyframes.get_mut(best) {
+                Some(next) => next.cost_before += gone.cost_before,
+                None => self.since += gone.cost_before,
+            }
+            if best_cost.is_finite() {
+                self.split = self.split.max(best_cost / 2.0);
+            }
+        }
+    }
+}
+
+fn bytes(keyframes: &[Keyframe]) -> usize {
+    keyframes.iter().map(|k| k.bytes).sum()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_cost_profile_sums_ranges_and_stays_bounded() {
+        let mut p = CostProfile::default();
+        for k in 1..=10u32 {
+            p.push(f64::from(k)); // cycle k costs k
+        }
+        assert_eq!(p.between(0, 10), 55.0);
+        assert_eq!(p.between(3, 5), 4.0 + 5.0);
+        assert_eq!(p.between(5, 3), 0.0);
+        assert_eq!(p.between(8, 99), 9.0 + 10.0);
+        // The latest cycle with at least 15 of cost up to cycle 10: 10 + 9 from cycle 8.
+        assert_eq!(p.back_from(10, 15.0, 0), Some(8));
+        assert_eq!(p.back_from(10, 1000.0, 0), None);
+        assert_eq!(p.back_from(10, 15.0, 9), None);
+        // Past MAX_BINS cycles, bins pair up: memory stays bounded, sums stay right.
+        let mut long = CostProfile::default();
+        let n = MAX_BINS as u32 * 2 + 10;
+        for _ in 0..n {
+            long.push(1.0);
+        }
+        assert!(long.bins.len() <= MAX_BINS);
+        assert_eq!(long.between(0, n), f64::from(n));
+        assert!((long.between(1001, 2001) - 1000.0).abs() < 1e-6);
     }
 }

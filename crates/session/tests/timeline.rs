@@ -156,6 +156,10 @@ fn exercise(
         );
         assert!(t.keyframe_count() >= 2);
     }
+    if options.near_bytes > 0 && copyable {
+        assert!(t.near_count() > 0, "the re-simulations left near keyframes");
+        assert!(t.keyframe_count() > t.near_count());
+    }
     (t.keyframe_bytes(), t.keyframe_count())
 }
 
@@ -165,7 +169,9 @@ fn timeline_seeks_exactly_within_budget_and_without_copies() {
     let base = TimelineOptions {
         interval: 40,
         budget_bytes: usize::MAX,
+        near_bytes: 0,
         digest_interval: 50,
+        ..TimelineOptions::default()
     };
     let (bytes, count) = exercise(&maze, true, base, Some(live));
     assert_eq!(
@@ -182,4 +188,11 @@ fn timeline_seeks_exactly_within_budget_and_without_copies() {
     };
     exercise(&maze, true, small, Some(live));
     exercise(&maze, false, base, Some(live));
+    // Near keyframes (three keyframes' bytes of them) beside the spread ones.
+    let near = TimelineOptions {
+        near_bytes: one * 3,
+        budget_bytes: bytes / 2,
+        ..base
+    };
+    exercise(&maze, true, near, Some(live));
 }

@@ -31,6 +31,19 @@ pub(crate) fn live_bytes() -> usize {
     ALLOC.allocated()
 }
 
+#[wasm_bindgen]
+extern "C" {
+    /// `performance.now()` (windows and workers alike).
+    #[wasm_bindgen(js_namespace = performance, js_name = now)]
+    fn performance_now() -> f64;
+}
+
+/// Milliseconds of the page's clock: the timeline times each new cycle with it to space its
+/// keyframes by re-simulation cost (never read by the simulation or the agent).
+pub(crate) fn now_ms() -> f64 {
+    performance_now()
+}
+
 /// Installs the panic hook (logs to the console and records the panic). Runs on module start.
 #[wasm_bindgen(start)]
 pub fn start() {

@@ -89,12 +89,14 @@ fn timeline(
         }
         Session::with_participants(maze.clone(), seed, robots, options)
     };
-    Timeline::new(
+    let mut timeline = Timeline::new(
         Box::new(build),
         TimelineOptions::default(),
         Some(crate::live_bytes),
     )
-    .map_err(js)
+    .map_err(js)?;
+    timeline.set_clock(crate::now_ms);
+    Ok(timeline)
 }
 
 /// The text files of a maze as the page sends them: `(file name, text)`, grid and
@@ -452,8 +454,9 @@ impl Sim {
             .map_err(js)
     }
 
-    /// `[interval, keyframes, keyframe bytes, copies (1: keyframes; 0: jumps back re-simulate
-    /// from cycle 0), live heap bytes]`.
+    /// `[widest gap between keyframes (cycles), keyframes, keyframe bytes, copies (1:
+    /// keyframes; 0: jumps back re-simulate from cycle 0), live heap bytes, dearest gap (ms of
+    /// re-simulation), near keyframes]`.
     #[wasm_bindgen(js_name = timelineInfo)]
     pub fn timeline_info(&self) -> Vec<f64> {
         let t = &self.timeline;
@@ -463,6 +466,8 @@ impl Sim {
             t.keyframe_bytes() as f64,
             f64::from(u8::from(t.keyframes_available())),
             crate::live_bytes() as f64,
+            t.max_gap_cost(),
+            t.near_count() as f64,
         ]
     }
 

@@ -61,9 +61,14 @@ export interface TimelineEvent {
 }
 
 export interface KeyframeInfo {
+  /** The widest gap between keyframes (cycles; cycle 0 and the horizon included). */
   interval: number;
   count: number;
   bytes: number;
+  /** The dearest gap: ms of re-simulation (what a jump costs at most, as first computed). */
+  gapMs: number;
+  /** Keyframes left near the shown cycle by jumps (part of `count`). */
+  near: number;
   /** False: the agent cannot be copied and jumps back re-simulate from cycle 0. */
   copies: boolean;
   heapBytes: number;

@@ -83,8 +83,8 @@ function current(): SimHandle {
 }
 
 function keyframeInfo(s: SimHandle): KeyframeInfo {
-  const [interval = 0, count = 0, bytes = 0, copies = 0, heapBytes = 0] = s.timelineInfo();
-  return { interval, count, bytes, copies: copies === 1, heapBytes };
+  const [interval = 0, count = 0, bytes = 0, copies = 0, heapBytes = 0, gapMs = 0, near = 0] = s.timelineInfo();
+  return { interval, count, bytes, copies: copies === 1, heapBytes, gapMs, near };
 }
 
 function snapshot(): Snapshot {

@@ -51,7 +51,7 @@ export class TimelineBar {
     setText(
       this.info,
       k.copies
-        ? `${k.count} keyframes every ${k.interval} cycles, ${mb(k.bytes)} MB`
+        ? `${k.count} keyframes (${mb(k.bytes)} MB), at most ${k.interval} cycles or ${Math.round(k.gapMs)} ms of re-simulation apart`
         : "this agent cannot be copied: jumps back re-simulate from cycle 0",
     );
     const key = `${events.length}:${s.horizon}:${this.width}`;
