@@ -215,13 +215,33 @@ test("jumps on a long built-in run: latency and keyframe memory (logged)", async
     const worker: number[] = [];
     const back: number[] = [];
     const backWorker: number[] = [];
+    // Where a jump's time goes besides the re-simulation: the worker's snapshot, the main
+    // thread's drawing and panels.
+    const snapshot: number[] = [];
+    const draw: number[] = [];
+    const panels: number[] = [];
+    // Message latency: input event → worker, worker → reply heard, reply heard → seen by the poll.
+    const toWorker: number[] = [];
+    const toPage: number[] = [];
+    const toPoll: number[] = [];
     const jump = async (target: number, shown: number[], inWorker: number[]) => {
+      const r = window.__rato!;
+      const before = r.stats().run;
       const t0 = performance.now();
       range.value = String(target);
       range.dispatchEvent(new Event("input", { bubbles: true }));
-      while (window.__rato!.cycle() !== target) await new Promise((r) => setTimeout(r, 0));
-      shown.push(performance.now() - t0);
-      inWorker.push(window.__rato!.lastSeekMs());
+      while (r.cycle() !== target) await new Promise((res) => setTimeout(res, 0));
+      const t1 = performance.now();
+      shown.push(t1 - t0);
+      const at = r.lastTiming();
+      toWorker.push(at.received - (performance.timeOrigin + t0));
+      toPage.push(at.heard - at.posted);
+      toPoll.push(performance.timeOrigin + t1 - at.heard);
+      inWorker.push(r.lastSeekMs());
+      snapshot.push(r.lastSnapshotMs());
+      const after = r.stats().run;
+      draw.push(after.drawMs - before.drawMs);
+      panels.push(after.panelMs - before.panelMs);
     };
     let x = 12345;
     for (let i = 0; i < 40; i++) {
@@ -231,7 +251,7 @@ test("jumps on a long built-in run: latency and keyframe memory (logged)", async
       await jump(target, out, worker);
       if (target > 0) await jump(target - 1, back, backWorker);
     }
-    return { out, worker, back, backWorker };
+    return { out, worker, back, backWorker, snapshot, draw, panels, toWorker, toPage, toPoll };
   }, end.cycle);
   const stat = (xs: number[]) => {
     const s = [...xs].sort((a, b) => a - b);
@@ -252,6 +272,12 @@ test("jumps on a long built-in run: latency and keyframe memory (logged)", async
     workerMs: worker,
     backShownMs: stat(times.back),
     backWorkerMs: stat(times.backWorker),
+    snapshotMs: stat(times.snapshot),
+    drawMs: stat(times.draw),
+    panelMs: stat(times.panels),
+    toWorkerMs: stat(times.toWorker),
+    toPageMs: stat(times.toPage),
+    toPollMs: stat(times.toPoll),
     keyframes: k,
   };
   console.log(`[${info.project.name}] timeline jumps on ${PERF_MAZE} (${end.cycle} cycles): ${JSON.stringify(figures)}`);

@@ -63,6 +63,10 @@ export interface TestHandle {
   markedCycles(): number[];
   /** The worker's ms for the last jump (restore + re-simulation). */
   lastSeekMs(): number;
+  /** The worker's ms for building the last snapshot. */
+  lastSnapshotMs(): number;
+  /** Epoch ms of the last exchange: request sent, received by the worker, snapshot posted, reply heard. */
+  lastTiming(): { sent: number; received: number; posted: number; heard: number };
   /** Device px per lab unit in the last drawn frame (zoom included). */
   viewScale(): number;
 }
@@ -759,6 +763,13 @@ export class App implements EditorHost {
       eventCount: () => this.sim.events.length,
       markedCycles: () => markedEvents(this.sim.events).map((e) => e.cycle),
       lastSeekMs: () => this.sim.latest.seekMs,
+      lastSnapshotMs: () => this.sim.latest.snapshotMs,
+      lastTiming: () => ({
+        sent: this.sim.sentAt,
+        received: this.sim.latest.workerAt[0],
+        posted: this.sim.latest.workerAt[1],
+        heard: this.sim.heardAt,
+      }),
       viewScale: () => this.renderer.viewScale()?.[1] ?? 0,
     };
   }

@@ -18,8 +18,9 @@
 //! them) and kept under the budget: while over it, the keyframe whose removal leaves the
 //! cheapest merged gap is dropped (bottom-up merging: the dearest gap, which bounds a jump's
 //! re-simulation, stays as small as the budget allows), and the split cost rises to half that
-//! merged gap, so new keyframes come about as often as the kept ones. Cycle 0 needs no
-//! keyframe: the run is rebuilt.
+//! merged gap, so new keyframes come about as often as the kept ones. Cycle 0 has a keyframe
+//! of its own, never dropped (small: the map is empty): restoring it is much cheaper than
+//! rebuilding the run, which re-derives the maze's geometry and the shortest path.
 //!
 //! **Near the shown cycle** a part of the budget (`near_bytes`) holds keyframes taken during
 //! the re-simulations themselves: a jump whose re-simulation costs more than a split also
@@ -27,9 +28,9 @@
 //! around it (←, dragging, Shift+←) re-simulate at most about one split. The oldest near
 //! keyframes are dropped first.
 //!
-//! An agent that cannot be copied ([`rato_types::Agent::snapshot`] `None`, found at the first
-//! keyframe) gets no keyframes: a jump back rebuilds the run and re-simulates from cycle 0
-//! ([`Timeline::keyframes_available`] says so).
+//! An agent that cannot be copied ([`rato_types::Agent::snapshot`] `None`, found at cycle 0)
+//! gets no keyframes: a jump back rebuilds the run (keeping its shortest path) and
+//! re-simulates from cycle 0 ([`Timeline::keyframes_available`] says so).
 
 use crate::checkpoint::Checkpoint;
 use crate::event::Event;
@@ -163,6 +164,8 @@ pub struct Timeline {
     keyframes: Vec<Keyframe>,
     /// Keyframes taken by re-simulations, oldest first.
     near: Vec<Keyframe>,
+    /// The keyframe of cycle 0 (`None`: the agents cannot be copied, or a budget of 0).
+    origin: Option<Keyframe>,
     costs: CostProfile,
     snapshots: bool,
     horizon: u32,
@@ -181,8 +184,7 @@ impl Timeline {
         let mut session = rebuild()?;
         let recorder = Recorder::new(&session, options.digest_interval);
         let events = session.take_events();
-        // No keyframe at cycle 0: `rebuild` gives that state as cheaply as a copy would.
-        Ok(Timeline {
+        let mut t = Timeline {
             horizon: session.time(),
             session,
             rebuild,
@@ -193,11 +195,16 @@ impl Timeline {
             options,
             keyframes: Vec::new(),
             near: Vec::new(),
+            origin: None,
             costs: CostProfile::default(),
             snapshots: true,
             events,
             recorder,
-        })
+        };
+        if options.budget_bytes > 0 {
+            t.origin = t.checkpoint();
+        }
+        Ok(t)
     }
 
     /// Times each new cycle with `clock` (ms; e.g. `performance.now`), so keyframes are spaced
@@ -232,15 +239,15 @@ impl Timeline {
         &self.recorder
     }
 
-    /// Whether the agents can be copied (otherwise jumps back re-simulate from cycle 0); true
-    /// until the first keyframe was tried.
+    /// Whether the agents can be copied (otherwise jumps back re-simulate from cycle 0), as
+    /// the keyframe of cycle 0 found (true with a budget of 0, which takes none).
     pub fn keyframes_available(&self) -> bool {
         self.snapshots
     }
 
-    /// Keyframes held (spread and near ones).
+    /// Keyframes held (cycle 0's, spread and near ones).
     pub fn keyframe_count(&self) -> usize {
-        self.keyframes.len() + self.near.len()
+        self.keyframes.len() + self.near.len() + usize::from(self.origin.is_some())
     }
 
     /// Near keyframes held (taken by re-simulations).
@@ -248,9 +255,10 @@ impl Timeline {
         self.near.len()
     }
 
-    /// Bytes of the keyframes held (as measured by the probe), near ones included.
+    /// Bytes of the keyframes held (as measured by the probe), cycle 0's and near ones
+    /// included.
     pub fn keyframe_bytes(&self) -> usize {
-        bytes(&self.keyframes) + bytes(&self.near)
+        bytes(&self.keyframes) + bytes(&self.near) + self.origin.as_ref().map_or(0, |k| k.bytes)
     }
 
     /// The cycles of the spread keyframes, ascending.
@@ -288,6 +296,9 @@ impl Timeline {
     pub fn set_budget(&mut self, bytes: usize) {
         self.options.budget_bytes = bytes;
         self.options.near_bytes = self.options.near_bytes.min(bytes);
+        if bytes == 0 {
+            self.origin = None;
+        }
         self.thin();
         self.thin_near();
     }
@@ -355,17 +366,18 @@ impl Timeline {
             .keyframes
             .iter()
             .chain(&self.near)
+            .chain(&self.origin)
             .filter(|k| k.time() <= target)
             .max_by_key(|k| k.time());
         let base_cycle = base.map_or(0, Keyframe::time);
         if target < now || base_cycle > now {
-            match base {
-                Some(k) => {
-                    if self.session.restore(&k.checkpoint).is_err() {
-                        self.session = (self.rebuild)()?;
-                    }
-                }
-                None => self.session = (self.rebuild)()?,
+            let restored = base.is_some_and(|k| self.session.restore(&k.checkpoint).is_ok());
+            if !restored {
+                let mut fresh = (self.rebuild)()?;
+                // The same maze: its shortest path need not be searched again.
+                fresh.shortest = std::mem::take(&mut self.session.shortest);
+                fresh.take_events();
+                self.session = fresh;
             }
         }
         // A long re-simulation leaves near keyframes about one and two splits before the
@@ -417,6 +429,7 @@ impl Timeline {
             self.snapshots = false;
             self.keyframes.clear();
             self.near.clear();
+            self.origin = None;
             return None;
         };
         let bytes = self.probe.map_or(0, |p| p().saturating_sub(before));
@@ -465,10 +478,18 @@ impl Timeline {
     /// While the spread keyframes pass their part of the budget, drops the one whose removal
     /// leaves the cheapest merged gap (see the module docs).
     fn thin(&mut self) {
+        if self
+            .origin
+            .as_ref()
+            .is_some_and(|k| k.bytes > self.options.budget_bytes)
+        {
+            self.origin = None; // cycle 0 is then rebuilt
+        }
         let cap = self
             .options
             .budget_bytes
-            .saturating_sub(self.options.near_bytes.min(self.options.budget_bytes));
+            .saturating_sub(self.options.near_bytes.min(self.options.budget_bytes))
+            .saturating_sub(self.origin.as_ref().map_or(0, |k| k.bytes));
         while bytes(&self.keyframes) > cap && !self.keyframes.is_empty() {
             // The newest keyframe stays (dropping it would only bring the next one sooner),
             // unless it is the only one.

@@ -174,11 +174,7 @@ fn timeline_seeks_exactly_within_budget_and_without_copies() {
         ..TimelineOptions::default()
     };
     let (bytes, count) = exercise(&maze, true, base, Some(live));
-    assert_eq!(
-        count,
-        900 / 40,
-        "a keyframe every 40 cycles (cycle 0 is rebuilt)"
-    );
+    assert_eq!(count, 900 / 40 + 1, "cycle 0's and one every 40 cycles");
     // A budget of a fifth of that: thinned at least twice.
     let one = bytes / count;
     assert!(one > 1000, "a keyframe measured {one} bytes");

@@ -108,8 +108,8 @@ fn keyframes_follow_the_cost_and_seeks_stay_exact() {
     let total = t.costs().between(0, end);
     let dear = 50.0 * DEAR.count() as f64;
     assert_eq!(total, dear + (end as f64 - DEAR.count() as f64));
-    assert_eq!(t.keyframe_count(), 12, "{:?}", t.keyframe_cycles());
-    // Twelve keyframes spaced by cycles would leave 75 dear cycles (3750 ms) in one gap.
+    assert_eq!(t.keyframe_count(), 12, "{:?}", t.keyframe_cycles()); // with cycle 0's
+                                                                     // Twelve keyframes spaced by cycles would leave 75 dear cycles (3750 ms) in one gap.
     let worst = t.max_gap_cost();
     assert!(
         worst <= 2.0 * total / 13.0,

@@ -31,6 +31,10 @@ export interface Snapshot {
   keyframes: KeyframeInfo;
   /** The worker's ms for the last jump (restore + re-simulation), 0 before one. */
   seekMs: number;
+  /** The worker's ms for building this snapshot (frame, summary, plot, events). */
+  snapshotMs: number;
+  /** Epoch ms (`timeOrigin + now()`) the worker received the request this answers, and posted the snapshot. */
+  workerAt: [number, number];
   /** Labels the user agent drew (the page draws text over the canvas). */
   texts: DrawnText[];
   /** A race's results table at this cycle (one row per agent); absent for a single run. */

@@ -235,6 +235,7 @@ export class RemoteSim {
   }
 
   private send(m: Request): void {
+    this.sentAt = performance.timeOrigin + performance.now();
     if (this.fatal) return;
     if (m.type !== "snapshot") this.sent += 1;
     if (this.asks + this.pending.size === 0) this.lastHeard = performance.now();
@@ -251,8 +252,13 @@ export class RemoteSim {
     });
   }
 
+  /** Epoch ms of the last request sent and the last reply heard (the jump figures). */
+  sentAt = 0;
+  heardAt = 0;
+
   private receive(r: Reply): void {
     this.lastHeard = performance.now();
+    this.heardAt = performance.timeOrigin + this.lastHeard;
     switch (r.type) {
       case "user-error":
         return this.onUserError(r.error);

@@ -88,6 +88,7 @@ function keyframeInfo(s: SimHandle): KeyframeInfo {
 }
 
 function snapshot(): Snapshot {
+  const t0 = performance.now();
   const s = current();
   const eventsFrom = Math.min(eventsSent, s.eventCount);
   const events = s.eventsFrom(eventsFrom) as TimelineEvent[];
@@ -108,6 +109,8 @@ function snapshot(): Snapshot {
     events,
     keyframes: keyframeInfo(s),
     seekMs: lastSeekMs,
+    snapshotMs: 0,
+    workerAt: [receivedAt, 0],
     texts: user ? s.drawnTexts() : [],
   };
   const race = s.raceResults();
@@ -119,6 +122,8 @@ function snapshot(): Snapshot {
     compared.seek(s.cycle);
     snap.compare = { cycle: compared.cycle, ghost: compared.ghost() };
   }
+  snap.snapshotMs = performance.now() - t0;
+  snap.workerAt[1] = performance.timeOrigin + performance.now();
   ran = 0;
   simMs = 0;
   return snap;
@@ -378,7 +383,11 @@ function message(e: unknown): string {
   return e instanceof Error ? e.message : String(e);
 }
 
+/** Epoch ms the last request arrived (the jump figures' message latency). */
+let receivedAt = 0;
+
 port.onmessage = (e) => {
+  receivedAt = performance.timeOrigin + performance.now();
   const req = e.data;
   const id = "id" in req ? req.id : null;
   handle(req).then(
