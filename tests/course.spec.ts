@@ -1,7 +1,16 @@
 // The course challenges in the maze picker: a preset brings its scoring mode and its rules
 // summary; the scoring picker overrides the mode; other mazes have neither.
+import { execFileSync } from "node:child_process";
+import { mkdtempSync, readFileSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { join } from "node:path";
 import { expect, test } from "@playwright/test";
 import { assertNoErrors, boot, cycle } from "./helpers";
+
+/** The native CLI (built on first use, as the timeline test does). */
+function ratolab(args: string[]): string {
+  return execFileSync("cargo", ["run", "-q", "-p", "rato-cli", "--", ...args], { encoding: "utf8", timeout: 600_000 });
+}
 
 test("a course preset selects its scoring mode and shows its rules next to the maze", async ({ page }) => {
   const b = await boot(page, "/?maze=rmi-2425%20C2");
@@ -62,5 +71,32 @@ test("mode 2: the reference mapping.out is shown, downloaded, and an uploaded ma
   await page.getByTestId("course-upload").setInputFiles({ name: "bad.map", mimeType: "text/plain", buffer: Buffer.from("XX\n") });
   await expect(page.getByTestId("error")).toBeVisible();
   await expect(page.getByTestId("error")).toContainText("bad.map:1:3: error: line 1 has 2 characters");
+  assertNoErrors(b);
+});
+
+test("mode 2: the pathfinder's own map is scored live and downloads as `ratolab score` scores it", async ({ page }) => {
+  test.setTimeout(240_000);
+  const b = await boot(page, "/?maze=rmi-2425%20C2&seed=1&speed=max&autoplay=1");
+  await expect(page.getByTestId("mode")).toHaveText("Finished", { timeout: 180_000 });
+  const live = page.getByTestId("course-agent-score");
+  await expect(live).toContainText("Agent's map: mapping score:");
+  await expect(live).toContainText("(the perfect map scores 3110)");
+  const score = /mapping score:(-?[0-9.e+]+)/.exec((await live.textContent()) ?? "")![1]!;
+  // The issue's target: at least 95 % of the perfect map's score.
+  expect(Number(score)).toBeGreaterThanOrEqual(0.95 * 3110);
+
+  const [download] = await Promise.all([page.waitForEvent("download"), page.getByTestId("course-agent-download").click()]);
+  expect(download.suggestedFilename()).toBe("agent-map.out");
+  const dir = mkdtempSync(join(tmpdir(), "ratolab-course-"));
+  const file = join(dir, "agent-map.out");
+  await download.saveAs(file);
+  const lab = "mazes/course/rmi-2425/C2-lab.xml";
+  const grid = "mazes/course/rmi-2425/C2-grid.xml";
+  const scored = ratolab(["score", "mapping", "--lab", lab, "--grid", grid, file]);
+  expect(scored.split("\n")[0]).toBe(`mapping score:${score}`);
+  // The same run natively hands in the same map, byte for byte.
+  const native = join(dir, "native");
+  ratolab(["run", "--lab", lab, "--grid", grid, "--params", "mazes/course/rmi-2425/C2-config.xml", "--scoring", "2", "--seed", "1", "--course-out", native]);
+  expect(readFileSync(join(native, "agent-map.out"), "utf8")).toBe(readFileSync(file, "utf8"));
   assertNoErrors(b);
 });

@@ -670,7 +670,7 @@ export class App implements EditorHost {
       this.timeline.update(snap, this.sim.events);
       this.chrome.describe(this.sim.source.name, this.sim.info.labSize, s);
       this.announceRun(s);
-      this.course.update(snap.reference);
+      this.course.update(snap.reference, snap.agentOutput);
       this.plot.setHistory(snap.history);
       this.plot.draw();
     }

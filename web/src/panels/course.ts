@@ -2,6 +2,8 @@
 // the simulator built at Time 0 (a toggle), its download, and "Upload my map / path", scored
 // in the page by the same scorer as `ratolab score` (located errors go to the banner); for a
 // map, the uploaded characters that differ from the reference at the best shift are marked.
+// The agent's own map / path file (the pathfinder hands one in, read off its belief) is scored
+// live with the same scorer and can be downloaded.
 import { scoreMapping, scorePlanning, type CourseScore } from "../sim/client";
 import { byId, h, setText } from "../ui/dom";
 
@@ -24,17 +26,36 @@ export class CoursePanel {
   private readonly upload = byId<HTMLInputElement>("course-upload");
   private readonly rules = byId<HTMLSelectElement>("course-rules");
   private readonly download = byId<HTMLButtonElement>("course-download");
+  private readonly agentDownload = byId<HTMLButtonElement>("course-agent-download");
+  private readonly agentScore = byId("course-agent-score");
   private reference: string | null = null;
+  private agentOutput: string | null = null;
+  /** The perfect map's score (mapping), for the live score's "of". */
+  private best: number | null = null;
 
   constructor(private readonly host: CourseHost) {
     this.upload.addEventListener("change", () => void this.scoreUpload());
     this.download.addEventListener("click", () => this.save());
+    this.agentDownload.addEventListener("click", () => this.saveAgent());
+    this.rules.addEventListener("change", () => this.scoreAgent());
   }
 
-  /** The latest snapshot's reference (null outside modes 2 and 3, or before the start). */
-  update(reference: string | null): void {
-    if (reference === this.reference) return;
+  /**
+   * The latest snapshot's reference (null outside modes 2 and 3, or before the start) and the
+   * agent's own file so far (null when it hands in none).
+   */
+  update(reference: string | null, agentOutput: string | null): void {
+    if (reference !== this.reference) this.showReference(reference);
+    if (agentOutput !== this.agentOutput) {
+      this.agentOutput = reference === null ? null : agentOutput;
+      this.agentDownload.hidden = this.agentOutput === null;
+      this.scoreAgent();
+    }
+  }
+
+  private showReference(reference: string | null): void {
     this.reference = reference;
+    this.best = null;
     this.root.hidden = reference === null;
     setText(this.score, "");
     this.mismatch.hidden = true;
@@ -48,6 +69,14 @@ export class CoursePanel {
     );
     setText(this.map, reference);
     this.download.textContent = `Download ${planning ? "planning.out" : "mapping.out"}`;
+    this.agentDownload.textContent = `Download the agent's ${planning ? "path" : "map"}`;
+    if (!planning) {
+      try {
+        this.best = scoreMapping(reference, "mapping.out", reference).score;
+      } catch {
+        this.best = null;
+      }
+    }
     this.rules.parentElement!.hidden = !planning;
   }
 
@@ -59,6 +88,38 @@ export class CoursePanel {
     });
     a.click();
     setTimeout(() => URL.revokeObjectURL(a.href), 0);
+  }
+
+  /** The agent's file name for downloads. */
+  private agentFileName(): string {
+    return this.reference !== null && isPlanning(this.reference) ? "agent-path.out" : "agent-map.out";
+  }
+
+  private saveAgent(): void {
+    if (this.agentOutput === null) return;
+    const a = h("a", {
+      href: URL.createObjectURL(new Blob([this.agentOutput], { type: "text/plain" })),
+      download: this.agentFileName(),
+    });
+    a.click();
+    setTimeout(() => URL.revokeObjectURL(a.href), 0);
+  }
+
+  /** The agent's file so far, scored as `ratolab score` scores it (a live score). */
+  private scoreAgent(): void {
+    if (this.agentOutput === null || this.reference === null) {
+      setText(this.agentScore, "");
+      return;
+    }
+    try {
+      const s = isPlanning(this.reference)
+        ? scorePlanning(this.reference, this.agentFileName(), this.agentOutput, this.rules.value)
+        : scoreMapping(this.reference, this.agentFileName(), this.agentOutput);
+      const of = this.best !== null ? ` (the perfect map scores ${this.best})` : "";
+      setText(this.agentScore, `Agent's ${isPlanning(this.reference) ? "path" : "map"}: ${s.line}${of} — ${s.detail}`);
+    } catch (e) {
+      setText(this.agentScore, `Agent's file: ${e instanceof Error ? e.message : String(e)}`);
+    }
   }
 
   private async scoreUpload(): Promise<void> {

@@ -276,6 +276,10 @@ export class SimHandle {
   courseReference(): string | null {
     return this.inner.course_reference() ?? null;
   }
+  /** Robot 1's agent's own map (mode 2) or path file (mode 3) so far, else null. */
+  agentCourseOutput(): string | null {
+    return this.inner.agentCourseOutput() ?? null;
+  }
   reset(): void {
     this.inner.reset();
   }

@@ -19,6 +19,8 @@ export interface Snapshot {
   summary: Summary;
   /** Robot 1's reference mapping.out / planning.out (scoring modes 2 and 3, once running). */
   reference: string | null;
+  /** Robot 1's agent's own map (mode 2) or path file (mode 3) so far; null when it hands in none. */
+  agentOutput: string | null;
   /** Cycles run and ms spent simulating since the previous snapshot (the stats line). */
   ran: number;
   simMs: number;

@@ -102,6 +102,7 @@ function snapshot(): Snapshot {
     history: s.plotHistory(),
     summary: s.summary(),
     reference: s.courseReference(),
+    agentOutput: s.agentCourseOutput(),
     ran,
     simMs,
     horizon: s.horizon,
