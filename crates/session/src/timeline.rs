@@ -26,7 +26,7 @@
 //! the re-simulations themselves: a jump whose re-simulation costs more than a split also
 //! copies the state at about one and two splits of cost before its target, so the next jumps
 //! around it (←, dragging, Shift+←) re-simulate at most about one split. The oldest near
-//! keyframes are dropped first.
+//! keyframes are dropped first; none are taken while a keyframe is larger than their share.
 //!
 //! An agent that cannot be copied ([`rato_types::Agent::snapshot`] `None`, found at cycle 0)
 //! gets no keyframes: a jump back rebuilds the run (keeping its shortest path) and
@@ -384,7 +384,12 @@ impl Timeline {
         // target, for the jumps around it that usually follow.
         let from = self.session.time();
         let mut stops = Vec::new();
-        if self.snapshots && self.options.near_bytes > 0 {
+        // (Not when a keyframe is larger than their share: it would be dropped at once.)
+        let fits = self
+            .keyframes
+            .last()
+            .is_none_or(|k| k.bytes <= self.options.near_bytes);
+        if self.snapshots && self.options.near_bytes > 0 && fits {
             let split = self.split_near();
             if let Some(one) = self.costs.back_from(target, split, from + 1) {
                 if let Some(two) = self.costs.back_from(one, split, from + 1) {
