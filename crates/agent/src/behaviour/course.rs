@@ -104,7 +104,7 @@ fn next_leg(cx: &mut Ctx, run: &mut CourseRun) -> bool {
                 cx.p.time,
                 LEG_CYCLES_PER_CELL * p.len() as u32 + LEG_SLACK,
             ));
-            cx.d.waypoints = corners(&p, square);
+            cx.d.waypoints = from_centre(cx.robot(), here, corners(&p, square), square);
             if cx.d.waypoints.is_empty() {
                 // Standing in that cell already, off its centre: drive to the centre.
                 let c = p[p.len() - 1];
@@ -115,13 +115,29 @@ fn next_leg(cx: &mut Ctx, run: &mut CourseRun) -> bool {
         let tour = course::shortest_tour(&map, &run.targets());
         let mut cells = cell_path(&map, here, (0, 0)).unwrap_or_default();
         cells.extend(tour.cells.iter().skip(1));
-        cx.d.waypoints = corners(&cells, square);
+        cx.d.waypoints = from_centre(cx.robot(), here, corners(&cells, square), square);
         run.tour = Some(tour);
         cx.replanned("targets found: driving the shortest tour");
         return !cx.d.waypoints.is_empty();
     }
     false
 }
+
+/// `waypoints` from the robot at `robot` in maze cell `here`, with that cell's centre first
+/// when the robot stands off it (the first leg would otherwise cut the corner of a wall end).
+fn from_centre(robot: Point, here: (i64, i64), waypoints: Vec<Point>, square: f64) -> Vec<Point> {
+    let centre = Point::new(here.0 as f64 * square, here.1 as f64 * square);
+    if robot.distance(centre) <= OFF_CENTRE || waypoints.is_empty() {
+        return waypoints;
+    }
+    let mut out = Vec::with_capacity(waypoints.len() + 1);
+    out.push(centre);
+    out.extend(waypoints);
+    out
+}
+
+/// A robot farther than this from its cell's centre drives to the centre first (units).
+const OFF_CENTRE: f64 = 0.25;
 
 /// The turning points of a walk of maze cells (and its end), as agent-frame points.
 fn corners(cells: &[(i64, i64)], square: f64) -> Vec<Point> {
