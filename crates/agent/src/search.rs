@@ -128,7 +128,11 @@ impl OpenList {
 }
 
 /// Reusable search memory for one grid size.
-#[derive(Debug, Clone, Default)]
+///
+/// A clone (an agent snapshot: time travel keeps dozens) carries the search window only: every
+/// search starts by re-initialising what it reads, so the buffers — about half an agent's
+/// memory per grid cell — are rebuilt on first use instead of copied.
+#[derive(Debug, Default)]
 pub struct SearchScratch {
     stamp: Vec<u32>,
     closed: Vec<u32>,
@@ -145,6 +149,15 @@ pub struct SearchScratch {
     /// whole grid (profile `paper`). Set by the agent from the map's observed bounding box plus
     /// a margin, so a search costs what the robot has seen, not what the grid allocates.
     pub window: Option<(isize, isize, isize, isize)>,
+}
+
+impl Clone for SearchScratch {
+    fn clone(&self) -> Self {
+        Self {
+            window: self.window,
+            ..Self::default()
+        }
+    }
 }
 
 impl SearchScratch {
