@@ -50,14 +50,15 @@ test("a ghost race puts your own agent against a profile from the same start; on
   // far-target's grid has one start position: one lab cannot hold two robots, and says so.
   await page.getByTestId("race-start").click();
   await expect(page.getByTestId("error")).toContainText("start grid has 1 position");
+  await page.getByTestId("race-agent-1").selectOption("swift");
   await page.getByTestId("race-agent-2").selectOption("user"); // the JavaScript wall follower
   await page.getByTestId("race-ghosts").check();
   await page.getByTestId("race-start").click();
   // The ghost (lane 2) is drawn over the view in its colour while the race runs.
   await expect(page.getByTestId("mode")).toHaveText("Finished", { timeout: 60_000 });
   const r = await rows(page);
-  expect(r.map((c) => c[1]?.replace(" 🏆", ""))).toEqual(["paper", "my agent"]);
-  expect(Number(r[0]![2])).toBeGreaterThan(0); // paper arrives
+  expect(r.map((c) => c[1]?.replace(" 🏆", ""))).toEqual(["swift", "my agent"]);
+  expect(Number(r[0]![2])).toBeGreaterThan(0); // swift arrives
   const ghostPixels = await page.getByTestId("ghost-canvas").evaluate((c) => {
     const cv = c as HTMLCanvasElement;
     const d = cv.getContext("2d")!.getImageData(0, 0, cv.width, cv.height).data;

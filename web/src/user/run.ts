@@ -2,7 +2,7 @@
 // pending Measures (Sim.userMeasures) with its Actions (Sim.answer) and drawing (Sim.draw),
 // then the simulator steps. JavaScript agents are synchronous; Python agents answer through a
 // promise (their readSensors() loop is suspended between cycles).
-import type { SimHandle } from "../sim/client";
+import { USER_AGENT, type SimHandle } from "../sim/client";
 import { decodeMeasures, UserCodeError, type Language, type UserActions, type UserInfo, type UserMeasures } from "./api";
 import { DrawRecorder } from "./draw";
 import { JS_FILE, JsAgent } from "./js";
@@ -48,7 +48,10 @@ export class UserRun {
       agent = await JsAgent.compile(user.code, draw.api);
     }
     const run = new UserRun(agent, draw, user.language === "python" ? PY_FILE : JS_FILE);
-    const info: UserInfo = { irAngles: [0, 60, -60, 180], simTime: sim.summary().sim_time, robotId: 1 };
+    // Its robot: in a race in one lab, its grid position (its lane); else robot 1.
+    const race = sim.config.race;
+    const robotId = race && !race.ghosts ? race.agents.indexOf(USER_AGENT) + 1 : 1;
+    const info: UserInfo = { irAngles: [0, 60, -60, 180], simTime: sim.summary().sim_time, robotId };
     agent.init(info); // what init draws goes with the first answer
     return run;
   }
