@@ -18,7 +18,10 @@
 //! them) and kept under the budget: while over it, the keyframe whose removal leaves the
 //! cheapest merged gap is dropped (bottom-up merging: the dearest gap, which bounds a jump's
 //! re-simulation, stays as small as the budget allows), and the split cost rises to half that
-//! merged gap, so new keyframes come about as often as the kept ones. Cycle 0 has a keyframe
+//! merged gap, so new keyframes come about as often as the kept ones. Copying is paid for too:
+//! with a clock the split is at least four times the last keyframe's copy time (a fixed-grid
+//! agent's copy is tens of MB), and a keyframe larger than the budget's share is never taken
+//! again. Cycle 0 has a keyframe
 //! of its own, never dropped (small: the map is empty): restoring it is much cheaper than
 //! rebuilding the run, which re-derives the maze's geometry and the shortest path.
 //!
@@ -148,6 +151,10 @@ impl Keyframe {
         self.checkpoint.time()
     }
 }
+
+/// With a clock, the stepping cost between two keyframes is at least this many times what the
+/// last keyframe took to copy.
+const COPY_SHARE: f64 = 4.0;
 
 /// A run that can be scrubbed back and forth (see the module docs).
 pub struct Timeline {
@@ -449,11 +456,31 @@ impl Timeline {
         if self.options.budget_bytes == 0 {
             return;
         }
-        if let Some(mut k) = self.checkpoint() {
-            k.cost_before = std::mem::take(&mut self.since);
-            self.keyframes.push(k);
-            self.thin();
+        let t0 = self.clock.map(|c| c());
+        let Some(mut k) = self.checkpoint() else {
+            return;
+        };
+        if let (Some(c), Some(t0)) = (self.clock, t0) {
+            // Copying is stepping time lost: keyframes cost at most 1/COPY_SHARE of it (a
+            // fixed-grid agent's copy is tens of MB, dearer than hundreds of its cycles).
+            self.split = self.split.max(COPY_SHARE * (c() - t0).max(0.0));
         }
+        if k.bytes > self.spread_cap() {
+            // One keyframe never fits: stop taking them (jumps re-simulate from cycle 0).
+            self.split = f64::INFINITY;
+            return;
+        }
+        k.cost_before = std::mem::take(&mut self.since);
+        self.keyframes.push(k);
+        self.thin();
+    }
+
+    /// The bytes the spread keyframes may hold: the budget less the near share and cycle 0's.
+    fn spread_cap(&self) -> usize {
+        self.options
+            .budget_bytes
+            .saturating_sub(self.options.near_bytes.min(self.options.budget_bytes))
+            .saturating_sub(self.origin.as_ref().map_or(0, |k| k.bytes))
     }
 
     fn take_near(&mut self) {
@@ -490,11 +517,7 @@ impl Timeline {
         {
             self.origin = None; // cycle 0 is then rebuilt
         }
-        let cap = self
-            .options
-            .budget_bytes
-            .saturating_sub(self.options.near_bytes.min(self.options.budget_bytes))
-            .saturating_sub(self.origin.as_ref().map_or(0, |k| k.bytes));
+        let cap = self.spread_cap();
         while bytes(&self.keyframes) > cap && !self.keyframes.is_empty() {
             // The newest keyframe stays (dropping it would only bring the next one sooner),
             // unless it is the only one.
