@@ -1,11 +1,13 @@
 // Summarises the throughput results of tests/perf.spec.ts (test-results/perf/*.json, one per
 // project × maze × repeat): the median over repeats of cycles/s and fps (frames the app drew;
-// and frames the browser's compositor displayed), cold and sustained, against the issue's target
-// (>= 5 000 cycles/s while drawing >= 30 fps).
+// and frames the browser's compositor displayed), cold and sustained, and of the first drawn
+// frame, against issue 13's targets (>= 20 000 cycles/s while drawing >= 30 fps; first frame
+// <= 500 ms).
 import { readdirSync, readFileSync } from "node:fs";
 
 const dir = "test-results/perf";
-const CPS = 5000;
+const CPS = 20000;
+const FIRST_MS = 500;
 const FPS = 30;
 let files;
 try {
@@ -20,7 +22,7 @@ if (files.length === 0) {
 const groups = new Map();
 for (const f of files) {
   const r = JSON.parse(readFileSync(`${dir}/${f}`, "utf8"));
-  const key = `${r.project} ${r.maze}`;
+  const key = `${r.project} (${r.build ?? "?"} build) ${r.maze}`;
   if (!groups.has(key)) groups.set(key, []);
   groups.get(key).push(r);
 }
@@ -30,7 +32,7 @@ const median = (xs) => {
   return s.length % 2 ? s[m] : (s[m - 1] + s[m]) / 2;
 };
 const fmt = (cps, fps) => `${Math.round(cps)} cycles/s @ ${fps.toFixed(1)} fps${cps >= CPS && fps >= FPS ? " (meets)" : ""}`;
-console.log(`perf-report: medians over repeats; target >= ${CPS} cycles/s at >= ${FPS} fps`);
+console.log(`perf-report: medians over repeats; targets >= ${CPS} cycles/s at >= ${FPS} fps, first frame <= ${FIRST_MS} ms`);
 for (const [key, rs] of [...groups].sort()) {
   const cold = fmt(median(rs.map((r) => r.cold.cps)), median(rs.map((r) => r.cold.fps)));
   const sus = fmt(median(rs.map((r) => r.sustained.cps)), median(rs.map((r) => r.sustained.fps)));

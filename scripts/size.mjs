@@ -1,33 +1,48 @@
-// Prints the shipped size of web/dist (JS + WASM, raw and gzip -9) and fails above the guard.
+// Prints the shipped size of web/dist (JS + WASM, raw and gzip -9) for each WASM build, and
+// fails above its guard.
 //
-// The guard is a regression limit, not the goal: issue 13's target is <= 600 KB gzip, which is
-// not reached (the WASM alone, with both wgpu backends, the timeline and the course scorers, is
-// about 1.12 MB gzip; one WASM per backend and the editor loaded on demand are the planned cuts).
-// Raised from 1.2 MB to 1.3 MB when the timeline, course challenges and uPlot landed.
-import { readdirSync, readFileSync, statSync } from "node:fs";
+// The page loads one WASM build (scripts/build-wasm.sh): the WebGPU one where the browser has
+// a WebGPU adapter, else the WebGL2 one, which also holds wgpu-core, wgpu-hal and the naga
+// shader compiler. Issue 13's goal is <= 600 KB gzip for what a browser downloads on first
+// load: met by the WebGPU build; the WebGL2 fallback is about twice that. The guards are
+// regression limits a little above what the builds weigh now.
+import { readdirSync, readFileSync } from "node:fs";
 import { join } from "node:path";
 import { gzipSync } from "node:zlib";
 
-const LIMIT = 1.3e6; // bytes, gzipped: the regression guard
+const GOAL = 600_000;
+/** Bytes, gzipped, per build: the regression guards. */
+const LIMIT = { webgpu: 600_000, webgl: 1_300_000 };
 const dir = "web/dist/assets";
 // Chunks loaded only on demand (the agent panel and its editor, the user-agent runtimes in the
 // worker): listed, not counted in what the page ships at start. Pyodide (web/dist/pyodide) is
 // fetched only when a Python agent first runs.
 const ON_DEMAND = [/^editor-/, /^panel-/, /^run-/];
-let raw = 0;
-let gz = 0;
-for (const f of readdirSync(dir)) {
-  if (!/\.(js|wasm)$/.test(f)) continue;
-  const buf = readFileSync(join(dir, f));
-  const z = gzipSync(buf, { level: 9 }).length;
+const files = readdirSync(dir)
+  .filter((f) => /\.(js|wasm)$/.test(f))
+  .map((f) => {
+    const buf = readFileSync(join(dir, f));
+    return { f, raw: buf.length, gz: gzipSync(buf, { level: 9 }).length };
+  });
+for (const { f, raw, gz } of files) {
   const lazy = ON_DEMAND.some((re) => re.test(f));
-  console.log(`size: ${f} ${buf.length} B (${z} B gzip)${lazy ? " on demand" : ""}`);
-  if (lazy) continue;
-  raw += statSync(join(dir, f)).size;
-  gz += z;
+  console.log(`size: ${f} ${raw} B (${gz} B gzip)${lazy ? " on demand" : ""}`);
 }
-console.log(`size: shipped JS+WASM ${raw} B, ${gz} B gzip (guard <= ${LIMIT}; goal <= 600000)`);
-if (gz > LIMIT) {
-  console.error("size: over the 1.3 MB gzip guard");
-  process.exit(1);
+let failed = false;
+for (const build of /** @type {const} */ (["webgpu", "webgl"])) {
+  const other = build === "webgpu" ? "webgl" : "webgpu";
+  const shipped = files.filter(({ f }) => !ON_DEMAND.some((re) => re.test(f)) && !f.startsWith(`rato_${other}`));
+  if (!shipped.some(({ f }) => f.startsWith(`rato_${build}_bg`))) {
+    console.error(`size: the ${build} WASM build is missing from ${dir}`);
+    failed = true;
+    continue;
+  }
+  const raw = shipped.reduce((a, x) => a + x.raw, 0);
+  const gz = shipped.reduce((a, x) => a + x.gz, 0);
+  console.log(`size: shipped with the ${build} build: JS+WASM ${raw} B, ${gz} B gzip (guard <= ${LIMIT[build]}; goal <= ${GOAL})`);
+  if (gz > LIMIT[build]) {
+    console.error(`size: the ${build} build is over its ${LIMIT[build]} B gzip guard`);
+    failed = true;
+  }
 }
+if (failed) process.exit(1);

@@ -1,5 +1,8 @@
-// Top-speed throughput (issue 4's target: ≥ 5 000 cycles/s while drawing ≥ 30 fps): the longest
-// built-in runs at speed=max from Play to FINISHED, in each backend project. Each maze runs on
+// Top-speed throughput (issue 13's target: ≥ 20 000 cycles/s while drawing ≥ 30 fps with the
+// recommended agent): the longest built-in runs at speed=max from Play to FINISHED, in each
+// backend project; and far-target with the `reactive` fixture agent (a few µs a cycle), to
+// the SimTime of 5 000 cycles: what the simulator, the timeline and the page cost without the
+// pathfinder's thinking ("sim only"). Each maze runs on
 // one page first "cold" (autoplay right after loading: the WASM code still tiering up, the GPU
 // pipelines new), then "sustained": WARM_RUNS more runs after Reset, totalled (cycles, frames
 // and wall time summed), which is the figure the target is about. The figures depend on the
@@ -20,8 +23,9 @@ import { assertNoErrors, boot } from "./helpers";
  * SimTime of 5 000.
  */
 const RUNS = [
-  { maze: "far-target", minCycles: 3000 },
-  { maze: "unreachable-target", minCycles: 3500 },
+  { maze: "far-target", agent: "", minCycles: 3000 },
+  { maze: "unreachable-target", agent: "", minCycles: 3500 },
+  { maze: "far-target", agent: "reactive", minCycles: 5000 },
 ];
 /** Runs after the cold one, summed into the sustained figure (~0.5–1 s each). */
 const WARM_RUNS = 4;
@@ -75,10 +79,11 @@ function displayedFps(trace: { traceEvents: TraceEvent[] }): number[] {
   });
 }
 
-for (const { maze, minCycles } of RUNS) {
-  test(`top speed on ${maze}: logs cycles/s and fps, cold and sustained`, async ({ page, browser }, info) => {
+for (const { maze, agent, minCycles } of RUNS) {
+  const name = agent ? `${maze} (${agent}, sim only)` : maze;
+  test(`top speed on ${name}: logs cycles/s and fps, cold and sustained`, async ({ page, browser }, info) => {
     await browser.startTracing(page, { categories: ["viz", "blink.user_timing"] });
-    const b = await boot(page, `/?maze=${maze}&seed=1&speed=max&autoplay=1`);
+    const b = await boot(page, `/?maze=${maze}&seed=1&speed=max&autoplay=1${agent ? `&agent=${agent}` : ""}`);
     const cold = await runToEnd(page);
     const warm: RunTotals[] = [];
     for (let i = 0; i < WARM_RUNS; i++) {
@@ -104,7 +109,8 @@ for (const { maze, minCycles } of RUNS) {
       }),
       { ms: 0, cycles: 0, frames: 0, simMs: 0, drawMs: 0, panelMs: 0 },
     );
-    const tag = `[${info.project.name}] ${maze}`;
+    const build = await page.evaluate(() => window.__rato!.build());
+    const tag = `[${info.project.name}, ${build} build] ${name}`;
     const disp = (f: number | undefined) => `; displayed ${(f ?? 0).toFixed(1)} fps`;
     console.log(`${tag} cold: ${describe(cold)}${disp(shown[0])}`);
     warm.forEach((r, i) => console.log(`${tag} run ${i + 2}: ${describe(r)}${disp(shown[i + 1])}`));
@@ -114,7 +120,8 @@ for (const { maze, minCycles } of RUNS) {
 
     const result = {
       project: info.project.name,
-      maze,
+      maze: name,
+      build,
       repeat: info.repeatEachIndex,
       firstFrameMs: b.firstFrameMs,
       cold: { ...cold, ...rates(cold), displayedFps: shown[0] },
@@ -123,11 +130,11 @@ for (const { maze, minCycles } of RUNS) {
     };
     info.annotations.push({ type: "throughput", description: JSON.stringify(result) });
     mkdirSync("test-results/perf", { recursive: true });
-    writeFileSync(`test-results/perf/${info.project.name}-${maze}-${info.repeatEachIndex}.json`, JSON.stringify(result));
+    writeFileSync(`test-results/perf/${info.project.name}-${maze}${agent ? `-${agent}` : ""}-${info.repeatEachIndex}.json`, JSON.stringify(result));
 
     for (const r of [cold, ...warm]) expect(r.cycles).toBeGreaterThanOrEqual(minCycles);
     expect(line).toMatch(/^\d+ cycles\/s · \d+ fps$/);
-    // Sanity only (the target is 5 000 / 30): a broken scheduler or renderer lands far below.
+    // Sanity only (the target is 20 000 / 30): a broken scheduler or renderer lands far below.
     // The cold run of the recommended agent lasts only ~0.4 s, most of it the engine's first
     // optimisation of the simulator, so it may draw a single frame: it must draw one, and the
     // frame rate is bounded on the sustained runs.

@@ -38,10 +38,13 @@ function pyodideFiles(): Plugin {
 }
 
 /**
- * Starts the WASM download with the page, in parallel with the JS: a `<link rel="preload">`
- * for the built module (the app's `fetch` then reuses it, and `compileStreaming` compiles it
- * while it streams). The worker's script is not preloaded: a worker fetches with its own
- * destination, so a document preload would be a second download.
+ * Starts the WASM download with the page, in parallel with the JS: an inline script picks the
+ * build the page will use (`?backend=`, else WebGPU when the browser offers an adapter, else
+ * WebGL2; web/src/sim/build.ts makes the same choice and reads this one from
+ * `window.__ratoBuild`) and adds a `<link rel="preload">` for that module only (the app's
+ * `fetch` then reuses it, and `compileStreaming` compiles it while it streams). The worker's
+ * script is not preloaded: a worker fetches with its own destination, so a document preload
+ * would be a second download.
  */
 function preloadWasm(): Plugin {
   return {
@@ -51,12 +54,28 @@ function preloadWasm(): Plugin {
       order: "post",
       handler(_html, ctx) {
         const files = Object.keys(ctx.bundle ?? {});
-        const wasm = files.filter((f) => f.endsWith(".wasm"));
-        return wasm.map((f) => ({
-          tag: "link",
-          attrs: { rel: "preload", href: `/${f}`, as: "fetch", type: "application/wasm", crossorigin: "" },
-          injectTo: "head-prepend" as const,
-        }));
+        const url = (b: string) => files.find((f) => new RegExp(`(^|/)rato_${b}_bg-[^/]*\\.wasm$`).test(f));
+        const gpu = url("webgpu");
+        const gl = url("webgl");
+        if (!gpu || !gl) throw new Error(`rato-preload-wasm: the two WASM builds are not in the bundle (${files.join(", ")})`);
+        const script = `(() => {
+  const url = { webgpu: ${JSON.stringify(`/${gpu}`)}, webgl: ${JSON.stringify(`/${gl}`)} };
+  const preload = (b) => {
+    const l = document.createElement("link");
+    Object.assign(l, { rel: "preload", as: "fetch", type: "application/wasm", crossOrigin: "", href: url[b] });
+    document.head.append(l);
+    return b;
+  };
+  const asked = new URLSearchParams(location.search).get("backend");
+  const gpu = navigator.gpu;
+  window.__ratoBuild =
+    asked === "webgpu" || asked === "webgl"
+      ? Promise.resolve(preload(asked))
+      : !gpu
+        ? Promise.resolve(preload("webgl"))
+        : gpu.requestAdapter().then((a) => preload(a ? "webgpu" : "webgl"), () => preload("webgl"));
+})();`;
+        return [{ tag: "script", children: script, injectTo: "head-prepend" as const }];
       },
     },
   };

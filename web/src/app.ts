@@ -1,7 +1,7 @@
-// The app: the simulation worker's handle, one renderer, the controller and the panels, driven
-// by requestAnimationFrame. Cycles run in the worker (sim/remote.ts) on its own clock; each
-// animation frame draws the latest snapshot and asks for the next, and drawing never changes
-// the run.
+// The app: the simulation worker's handle, one renderer, the controller, the panels and the
+// commands, driven by the frame loop (frame-loop.ts). Cycles run in the worker (sim/remote.ts) on
+// its own clock; each animation frame draws the latest snapshot and asks for the next, and
+// drawing never changes the run. The test handle is test-handle.ts.
 import type { AgentPanel } from "./agent/panel";
 import type { RacePanel } from "./race/panel";
 import type { EditorHost } from "./editor/host";
@@ -18,13 +18,13 @@ import { catalogue, findMaze } from "./sim/mazes";
 import type { Snapshot } from "./sim/protocol";
 import { RemoteSim } from "./sim/remote";
 import type { Speed } from "./sim/scheduler";
-import { adjacent, markedEvents } from "./timeline/markers";
+import { adjacent } from "./timeline/markers";
 import { TimelineBar } from "./timeline/bar";
 import { GhostOverlay, parseGhost, showCompareStats } from "./timeline/ghost";
 import { download, runFileName, shareLink } from "./timeline/runfile";
 import { Banner } from "./ui/banner";
-import { Controller, type Mode } from "./ui/controller";
-import { byId, observeCssSize, setText } from "./ui/dom";
+import { Controller } from "./ui/controller";
+import { byId, setText } from "./ui/dom";
 import { bindKeys } from "./ui/keyboard";
 import { readParams, SHARED_RUN, writeParams } from "./ui/params";
 import { Toolbar } from "./ui/toolbar";
@@ -33,49 +33,10 @@ import { Zoom } from "./ui/zoom";
 import { isDeferred } from "./library/share";
 import type { Language } from "./user/api";
 import type { UserCode } from "./user/run";
+import { FrameLoop } from "./frame-loop";
+import { testHandle, type TestHandle } from "./test-handle";
 
-/** What Playwright and the console can read (never a way to change the run). */
-export interface TestHandle {
-  firstFrameMs(): number | null;
-  mode(): Mode;
-  cycle(): number;
-  digest(): string;
-  labToCss(x: number, y: number): [number, number] | null;
-  stats(): {
-    cps: number;
-    fps: number;
-    peakCps: number;
-    draws: number;
-    run: { ms: number; cycles: number; frames: number; simMs: number; drawMs: number; panelMs: number; cps: number; fps: number };
-  };
-  walls(): Float64Array;
-  summary(): client.Summary;
-  /** The cycles the live plot holds, oldest first. */
-  plotCycles(): number[];
-  palette(name: string): number[];
-  /** The furthest cycle computed (the timeline's end). */
-  horizon(): number;
-  /** The timeline's keyframes (interval, count, bytes, copies, live heap bytes). */
-  keyframes(): Snapshot["keyframes"];
-  /** Events of the run so far (the timeline's markers come from these). */
-  eventCount(): number;
-  /** Cycles of the events that have a timeline marker, in run order. */
-  markedCycles(): number[];
-  /** The worker's ms for the last jump (restore + re-simulation). */
-  lastSeekMs(): number;
-  /** The worker's ms for building the last snapshot. */
-  lastSnapshotMs(): number;
-  /** Epoch ms of the last exchange: request sent, received by the worker, snapshot posted, reply heard. */
-  lastTiming(): { sent: number; received: number; posted: number; heard: number };
-  /** Device px per lab unit in the last drawn frame (zoom included). */
-  viewScale(): number;
-}
-
-declare global {
-  interface Window {
-    __rato?: TestHandle;
-  }
-}
+export type { TestHandle };
 
 export class App implements EditorHost {
   readonly controller = new Controller();
@@ -109,19 +70,12 @@ export class App implements EditorHost {
   private textsKey = "";
   private readonly drawingBit: number;
   private dirty = true;
-  private last = 0;
-  private draws = 0;
-  private stopped = false;
-  private sizeKey = "";
-  /** The canvas' CSS size, kept by a ResizeObserver (reading clientWidth each frame would force a layout). */
-  private cssSize: { w: number; h: number } | null = null;
   private lastPanels = 0;
   /** The snapshot drawn last (a new one arrives as a new object). */
   private drawn: Snapshot | null = null;
-  /** Whether an animation frame has begun since the last draw. */
-  private frameOpen = false;
-  /** Animation frames begun since the first draw. */
-  private framesSinceFirstDraw = 0;
+  /** Autoplay is still to start (`?autoplay=1`). */
+  private autoplay = false;
+  readonly loop: FrameLoop;
   /** Autoplay waits this many animation frames after the first draw. */
   static readonly AUTOPLAY_AFTER_FRAMES = 2;
   /** Period of the panels' refresh (run readout, sensors, plot) while running, ms. */
@@ -130,10 +84,25 @@ export class App implements EditorHost {
   private constructor(
     private readonly sim: RemoteSim,
     private readonly renderer: RendererHandle,
+    private readonly build: string,
   ) {
-    sim.onSnapshot = () => this.drawIfDue();
+    this.loop = new FrameLoop(renderer.canvas, {
+      begin: (_now, dt) => {
+        if (this.controller.mode !== "Running") return;
+        this.sim.askSnapshot();
+        this.stats.running(dt, 0, false);
+      },
+      due: () => this.sim.latest !== this.drawn || this.dirty,
+      draw: (now) => this.drawLatest(now),
+      resized: (w, h, dpr) => {
+        this.renderer.resize(w, h, dpr);
+        this.dirty = true;
+      },
+      end: () => this.afterFrame(),
+    });
+    sim.onSnapshot = () => this.loop.drawIfDue();
     sim.onFatal = (m) => {
-      this.stopped = true;
+      this.loop.stop();
       this.banner.show(`internal error: ${m}; reload the page`);
     };
     this.layers = new LayerToggles(client.layers(), () => (this.dirty = true));
@@ -208,13 +177,12 @@ export class App implements EditorHost {
       e.preventDefault();
       void this.toolbar.openList(files);
     });
-    observeCssSize(renderer.canvas, (w, h) => (this.cssSize = { w, h }));
     setText(byId("backend"), renderer.backend);
     byId("backend").title = renderer.adapter;
   }
 
   /** Builds the app from the URL parameters and starts the animation loop. */
-  static async start(module: WebAssembly.Module, remote: RemoteSim, initial: MazeSource | null = null): Promise<App> {
+  static async start(module: client.Loaded, remote: RemoteSim, initial: MazeSource | null = null): Promise<App> {
     const p = readParams();
     const agents = client.agentNames();
     // Shared, library and opened mazes (`shared`, `my:…`, `file:…`) come resolved from main.ts.
@@ -237,14 +205,15 @@ export class App implements EditorHost {
       }),
       RendererHandle.create(byId<HTMLCanvasElement>("canvas"), p.backend),
     ]);
-    const app = new App(sim, renderer);
+    const app = new App(sim, renderer, module.build);
     if (refused) app.banner.show(refused);
     if (!initial && p.maze && !findMaze(p.maze) && !isDeferred(p.maze)) app.banner.show(`unknown maze '${p.maze}': showing '${source.name}'`);
     app.fitView();
     if (p.speed !== null) app.setSpeed(p.speed);
     app.toolbar.show(sim.source.name, config, app.speed);
     app.toolbar.reflect(app.controller.mode);
-    requestAnimationFrame((t) => app.frame(t, p.autoplay));
+    app.autoplay = p.autoplay;
+    app.loop.start();
     return app;
   }
 
@@ -592,52 +561,34 @@ export class App implements EditorHost {
     this.banner.show(msg);
   }
 
-  private frame(now: number, autoplay: boolean): void {
-    if (this.stopped) return;
-    const dt = this.last === 0 ? 0 : now - this.last;
-    this.last = now;
-    if (this.controller.mode === "Running") {
-      this.sim.askSnapshot();
-      this.stats.running(dt, 0, false);
-    }
-    this.resize();
-    this.frameOpen = true;
-    this.drawIfDue(now);
+  /** After each animation frame: stops on a panic, starts autoplay; false stops the loop. */
+  private afterFrame(): boolean {
     if (client.hasPanicked()) {
-      this.stopped = true;
       this.banner.show("internal error: the renderer panicked (see the console); reload the page");
-      return;
+      return false;
     }
     // Autoplay once the first drawn frame is on screen: a later animation frame begins only after
     // the browser has composited the earlier ones (the first ones after loading can take long).
-    if (this.draws > 0) this.framesSinceFirstDraw += 1;
-    if (autoplay && this.framesSinceFirstDraw > App.AUTOPLAY_AFTER_FRAMES && this.controller.mode === "Idle") {
+    if (this.autoplay && this.controller.mode !== "Idle") this.autoplay = false;
+    if (this.autoplay && this.loop.framesSinceFirstDraw > App.AUTOPLAY_AFTER_FRAMES) {
+      this.autoplay = false;
       this.play();
-      autoplay = false;
     }
-    requestAnimationFrame((t) => this.frame(t, autoplay && this.controller.mode === "Idle"));
+    return true;
   }
 
-  /**
-   * Draws the latest snapshot if it is new (or the view changed), at most once per animation
-   * frame: from the frame callback, or as soon as the snapshot arrives when this frame has not
-   * drawn yet. (The main thread often reads the worker's messages only after the next frame
-   * callback has run, e.g. behind WebGL's synchronous canvas read-back; waiting for the next
-   * callback would then skip every other frame.)
-   */
-  private drawIfDue(now: number = performance.now()): void {
-    if (!this.frameOpen || this.stopped) return;
+  /** Draws the latest snapshot (the frame loop found it due); false when nothing was drawn. */
+  private drawLatest(now: number): boolean {
     const snap = this.sim.latest;
-    if (snap === this.drawn && !this.dirty) return;
     const running = this.controller.mode === "Running";
     const { ran, simMs } = this.sim.take();
-    if (!this.render(now, running ? ran : 0, snap)) return;
-    this.frameOpen = false;
-    if (!running) return;
+    if (!this.render(now, running ? ran : 0, snap)) return false;
+    if (!running) return true;
     this.stats.run.simMs += simMs;
     this.stats.running(0, ran, true);
     // Only a snapshot taken after the last command counts (not the end of a run just reset).
     if (snap.over && this.sim.isCurrent(snap)) this.controller.send("finish");
+    return true;
   }
 
   /** Draws the current frame and updates the panels; false when nothing was drawn. */
@@ -656,8 +607,7 @@ export class App implements EditorHost {
     this.drawTexts(snap.texts);
     const t1 = performance.now();
     this.stats.run.drawMs += t1 - t0;
-    if (this.draws === 0) this.chrome.loaded();
-    this.draws += 1;
+    if (this.loop.draws === 0) this.chrome.loaded();
     this.dirty = false;
     this.drawn = snap;
     const s = snap.summary;
@@ -721,56 +671,15 @@ export class App implements EditorHost {
     this.textLayer.replaceChildren(...spans);
   }
 
-  private resize(): void {
-    const c = this.renderer.canvas;
-    const dpr = window.devicePixelRatio || 1;
-    const css = this.cssSize ?? { w: c.clientWidth, h: c.clientHeight };
-    const w = Math.max(1, Math.round(css.w * dpr));
-    const h = Math.max(1, Math.round(css.h * dpr));
-    const key = `${w}x${h}@${dpr}`;
-    if (key === this.sizeKey) return;
-    this.sizeKey = key;
-    c.width = w;
-    c.height = h;
-    this.renderer.resize(w, h, dpr);
-    this.dirty = true;
-  }
-
   testHandle(): TestHandle {
-    return {
-      firstFrameMs: () => this.stats.firstFrameMs,
+    return testHandle({
+      stats: this.stats,
+      sim: this.sim,
+      renderer: this.renderer,
+      plot: this.plot,
       mode: () => this.controller.mode,
-      cycle: () => this.sim.latest.cycle,
-      digest: () => this.sim.latest.digest,
-      labToCss: (x, y) => this.renderer.labToCss(x, y),
-      stats: () => {
-        const r = this.stats.run;
-        const sec = r.ms / 1000;
-        return {
-          cps: this.stats.lastCps,
-          fps: this.stats.lastFps,
-          peakCps: this.stats.peakCps,
-          draws: this.draws,
-          run: { ...r, cps: sec > 0 ? r.cycles / sec : 0, fps: sec > 0 ? r.frames / sec : 0 },
-        };
-      },
-      walls: () => this.sim.info.walls.slice(),
-      summary: () => this.sim.latest.summary,
-      plotCycles: () => this.plot.cycles(),
-      palette: (name) => client.paletteColor(name),
-      horizon: () => this.sim.latest.horizon,
-      keyframes: () => this.sim.latest.keyframes,
-      eventCount: () => this.sim.events.length,
-      markedCycles: () => markedEvents(this.sim.events).map((e) => e.cycle),
-      lastSeekMs: () => this.sim.latest.seekMs,
-      lastSnapshotMs: () => this.sim.latest.snapshotMs,
-      lastTiming: () => ({
-        sent: this.sim.sentAt,
-        received: this.sim.latest.workerAt[0],
-        posted: this.sim.latest.workerAt[1],
-        heard: this.sim.heardAt,
-      }),
-      viewScale: () => this.renderer.viewScale()?.[1] ?? 0,
-    };
+      draws: () => this.loop.draws,
+      build: this.build,
+    });
   }
 }

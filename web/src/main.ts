@@ -3,6 +3,7 @@
 import "./style.css";
 import { App } from "./app";
 import { load } from "./sim/client";
+import { readParams } from "./ui/params";
 import { RemoteSim } from "./sim/remote";
 import { mountEditor } from "./editor";
 import { keepShared, sharedCode, startSource } from "./library/share";
@@ -13,7 +14,7 @@ async function boot(): Promise<void> {
   const linkedHash = location.hash;
   try {
     const remote = new RemoteSim(); // the worker's script loads while the module compiles
-    const module = await load();
+    const module = await load(readParams().backend);
     // A shared link (#maze=…), a library maze (?maze=my:NAME) or an opened file kept in this
     // browser (?maze=file:NAME) is the first run's maze; read before anything rewrites the URL.
     const start = startSource(new URLSearchParams(location.search).get("maze"));

@@ -29,8 +29,10 @@ impl Layers {
     pub const GOAL: u32 = 1 << 10;
     /// What user agents drew (`draw.cell` / `draw.line`; labels are drawn by the page).
     pub const DRAWING: u32 = 1 << 11;
+    /// The exploration frontier as a heat layer (derived from the occupancy map: [`crate::frontier`]).
+    pub const FRONTIER: u32 = 1 << 12;
     /// Every layer.
-    pub const ALL: u32 = (1 << 12) - 1;
+    pub const ALL: u32 = (1 << 13) - 1;
 
     /// Whether every bit of `flag` is set.
     pub fn has(self, flag: u32) -> bool {
@@ -38,9 +40,10 @@ impl Layers {
     }
 
     /// The layer names and bits in display order, for UIs.
-    pub const NAMES: [(&'static str, u32); 12] = [
+    pub const NAMES: [(&'static str, u32); 13] = [
         ("walls", Self::WALLS),
         ("occupancy", Self::OCCUPANCY),
+        ("frontier", Self::FRONTIER),
         ("exploration", Self::EXPLORATION_PATH),
         ("known", Self::KNOWN_PATH),
         ("unknown", Self::UNKNOWN_PATH),

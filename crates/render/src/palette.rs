@@ -87,6 +87,10 @@ pub const MAP_UNKNOWN: Rgba = Rgba::rgb(0x6c, 0x6f, 0x7a).with_alpha(90);
 pub const MAP_GROUND: Rgba = Rgba::rgb(0xc8, 0xe6, 0xc9).with_alpha(120);
 /// Occupancy map: observed wall cell (sienna brown).
 pub const MAP_WALL: Rgba = Rgba::rgb(0x9c, 0x5b, 0x2e).with_alpha(170);
+/// The exploration frontier nearest the robot (lime: the heat layer's hot end).
+pub const FRONTIER_NEAR: Rgba = Rgba::rgb(0xa8, 0xe1, 0x0c).with_alpha(210);
+/// The frontier farthest from the robot (dark olive: the cold end).
+pub const FRONTIER_FAR: Rgba = Rgba::rgb(0x4d, 0x5a, 0x00).with_alpha(210);
 /// The flood-fill exploration path (red, as in the paper).
 pub const PATH_EXPLORATION: Rgba = Rgba::rgb(0xe0, 0x31, 0x31);
 /// The A* path over known cells (orange).
@@ -119,7 +123,7 @@ pub const GHOST: Rgba = Rgba::rgb(0x11, 0x11, 0x11).with_alpha(200);
 
 /// The legend: every colour the view draws, with its label, in display order (the web page
 /// builds its legend, and the editor its colours, from this table).
-pub const LEGEND: [(&str, Rgba); 21] = [
+pub const LEGEND: [(&str, Rgba); 23] = [
     ("floor", FLOOR),
     ("wall", WALL),
     ("start", START),
@@ -128,6 +132,8 @@ pub const LEGEND: [(&str, Rgba); 21] = [
     ("map: unknown", MAP_UNKNOWN),
     ("map: ground", MAP_GROUND),
     ("map: wall", MAP_WALL),
+    ("frontier: near", FRONTIER_NEAR),
+    ("frontier: far", FRONTIER_FAR),
     ("exploration path", PATH_EXPLORATION),
     ("known path", PATH_KNOWN),
     ("unknown path", PATH_UNKNOWN),

@@ -46,6 +46,9 @@ pub fn build(frame: &Frame, layers: Layers, viewport: Viewport) -> Mesh {
             _ => {}
         },
     }
+    if layers.has(Layers::FRONTIER) {
+        frontier_heat(&mut m, frame, w, h);
+    }
     for t in &frame.lab.targets {
         m.disc(t.center, t.radius, palette::TARGET);
         m.ring(t.center, t.radius, px(1.5), palette::TARGET_RIM);
@@ -282,6 +285,45 @@ fn occupancy(m: &mut Mesh, occ: &OccupancyView, lab_w: f64, lab_h: f64, skip: Op
             x += run;
         }
     }
+}
+
+/// Steps of the frontier's colour ramp (near to far).
+const FRONTIER_STEPS: u32 = 6;
+
+/// The frontier cells of robot 1's map ([`crate::frontier`]), from its estimated position (its
+/// true one if it reports none), coloured from near (hot) to far (cold) in a few steps.
+fn frontier_heat(m: &mut Mesh, frame: &Frame, lab_w: f64, lab_h: f64) {
+    let (Some(occ), Some(r)) = (&frame.occupancy, frame.robots.first()) else {
+        return;
+    };
+    let from = r.estimated.unwrap_or(r.pose).position();
+    let cells = crate::frontier::frontier(occ, from);
+    let Some(far) = cells.last().map(|c| c.distance.max(1)) else {
+        return;
+    };
+    let cs = occ.cell_size;
+    for c in &cells {
+        let step = (u64::from(c.distance) * u64::from(FRONTIER_STEPS - 1) / u64::from(far)) as u32;
+        let color = mix(
+            palette::FRONTIER_NEAR,
+            palette::FRONTIER_FAR,
+            f64::from(step) / f64::from(FRONTIER_STEPS - 1),
+        );
+        let x0 = (occ.origin.x + c.x as f64 * cs).max(0.0);
+        let y0 = (occ.origin.y + c.y as f64 * cs).max(0.0);
+        let x1 = (occ.origin.x + (c.x + 1) as f64 * cs).min(lab_w);
+        let y1 = (occ.origin.y + (c.y + 1) as f64 * cs).min(lab_h);
+        if x1 > x0 && y1 > y0 {
+            m.rect(Point::new(x0, y0), Point::new(x1, y1), color);
+        }
+    }
+}
+
+/// `a` to `b` at `t` in 0..=1, channel by channel (sRGB bytes).
+fn mix(a: Rgba, b: Rgba, t: f64) -> Rgba {
+    let t = t.clamp(0.0, 1.0);
+    let ch = |i: usize| (f64::from(a.0[i]) * (1.0 - t) + f64::from(b.0[i]) * t).round() as u8;
+    Rgba([ch(0), ch(1), ch(2), ch(3)])
 }
 
 /// A user agent's cells (2 × 2 units, inset a little so neighbours stay apart) and lines; its

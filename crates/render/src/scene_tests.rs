@@ -316,3 +316,21 @@ fn user_drawing_is_its_own_layer() {
     let off = build(&f, Layers(Layers::ALL & !Layers::DRAWING), vp());
     assert_ne!(off.color_at(Point::new(13.5, 1.5)), Rgba(magenta));
 }
+
+#[test]
+fn frontier_heat_marks_free_cells_next_to_unknown_ones() {
+    let mut f = sample::frame();
+    // Open the map's wall band: the free cells of column 39 now touch the unknown column 40.
+    if let Some(occ) = f.occupancy.as_mut() {
+        for c in occ.cells.iter_mut().filter(|c| **c == CellState::Wall) {
+            *c = CellState::Ground;
+        }
+    }
+    let at = Point::new(39.5 * 0.25, 27.5 * 0.25); // the top cell of column 39: the farthest
+    let on = build(&f, Layers::default(), vp());
+    assert_eq!(on.color_at(at), palette::FRONTIER_FAR);
+    let off = build(&f, Layers(Layers::ALL & !Layers::FRONTIER), vp());
+    assert_eq!(off.color_at(at), cell_color(CellState::Ground));
+    // One column of frontier cells: 28 more rectangles (2 triangles each).
+    assert_eq!(on.triangle_count(), off.triangle_count() + 2 * 28);
+}

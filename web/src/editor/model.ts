@@ -1,6 +1,6 @@
 // Typed wrapper of the WASM maze editor (rato_sim::edit + validate + generate behind
 // rato_wasm::MazeEditor). Every rule lives in Rust; this file only names the shapes.
-import { MazeEditor } from "../sim/client";
+import { mazeEditor, type MazeEditor } from "../sim/client";
 
 export type Orient = "horizontal" | "vertical";
 export interface Edge {
@@ -98,12 +98,12 @@ export class EditorModel {
   private constructor(private inner: MazeEditor) {}
 
   static empty(cols: number, rows: number): EditorModel {
-    return new EditorModel(new MazeEditor(cols, rows));
+    return new EditorModel(new (mazeEditor())(cols, rows));
   }
 
   static fromFiles(f: MazeFiles): EditorModel {
     try {
-      return new EditorModel(MazeEditor.fromFiles(f.lab.file, f.lab.text, f.grid?.file, f.grid?.text));
+      return new EditorModel(mazeEditor().fromFiles(f.lab.file, f.lab.text, f.grid?.file, f.grid?.text));
     } catch (e) {
       throw new Error(message(e));
     }
@@ -111,7 +111,7 @@ export class EditorModel {
 
   static fromShare(code: string): EditorModel {
     try {
-      return new EditorModel(MazeEditor.fromShare(code));
+      return new EditorModel(mazeEditor().fromShare(code));
     } catch (e) {
       throw new Error(message(e));
     }

@@ -1,6 +1,10 @@
-// Layer toggles (true walls, occupancy map, each path, trail, IR cones, estimate) and the legend.
+// Layer toggles (true walls, occupancy map, frontier heat, each path, trail, IR cones, estimate)
+// and the legend.
 import { h } from "../ui/dom";
 import { byId } from "../ui/dom";
+
+/** Layers that start switched off. */
+const OFF_AT_START = ["frontier"];
 
 export class LayerToggles {
   private mask = 0;
@@ -9,8 +13,9 @@ export class LayerToggles {
     const box = byId("layers");
     for (const [name, bit] of layers) {
       const input = h("input", { type: "checkbox", "data-testid": `layer-${name}` });
-      input.checked = true;
-      this.mask |= bit;
+      // The frontier heat is an opt-in overlay (it hides the map under it).
+      input.checked = !OFF_AT_START.includes(name);
+      if (input.checked) this.mask |= bit;
       input.addEventListener("change", () => {
         this.mask = input.checked ? this.mask | bit : this.mask & ~bit;
         onChange();

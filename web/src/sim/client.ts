@@ -1,11 +1,17 @@
-// The only module that imports the generated WASM package (web/pkg). Everything else talks to
-// the simulator and renderer through the small types below. The main thread instantiates the
-// module for the renderer (and the editor); the simulation worker instantiates the same
-// compiled module for its SimHandle.
-import init, * as wasm from "../../pkg/rato_wasm.js";
+// The only module that uses the generated WASM package (web/pkg, one build per graphics
+// backend: sim/build.ts). Everything else talks to the simulator and renderer through the small
+// types below. The main thread instantiates the module for the renderer (and the editor); the
+// simulation worker instantiates the same compiled module for its SimHandle.
+import { chooseBuild, glue, moduleUrl, webgpuAdapterAvailable, type Build, type Package } from "./build";
+import type * as Pkg from "../../pkg/webgpu/rato_webgpu.js";
 
 /** The maze editor handle (rato_wasm::MazeEditor), wrapped by web/src/editor/model.ts. */
-export { MazeEditor } from "../../pkg/rato_wasm.js";
+export type MazeEditor = Pkg.MazeEditor;
+
+/** The package in use (set by {@link load} / {@link loadCompiled}). */
+let wasm: Package;
+/** Every package instantiated in this thread (a renderer may come from the other build). */
+const instances: Package[] = [];
 
 /** One robot in the summary (mirrors rato_session::RobotSummary). */
 export interface RobotSummary {
@@ -123,27 +129,61 @@ export interface DrawnText {
   color: [number, number, number, number];
 }
 
-export type BackendPref = "auto" | "webgpu" | "webgl";
+export type BackendPref = "auto" | Build;
 
-let ready: Promise<WebAssembly.Module> | null = null;
+/** A compiled WASM module and the build it is. */
+export interface Loaded {
+  module: WebAssembly.Module;
+  build: Build;
+}
 
-/** Compiles and instantiates the WASM module once; the compiled module goes to the worker. */
-export function load(): Promise<WebAssembly.Module> {
+let ready: Promise<Loaded> | null = null;
+
+/** Compiles (while it streams) one build's module and binds its glue. */
+async function compile(build: Build): Promise<{ loaded: Loaded; pkg: Package }> {
+  const url = moduleUrl(build);
+  const [module, pkg] = await Promise.all([
+    WebAssembly.compileStreaming(fetch(url)).catch(async () => WebAssembly.compile(await (await fetch(url)).arrayBuffer())),
+    glue(build),
+  ]);
+  await pkg.default({ module_or_path: module });
+  instances.push(pkg);
+  return { loaded: { module, build }, pkg };
+}
+
+/**
+ * Compiles and instantiates the WASM build for `pref` once (`auto`: WebGPU's when the browser
+ * has an adapter, else WebGL2's); the compiled module goes to the worker.
+ */
+export function load(pref: BackendPref = "auto"): Promise<Loaded> {
   ready ??= (async () => {
-    const url = new URL("../../pkg/rato_wasm_bg.wasm", import.meta.url);
-    const module = await WebAssembly.compileStreaming(fetch(url)).catch(async () =>
-      WebAssembly.compile(await (await fetch(url)).arrayBuffer()),
-    );
-    await init({ module_or_path: module });
-    return module;
+    const { loaded, pkg } = await compile(await chooseBuild(pref));
+    wasm = pkg;
+    return loaded;
   })();
   return ready;
 }
 
+/** The build loaded in this thread. */
+export async function loadedBuild(): Promise<Build> {
+  if (!ready) throw new Error("the WASM module is not loaded");
+  return (await ready).build;
+}
+
 /** Instantiates an already compiled module in this thread (the simulation worker). */
-export async function loadCompiled(module: WebAssembly.Module): Promise<void> {
-  ready ??= init({ module_or_path: module }).then(() => module);
+export async function loadCompiled(loaded: Loaded): Promise<void> {
+  ready ??= glue(loaded.build).then(async (pkg) => {
+    await pkg.default({ module_or_path: loaded.module });
+    instances.push(pkg);
+    wasm = pkg;
+    return loaded;
+  });
   await ready;
+}
+
+/** The maze editor class of the loaded package. */
+export function mazeEditor(): typeof Pkg.MazeEditor {
+  return wasm.MazeEditor;
 }
 
 /** A course score for the page (rato_wasm::course). */
@@ -169,7 +209,7 @@ export function scorePlanning(reference: string, file: string, text: string, rul
 /** A simulation handle (wraps rato_wasm::Sim). */
 export class SimHandle {
   private constructor(
-    readonly inner: wasm.Sim,
+    readonly inner: Pkg.Sim,
     readonly source: MazeSource,
     readonly config: RunConfig,
   ) {}
@@ -341,17 +381,20 @@ export class SimHandle {
 /** A renderer bound to a canvas (wraps rato_wasm::Renderer). */
 export class RendererHandle {
   private constructor(
-    private readonly inner: wasm.Renderer,
+    private readonly inner: Pkg.Renderer,
     readonly canvas: HTMLCanvasElement,
   ) {}
 
   /**
-   * Binds a renderer: WebGPU when the browser offers a working adapter, else WebGL2. A canvas
-   * that failed with WebGPU is replaced by a fresh one (a canvas keeps its first context type).
+   * Binds a renderer: WebGPU when the browser offers a working adapter, else WebGL2. The
+   * WebGPU build holds no WebGL2 path: when WebGPU fails there, the WebGL2 build is loaded for
+   * the renderer alone (the simulation keeps the first build). A canvas that failed with WebGPU
+   * is replaced by a fresh one (a canvas keeps its first context type).
    */
   static async create(canvas: HTMLCanvasElement, pref: BackendPref): Promise<RendererHandle> {
     const errors: string[] = [];
-    const order: ("webgpu" | "webgl")[] = pref === "auto" ? ["webgpu", "webgl"] : [pref];
+    const order: Build[] = pref === "auto" ? ["webgpu", "webgl"] : [pref];
+    const build = await loadedBuild();
     let current = canvas;
     for (const backend of order) {
       if (backend === "webgpu" && pref === "auto" && !(await webgpuAdapterAvailable())) {
@@ -359,7 +402,8 @@ export class RendererHandle {
         continue;
       }
       try {
-        const inner = await wasm.Renderer.create(current, backend);
+        const pkg = backend === build ? wasm : (await compile(backend)).pkg;
+        const inner = await pkg.Renderer.create(current, backend);
         return new RendererHandle(inner, current);
       } catch (e) {
         errors.push(String(e instanceof Error ? e.message : e));
@@ -405,19 +449,9 @@ export class RendererHandle {
   }
 }
 
-async function webgpuAdapterAvailable(): Promise<boolean> {
-  const gpu = (navigator as Navigator & { gpu?: { requestAdapter(): Promise<unknown> } }).gpu;
-  if (!gpu) return false;
-  try {
-    return (await gpu.requestAdapter()) != null;
-  } catch {
-    return false;
-  }
-}
-
 /** Whether Rust has panicked (the UI stops and reports it). */
 export function hasPanicked(): boolean {
-  return wasm.hasPanicked();
+  return instances.some((p) => p.hasPanicked());
 }
 
 export function agentNames(): string[] {

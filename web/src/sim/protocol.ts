@@ -1,7 +1,7 @@
 // The messages between the app (main thread) and the simulation worker (sim.worker.ts). The
 // worker owns the run; the app sends commands and asks for at most one snapshot per animation
 // frame, so no message ever queues up unboundedly. Typed arrays travel as transferables.
-import type { DrawnText, MazeSource, RaceRow, RunConfig, RunStats, Summary } from "./client";
+import type { DrawnText, Loaded, MazeSource, RaceRow, RunConfig, RunStats, Summary } from "./client";
 import type { Speed } from "./scheduler";
 
 /** Everything the app shows of a run at one moment (the latest one the worker had). */
@@ -94,7 +94,7 @@ export interface RunInfo {
 
 /** App → worker. Requests with an `id` get exactly one `Reply` with that id. */
 export type Request =
-  | { type: "init"; id: number; module: WebAssembly.Module }
+  | { type: "init"; id: number; module: Loaded }
   | { type: "create"; id: number; source: MazeSource; config: RunConfig }
   | { type: "reset"; id: number }
   | { type: "step"; id: number; n: number }

@@ -1,7 +1,7 @@
 // The app's handle on the simulation worker (sim.worker.ts): sends commands, resolves their
 // replies, keeps the latest snapshot and the current run's fixed facts, and asks for at most one
 // snapshot at a time. Everything the panels and tests read comes from here, synchronously.
-import { usesUser, type MazeSource, type RunConfig } from "./client";
+import { usesUser, type Loaded, type MazeSource, type RunConfig } from "./client";
 import type { CompareStats, Reply, Request, RunInfo, Snapshot, TimelineEvent } from "./protocol";
 import type { Speed } from "./scheduler";
 
@@ -10,7 +10,7 @@ type Command = Request extends infer R ? (R extends { id: number } ? Omit<R, "id
 
 export class RemoteSim {
   private worker!: Worker;
-  private module: WebAssembly.Module | null = null;
+  private module: Loaded | null = null;
   /** When the worker last sent anything (the user-agent watchdog). */
   private lastHeard = performance.now();
   private watchdog = 0;
@@ -72,7 +72,7 @@ export class RemoteSim {
   }
 
   /** Instantiates the compiled module in the worker and builds the first run. */
-  async start(module: WebAssembly.Module, source: MazeSource, config: RunConfig): Promise<this> {
+  async start(module: Loaded, source: MazeSource, config: RunConfig): Promise<this> {
     this.module = module;
     await this.request({ type: "init", module });
     await this.create(source, config);
