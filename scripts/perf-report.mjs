@@ -37,10 +37,12 @@ for (const [key, rs] of [...groups].sort()) {
   const cold = fmt(median(rs.map((r) => r.cold.cps)), median(rs.map((r) => r.cold.fps)));
   const sus = fmt(median(rs.map((r) => r.sustained.cps)), median(rs.map((r) => r.sustained.fps)));
   const range = (xs) => `${Math.min(...xs).toFixed(1)}–${Math.max(...xs).toFixed(1)}`;
+  const perFrame = (k) => median(rs.map((r) => (r.sustained.frames > 0 ? (r.sustained[k] ?? 0) / r.sustained.frames : 0))).toFixed(1);
   const shown = (part) => median(rs.map((r) => r[part].displayedFps ?? 0)).toFixed(1);
   console.log(
     `${key} (${rs.length} repeats): sustained ${sus} [drawn fps ${range(rs.map((r) => r.sustained.fps))}; ` +
       `displayed ${shown("sustained")} fps]; cold ${cold} [displayed ${shown("cold")} fps]; ` +
-      `first frame ${Math.round(median(rs.map((r) => r.firstFrameMs)))} ms`,
+      `first frame ${Math.round(median(rs.map((r) => r.firstFrameMs)))} ms; per drawn frame (sustained) ` +
+      `worker sim ${perFrame("simMs")} ms, snapshots ${perFrame("snapMs")} ms, draw ${perFrame("drawMs")} ms, panels ${perFrame("panelMs")} ms`,
   );
 }

@@ -9,9 +9,10 @@
 // machine (headless Chromium draws with SwiftShader on the CPU), so they are logged, attached
 // and written to test-results/perf/ for `npm run perf:report`; only sane lower bounds far below
 // the target are asserted. "sim" is the worker's simulating time per drawn frame (it overlaps
-// drawing); "draw" and "panels" are the main thread's. "displayed" counts the frames the
-// browser's display compositor actually drew (Display::DrawAndSwap in a Chrome trace between the
-// app's rato:run-start / rato:run-end marks): with the CPU saturated it can drop some of the
+// drawing), "snapshots" its time building the snapshots; "draw" and "panels" are the main
+// thread's. "displayed" counts the frames the browser's display compositor actually drew
+// (Display::DrawAndSwap in a Chrome trace between the app's rato:run-start / rato:run-end
+// marks): with the CPU saturated it can drop some of the
 // frames the app drew.
 import { mkdirSync, writeFileSync } from "node:fs";
 import { expect, test, type Page } from "@playwright/test";
@@ -35,6 +36,7 @@ interface RunTotals {
   cycles: number;
   frames: number;
   simMs: number;
+  snapMs: number;
   drawMs: number;
   panelMs: number;
 }
@@ -42,7 +44,7 @@ interface RunTotals {
 async function runToEnd(page: Page): Promise<RunTotals> {
   await expect(page.getByTestId("mode")).toHaveText("Finished", { timeout: 80_000 });
   const r = await page.evaluate(() => window.__rato!.stats().run);
-  return { ms: r.ms, cycles: r.cycles, frames: r.frames, simMs: r.simMs, drawMs: r.drawMs, panelMs: r.panelMs };
+  return { ms: r.ms, cycles: r.cycles, frames: r.frames, simMs: r.simMs, snapMs: r.snapMs, drawMs: r.drawMs, panelMs: r.panelMs };
 }
 
 function rates(r: RunTotals) {
@@ -55,7 +57,7 @@ function describe(r: RunTotals): string {
   const per = (ms: number) => (r.frames > 0 ? ms / r.frames : 0).toFixed(1);
   return (
     `${r.cycles} cycles in ${r.ms.toFixed(0)} ms = ${cps.toFixed(0)} cycles/s at ${fps.toFixed(1)} fps ` +
-    `(${r.frames} frames; per drawn frame worker sim ${per(r.simMs)} ms, draw ${per(r.drawMs)} ms, panels ${per(r.panelMs)} ms)`
+    `(${r.frames} frames; per drawn frame worker sim ${per(r.simMs)} ms, snapshots ${per(r.snapMs)} ms, draw ${per(r.drawMs)} ms, panels ${per(r.panelMs)} ms)`
   );
 }
 
@@ -104,10 +106,11 @@ for (const { maze, agent, minCycles } of RUNS) {
         cycles: a.cycles + r.cycles,
         frames: a.frames + r.frames,
         simMs: a.simMs + r.simMs,
+        snapMs: a.snapMs + r.snapMs,
         drawMs: a.drawMs + r.drawMs,
         panelMs: a.panelMs + r.panelMs,
       }),
-      { ms: 0, cycles: 0, frames: 0, simMs: 0, drawMs: 0, panelMs: 0 },
+      { ms: 0, cycles: 0, frames: 0, simMs: 0, snapMs: 0, drawMs: 0, panelMs: 0 },
     );
     const build = await page.evaluate(() => window.__rato!.build());
     const tag = `[${info.project.name}, ${build} build] ${name}`;

@@ -581,10 +581,11 @@ export class App implements EditorHost {
   private drawLatest(now: number): boolean {
     const snap = this.sim.latest;
     const running = this.controller.mode === "Running";
-    const { ran, simMs } = this.sim.take();
+    const { ran, simMs, snapMs } = this.sim.take();
     if (!this.render(now, running ? ran : 0, snap)) return false;
     if (!running) return true;
     this.stats.run.simMs += simMs;
+    this.stats.run.snapMs += snapMs;
     this.stats.running(0, ran, true);
     // Only a snapshot taken after the last command counts (not the end of a run just reset).
     if (snap.over && this.sim.isCurrent(snap)) this.controller.send("finish");

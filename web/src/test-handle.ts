@@ -19,7 +19,7 @@ export interface TestHandle {
     fps: number;
     peakCps: number;
     draws: number;
-    run: { ms: number; cycles: number; frames: number; simMs: number; drawMs: number; panelMs: number; cps: number; fps: number };
+    run: { ms: number; cycles: number; frames: number; simMs: number; snapMs: number; drawMs: number; panelMs: number; cps: number; fps: number };
   };
   walls(): Float64Array;
   summary(): client.Summary;

@@ -2,7 +2,8 @@
 //! with the recommended agent on far-target and unreachable-target): a `Timeline` (what
 //! `rato-wasm`'s `Sim` steps) run to the end with the default agent and with the `reactive`
 //! fixture (≈ the simulator alone), and the views the worker builds once per drawn frame
-//! (`frame`, `summary`, `digest`, the history), on a run in progress.
+//! (`frame`, `summary`, `digest`, the history) and a keyframe (`checkpoint`), on a run in
+//! progress.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use rato_session::agents::{DEFAULT_AGENT, REACTIVE};
@@ -69,6 +70,8 @@ fn benches(c: &mut Criterion) {
     v.bench_function("frame_far_target_1500", |b| b.iter(|| s.frame()));
     v.bench_function("summary_far_target_1500", |b| b.iter(|| s.summary()));
     v.bench_function("digest_far_target_1500", |b| b.iter(|| s.digest()));
+    // A timeline keyframe (every 100 cycles at first): the whole session, agent included.
+    v.bench_function("checkpoint_far_target_1500", |b| b.iter(|| s.checkpoint()));
     v.bench_function("history_far_target_1500", |b| {
         b.iter(|| s.history(0).map(|h| h.cycle).sum::<u32>())
     });

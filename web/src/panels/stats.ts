@@ -18,7 +18,7 @@ export class Stats {
   static readonly MIN_SPAN_S = 0.25;
 
   /** Totals while Running: wall time, cycles and drawn frames (the Targets' measurement). */
-  readonly run = { ms: 0, cycles: 0, frames: 0, simMs: 0, drawMs: 0, panelMs: 0 };
+  readonly run = { ms: 0, cycles: 0, frames: 0, simMs: 0, snapMs: 0, drawMs: 0, panelMs: 0 };
 
   constructor(private readonly el: HTMLElement) {}
 
@@ -45,6 +45,7 @@ export class Stats {
     this.run.cycles = 0;
     this.run.frames = 0;
     this.run.simMs = 0;
+    this.run.snapMs = 0;
     this.run.drawMs = 0;
     this.run.panelMs = 0;
   }

@@ -38,6 +38,7 @@ export class RemoteSim {
   private fatal: string | null = null;
   private ranSinceTake = 0;
   private simMsSinceTake = 0;
+  private snapMsSinceTake = 0;
   /** The latest snapshot (a new object each time one arrives). */
   latest!: Snapshot;
   info!: RunInfo;
@@ -226,11 +227,12 @@ export class RemoteSim {
     return s.epoch === this.sent;
   }
 
-  /** Cycles run and ms the worker simulated since the last call. */
-  take(): { ran: number; simMs: number } {
-    const t = { ran: this.ranSinceTake, simMs: this.simMsSinceTake };
+  /** Cycles run, ms the worker simulated and ms it spent building snapshots since the last call. */
+  take(): { ran: number; simMs: number; snapMs: number } {
+    const t = { ran: this.ranSinceTake, simMs: this.simMsSinceTake, snapMs: this.snapMsSinceTake };
     this.ranSinceTake = 0;
     this.simMsSinceTake = 0;
+    this.snapMsSinceTake = 0;
     return t;
   }
 
@@ -286,6 +288,7 @@ export class RemoteSim {
     for (const e of s.events) this.events.push(e);
     this.ranSinceTake += s.ran;
     this.simMsSinceTake += s.simMs;
+    this.snapMsSinceTake += s.snapMs;
     this.onSnapshot();
   }
 

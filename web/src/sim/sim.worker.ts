@@ -87,6 +87,9 @@ function keyframeInfo(s: SimHandle): KeyframeInfo {
   return { interval, count, bytes, copies: copies === 1, heapBytes, gapMs, near };
 }
 
+/** ms building snapshots since the last one was taken (sent in the next one). */
+let snapMs = 0;
+
 function snapshot(): Snapshot {
   const t0 = performance.now();
   const s = current();
@@ -105,6 +108,7 @@ function snapshot(): Snapshot {
     agentOutput: s.agentCourseOutput(),
     ran,
     simMs,
+    snapMs,
     horizon: s.horizon,
     eventsFrom,
     events,
@@ -127,6 +131,7 @@ function snapshot(): Snapshot {
   snap.workerAt[1] = performance.timeOrigin + performance.now();
   ran = 0;
   simMs = 0;
+  snapMs = performance.now() - t0;
   return snap;
 }
 
