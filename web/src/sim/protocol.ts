@@ -24,8 +24,6 @@ export interface Snapshot {
   /** Cycles run and ms spent simulating since the previous snapshot (the stats line). */
   ran: number;
   simMs: number;
-  /** The worker's ms building the snapshots taken since the previous one (their cost, apart from simMs). */
-  snapMs: number;
   /** The furthest cycle of the run computed so far (the timeline's end). */
   horizon: number;
   /** The run's events from index `eventsFrom` on that the app has not had yet. */

@@ -288,7 +288,7 @@ export class RemoteSim {
     for (const e of s.events) this.events.push(e);
     this.ranSinceTake += s.ran;
     this.simMsSinceTake += s.simMs;
-    this.snapMsSinceTake += s.snapMs;
+    this.snapMsSinceTake += s.snapshotMs;
     this.onSnapshot();
   }
 

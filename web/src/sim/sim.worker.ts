@@ -87,9 +87,6 @@ function keyframeInfo(s: SimHandle): KeyframeInfo {
   return { interval, count, bytes, copies: copies === 1, heapBytes, gapMs, near };
 }
 
-/** ms building snapshots since the last one was taken (sent in the next one). */
-let snapMs = 0;
-
 function snapshot(): Snapshot {
   const t0 = performance.now();
   const s = current();
@@ -108,7 +105,6 @@ function snapshot(): Snapshot {
     agentOutput: s.agentCourseOutput(),
     ran,
     simMs,
-    snapMs,
     horizon: s.horizon,
     eventsFrom,
     events,
@@ -131,7 +127,6 @@ function snapshot(): Snapshot {
   snap.workerAt[1] = performance.timeOrigin + performance.now();
   ran = 0;
   simMs = 0;
-  snapMs = performance.now() - t0;
   return snap;
 }
 
