@@ -4,8 +4,8 @@
 // The page loads one WASM build (scripts/build-wasm.sh): the WebGPU one where the browser has
 // a WebGPU adapter, else the WebGL2 one, which also holds wgpu-core, wgpu-hal and the naga
 // shader compiler. Issue 13's goal is <= 600 KB gzip for what a browser downloads on first
-// load: met by the WebGPU build (492 KB when this was written); the WebGL2 fallback weighs
-// 1.21 MB. The guards are regression limits a little above that.
+// load: met by the WebGPU build (503 KB when this was written); the WebGL2 fallback weighs
+// 1.22 MB. The guards are regression limits a little above that.
 import { readdirSync, readFileSync } from "node:fs";
 import { join } from "node:path";
 import { gzipSync } from "node:zlib";
