@@ -6,13 +6,14 @@
 //!
 //! One `#[test]` only: the allocator's counter is process-wide, so nothing may run beside it.
 
+mod common;
+
 use std::alloc::System;
 
 use cap::Cap;
 use rato_session::timeline::{Rebuild, TimelineOptions};
 use rato_session::{Event, ReactiveAgent, Recorder, Session, SessionOptions, Timeline};
 use rato_sim::format::Maze;
-use rato_sim::generate::{generate, GenerateOptions};
 use rato_types::{Actions, Agent, AgentDebug, AgentStatus, Measures, RobotSpec, SimParams};
 
 #[global_allocator]
@@ -23,21 +24,7 @@ fn live() -> usize {
 }
 
 fn maze() -> Maze {
-    let edit = generate(GenerateOptions {
-        cols: 5,
-        rows: 4,
-        loops: 0.2,
-        seed: 11,
-    })
-    .unwrap_or_else(|e| panic!("{e}"));
-    Maze {
-        lab: edit.to_lab(),
-        grid: edit.to_grid(),
-        params: SimParams {
-            sim_time: 900,
-            ..SimParams::default()
-        },
-    }
+    common::generated_5x4(11, 900)
 }
 
 /// The reactive fixture with its copy switched off, like a user's JavaScript agent.

@@ -5,12 +5,13 @@
 //!
 //! The clock and the byte probe are a virtual clock and counter (statics): one `#[test]`.
 
+mod common;
+
 use std::sync::atomic::{AtomicU64, Ordering};
 
 use rato_session::timeline::TimelineOptions;
 use rato_session::{ReactiveAgent, Session, SessionOptions, Timeline};
 use rato_sim::format::Maze;
-use rato_sim::generate::{generate, GenerateOptions};
 use rato_types::{Actions, Agent, AgentStatus, Measures, RobotSpec, SimParams};
 
 /// Virtual ms: what the agents' steps and copies cost so far.
@@ -57,21 +58,7 @@ impl Agent for DearCopy {
 }
 
 fn maze() -> Maze {
-    let edit = generate(GenerateOptions {
-        cols: 5,
-        rows: 4,
-        loops: 0.2,
-        seed: 3,
-    })
-    .unwrap_or_else(|e| panic!("{e}"));
-    Maze {
-        lab: edit.to_lab(),
-        grid: edit.to_grid(),
-        params: SimParams {
-            sim_time: 2000,
-            ..SimParams::default()
-        },
-    }
+    common::generated_5x4(3, 2000)
 }
 
 fn build(maze: &Maze) -> Session {

@@ -11,6 +11,26 @@ pub fn default_maze(params: SimParams) -> Maze {
     maze
 }
 
+/// A generated 5 × 4 maze (loops 0.2, RNG `seed`) with SimTime `sim_time` and default noise:
+/// small and quick, for the timeline tests.
+pub fn generated_5x4(seed: u64, sim_time: u32) -> Maze {
+    let edit = rato_sim::generate::generate(rato_sim::generate::GenerateOptions {
+        cols: 5,
+        rows: 4,
+        loops: 0.2,
+        seed,
+    })
+    .unwrap_or_else(|e| panic!("{e}"));
+    Maze {
+        lab: edit.to_lab(),
+        grid: edit.to_grid(),
+        params: SimParams {
+            sim_time,
+            ..SimParams::default()
+        },
+    }
+}
+
 /// The default lab without any noise.
 pub fn noiseless_default() -> Maze {
     let mut maze = format::default_maze();
