@@ -213,6 +213,7 @@ test("jumps on a long built-in run: latency and keyframe memory (logged)", async
     const range = document.querySelector<HTMLInputElement>('[data-testid="timeline"]')!;
     const out: number[] = [];
     const worker: number[] = [];
+    const drawn: number[] = [];
     const back: number[] = [];
     const backWorker: number[] = [];
     // Where a jump's time goes besides the re-simulation: the worker's snapshot, the main
@@ -220,7 +221,7 @@ test("jumps on a long built-in run: latency and keyframe memory (logged)", async
     const snapshot: number[] = [];
     const draw: number[] = [];
     const panels: number[] = [];
-    // Message latency: input event → worker, worker → reply heard, reply heard → seen by the poll.
+    // Message latency: input event → worker, worker → reply heard; reply heard → committed.
     const toWorker: number[] = [];
     const toPage: number[] = [];
     const toPoll: number[] = [];
@@ -230,9 +231,16 @@ test("jumps on a long built-in run: latency and keyframe memory (logged)", async
       const t0 = performance.now();
       range.value = String(target);
       range.dispatchEvent(new Event("input", { bubbles: true }));
-      while (r.cycle() !== target) await new Promise((res) => setTimeout(res, 0));
-      const t1 = performance.now();
+      // On screen: the frame that shows it (view and panels) committed to the compositor.
+      const landed = () => {
+        const d = r.lastDraw();
+        return d !== null && d.cycle === target && d.committedAt !== null ? d : null;
+      };
+      while (r.cycle() !== target || !landed()) await new Promise((res) => setTimeout(res, 0));
+      const d = landed()!;
+      const t1 = d.committedAt!;
       shown.push(t1 - t0);
+      if (shown === out) drawn.push(d.drawnAt - t0);
       const at = r.lastTiming();
       toWorker.push(at.received - (performance.timeOrigin + t0));
       toPage.push(at.heard - at.posted);
@@ -251,14 +259,15 @@ test("jumps on a long built-in run: latency and keyframe memory (logged)", async
       await jump(target, out, worker);
       if (target > 0) await jump(target - 1, back, backWorker);
     }
-    return { out, worker, back, backWorker, snapshot, draw, panels, toWorker, toPage, toPoll };
+    return { out, worker, drawn, back, backWorker, snapshot, draw, panels, toWorker, toPage, toPoll };
   }, end.cycle);
   const stat = (xs: number[]) => {
     const s = [...xs].sort((a, b) => a - b);
     return { median: s[Math.floor(s.length / 2)]!, max: s[s.length - 1]! };
   };
-  // "shown": from the input event to the snapshot on the main thread; "worker": the restore and
-  // re-simulation alone (the rest is the main thread's drawing and message latency).
+  // "shown": from the input event to the frame that shows the cycle committed (on screen);
+  // "drawnMs": to the view and panels drawn; "worker": the restore and re-simulation alone (the
+  // rest is the main thread's drawing, the compositor and message latency).
   const shown = stat(times.out);
   const worker = stat(times.worker);
   const max = shown.max;
@@ -270,6 +279,7 @@ test("jumps on a long built-in run: latency and keyframe memory (logged)", async
     jumps: times.out.length,
     shownMs: shown,
     workerMs: worker,
+    drawnMs: stat(times.drawn),
     backShownMs: stat(times.back),
     backWorkerMs: stat(times.backWorker),
     snapshotMs: stat(times.snapshot),
@@ -277,7 +287,7 @@ test("jumps on a long built-in run: latency and keyframe memory (logged)", async
     panelMs: stat(times.panels),
     toWorkerMs: stat(times.toWorker),
     toPageMs: stat(times.toPage),
-    toPollMs: stat(times.toPoll),
+    toCommitMs: stat(times.toPoll),
     keyframes: k,
   };
   console.log(`[${info.project.name}] timeline jumps on ${PERF_MAZE} (${end.cycle} cycles): ${JSON.stringify(figures)}`);

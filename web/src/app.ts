@@ -34,7 +34,7 @@ import { isDeferred } from "./library/share";
 import type { Language } from "./user/api";
 import type { UserCode } from "./user/run";
 import { FrameLoop } from "./frame-loop";
-import { testHandle, type TestHandle } from "./test-handle";
+import { testHandle, type DrawTiming, type TestHandle } from "./test-handle";
 
 export type { TestHandle };
 
@@ -73,6 +73,8 @@ export class App implements EditorHost {
   private lastPanels = 0;
   /** The snapshot drawn last (a new one arrives as a new object). */
   private drawn: Snapshot | null = null;
+  /** The last snapshot drawn while not running: when it was drawn and committed. */
+  private lastDraw: DrawTiming | null = null;
   /** Autoplay is still to start (`?autoplay=1`). */
   private autoplay = false;
   readonly loop: FrameLoop;
@@ -247,8 +249,7 @@ export class App implements EditorHost {
     if (!this.controller.send("step")) return; // logs the refusal
     this.sim.step(Math.max(1, Math.floor(n))).then(
       (s) => {
-        if (s.over) this.controller.send("finish");
-        this.dirty = true;
+        if (s.over) this.controller.send("finish"); // the new snapshot is drawn as it is new
       },
       (e: unknown) => this.fail(e),
     );
@@ -287,8 +288,9 @@ export class App implements EditorHost {
       while (this.seekTarget !== null) {
         const c = this.seekTarget;
         this.seekTarget = null;
+        // The snapshot is drawn as it arrives (or in the next frame: it is new), never twice:
+        // a redraw of the same frame costs a jump its drawing and, in WebGL, a canvas read-back.
         const s = await this.sim.seek(c);
-        this.dirty = true;
         if (s.over && this.controller.mode === "Paused") this.controller.send("finish");
       }
     } catch (e) {
@@ -627,7 +629,14 @@ export class App implements EditorHost {
     }
     if (this.controller.mode === "Running") this.stats.frame(now, ran);
     else this.stats.drawn(now);
-    this.stats.run.panelMs += performance.now() - t1;
+    const done = performance.now();
+    this.stats.run.panelMs += done - t1;
+    if (this.controller.mode !== "Running") {
+      // When a jump (a step, a pause) was drawn and then committed: the timeline's figures.
+      const d: DrawTiming = { cycle: snap.cycle, drawnAt: done, committedAt: null };
+      this.lastDraw = d;
+      this.loop.afterCommit(() => (d.committedAt = performance.now()));
+    }
     return true;
   }
 
@@ -680,6 +689,7 @@ export class App implements EditorHost {
       plot: this.plot,
       mode: () => this.controller.mode,
       draws: () => this.loop.draws,
+      lastDraw: () => this.lastDraw,
       build: this.build,
     });
   }

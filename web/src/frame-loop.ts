@@ -26,6 +26,8 @@ export class FrameLoop {
   private sizeKey = "";
   /** The canvas' CSS size, kept by a ResizeObserver (reading clientWidth each frame would force a layout). */
   private cssSize: { w: number; h: number } | null = null;
+  /** Inside an animation frame callback (what it drew is committed when it returns). */
+  private inFrame = false;
   /** Frames drawn so far. */
   draws = 0;
   /** Animation frames begun since the first draw. */
@@ -61,7 +63,12 @@ export class FrameLoop {
     this.hooks.begin(now, dt);
     this.resize();
     this.frameOpen = true;
-    this.drawIfDue(now);
+    this.inFrame = true;
+    try {
+      this.drawIfDue(now);
+    } finally {
+      this.inFrame = false;
+    }
     if (this.draws > 0) this.framesSinceFirstDraw += 1;
     if (!this.hooks.end(now)) {
       this.stopped = true;
@@ -82,6 +89,25 @@ export class FrameLoop {
     if (!this.hooks.draw(now)) return;
     this.frameOpen = false;
     this.draws += 1;
+  }
+
+  /**
+   * Calls `done` once what was drawn last has been committed to the compositor: right after
+   * the current animation frame's task (its commit follows the callbacks), or after the next
+   * frame's when it was drawn outside one (a snapshot drawn as it arrived). What the timeline's
+   * jump figures call "on screen".
+   */
+  afterCommit(done: () => void): void {
+    const after = () => {
+      const c = new MessageChannel();
+      c.port1.onmessage = () => {
+        c.port1.close();
+        done();
+      };
+      c.port2.postMessage(null);
+    };
+    if (this.inFrame) after();
+    else requestAnimationFrame(after);
   }
 
   private resize(): void {

@@ -8,10 +8,20 @@ import type { RemoteSim } from "./sim/remote";
 import { markedEvents } from "./timeline/markers";
 import type { Mode } from "./ui/controller";
 
+/** A snapshot drawn while not running: its cycle, `performance.now()` once the view and panels
+ * were drawn, and once that frame was committed to the compositor (null until then). */
+export interface DrawTiming {
+  cycle: number;
+  drawnAt: number;
+  committedAt: number | null;
+}
+
 export interface TestHandle {
   firstFrameMs(): number | null;
   mode(): Mode;
   cycle(): number;
+  /** The last snapshot drawn while not running (a jump, a step): when it was drawn and committed. */
+  lastDraw(): DrawTiming | null;
   digest(): string;
   labToCss(x: number, y: number): [number, number] | null;
   stats(): {
@@ -60,6 +70,7 @@ export interface Readable {
   plot: Plot;
   mode(): Mode;
   draws(): number;
+  lastDraw(): DrawTiming | null;
   build: string;
 }
 
@@ -69,6 +80,10 @@ export function testHandle(app: Readable): TestHandle {
     firstFrameMs: () => stats.firstFrameMs,
     mode: () => app.mode(),
     cycle: () => sim.latest.cycle,
+    lastDraw: () => {
+      const d = app.lastDraw();
+      return d ? { ...d } : null;
+    },
     digest: () => sim.latest.digest,
     labToCss: (x, y) => renderer.labToCss(x, y),
     stats: () => {

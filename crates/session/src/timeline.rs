@@ -19,9 +19,10 @@
 //! cheapest merged gap is dropped (bottom-up merging: the dearest gap, which bounds a jump's
 //! re-simulation, stays as small as the budget allows), and the split cost rises to half that
 //! merged gap, so new keyframes come about as often as the kept ones. Copying is paid for too:
-//! with a clock the split is at least four times the last keyframe's copy time (a fixed-grid
-//! agent's copy is tens of MB), and a keyframe larger than the budget's share is never taken
-//! again. Cycle 0 has a keyframe
+//! with a clock the split is at least four times the keyframes' copy time (a fixed-grid
+//! agent's copy is tens of MB; the least of the last four copies, so one copy slowed by the
+//! machine, e.g. the worker descheduled, does not space the keyframes out for the rest of the
+//! run), and a keyframe larger than the budget's share is never taken again. Cycle 0 has a keyframe
 //! of its own, never dropped (small: the map is empty): restoring it is much cheaper than
 //! rebuilding the run, which re-derives the maze's geometry and the shortest path.
 //!
@@ -152,9 +153,13 @@ impl Keyframe {
     }
 }
 
-/// With a clock, the stepping cost between two keyframes is at least this many times what the
-/// last keyframe took to copy.
+/// With a clock, the stepping cost between two keyframes is at least this many times what a
+/// keyframe takes to copy (the least of the last [`COPY_WINDOW`] copies).
 const COPY_SHARE: f64 = 4.0;
+
+/// Copies whose least time is the copy's cost: a clock also counts what the machine did
+/// meanwhile (another process, a page fault), which only ever adds.
+const COPY_WINDOW: usize = 4;
 
 /// A run that can be scrubbed back and forth (see the module docs).
 pub struct Timeline {
@@ -163,8 +168,12 @@ pub struct Timeline {
     probe: Option<fn() -> usize>,
     clock: Option<fn() -> f64>,
     options: TimelineOptions,
-    /// Cost since the last keyframe at which the next one is taken.
+    /// Cost since the last keyframe at which the next one is taken (at least
+    /// [`Timeline::copy_floor`]).
     split: f64,
+    /// The last keyframes' copy times (ms, with a clock; newest last, at most
+    /// [`COPY_WINDOW`]).
+    copy_ms: Vec<f64>,
     /// Cost of the steps since the newest spread keyframe (or cycle 0).
     since: f64,
     /// The keyframes spread over the run, ascending.
@@ -198,6 +207,7 @@ impl Timeline {
             probe,
             clock: None,
             split: f64::from(options.interval.max(1)),
+            copy_ms: Vec::new(),
             since: 0.0,
             options,
             keyframes: Vec::new(),
@@ -339,7 +349,7 @@ impl Timeline {
         self.horizon = t;
         self.events.extend(events);
         self.recorder.observe(&self.session);
-        if self.since >= self.split {
+        if self.since >= self.split.max(self.copy_floor()) {
             self.take_keyframe();
         }
     }
@@ -463,7 +473,10 @@ impl Timeline {
         if let (Some(c), Some(t0)) = (self.clock, t0) {
             // Copying is stepping time lost: keyframes cost at most 1/COPY_SHARE of it (a
             // fixed-grid agent's copy is tens of MB, dearer than hundreds of its cycles).
-            self.split = self.split.max(COPY_SHARE * (c() - t0).max(0.0));
+            if self.copy_ms.len() == COPY_WINDOW {
+                self.copy_ms.remove(0);
+            }
+            self.copy_ms.push((c() - t0).max(0.0));
         }
         if k.bytes > self.spread_cap() {
             // One keyframe never fits: stop taking them (jumps re-simulate from cycle 0).
@@ -473,6 +486,16 @@ impl Timeline {
         k.cost_before = std::mem::take(&mut self.since);
         self.keyframes.push(k);
         self.thin();
+    }
+
+    /// The least stepping cost between keyframes that copying allows: [`COPY_SHARE`] times the
+    /// least of the last copies' times (0 without a clock).
+    fn copy_floor(&self) -> f64 {
+        self.copy_ms
+            .iter()
+            .copied()
+            .reduce(f64::min)
+            .map_or(0.0, |ms| COPY_SHARE * ms)
     }
 
     /// The bytes the spread keyframes may hold: the budget less the near share and cycle 0's.

@@ -1,7 +1,9 @@
 //! Issue 14 (jump latency) and the web app's play speed: copying a keyframe is paid for. An
 //! agent whose copy costs a hundred of its cycles (a fixed-grid agent's state is tens of MB)
 //! gets a keyframe at most every four copies' worth of stepping, instead of one per split: the
-//! copies cost at most a quarter of the run. Seeks stay exact.
+//! copies cost at most a quarter of the run. Seeks stay exact. One copy slowed by the machine
+//! (the clock also counts a descheduled worker) does not space the keyframes out for the rest
+//! of the run: the copy's cost is the least of the last few copies.
 //!
 //! The clock and the byte probe are a virtual clock and counter (statics): one `#[test]`.
 
@@ -23,6 +25,11 @@ static COPIES: AtomicU64 = AtomicU64::new(0);
 
 const STEP_MS: u64 = 1;
 const COPY_MS: u64 = 100;
+/// What a copy costs (virtual ms): COPY_MS, then 1 in the slowed-copy part.
+static COPY_COST: AtomicU64 = AtomicU64::new(COPY_MS);
+/// The copy (by number, as COPIES counts) that the machine slows down, u64::MAX for none.
+static SLOWED: AtomicU64 = AtomicU64::new(u64::MAX);
+const SLOWED_MS: u64 = 5000;
 
 fn clock() -> f64 {
     CLOCK.load(Ordering::Relaxed) as f64
@@ -48,8 +55,13 @@ impl Agent for DearCopy {
         self.0.step(m)
     }
     fn snapshot(&self) -> Option<Box<dyn Agent>> {
-        CLOCK.fetch_add(COPY_MS, Ordering::Relaxed);
-        COPIES.fetch_add(1, Ordering::Relaxed);
+        let n = COPIES.fetch_add(1, Ordering::Relaxed);
+        let cost = if n == SLOWED.load(Ordering::Relaxed) {
+            SLOWED_MS
+        } else {
+            COPY_COST.load(Ordering::Relaxed)
+        };
+        CLOCK.fetch_add(cost, Ordering::Relaxed);
         Some(Box::new(self.clone()))
     }
     fn status(&self) -> Option<AgentStatus> {
@@ -107,6 +119,29 @@ fn keyframes_cost_at_most_a_quarter_of_the_stepping() {
     );
     assert!(copies >= 2, "keyframes are still taken: {copies}");
     for target in [1999, 10, 0, 1234, 401] {
+        assert_eq!(t.seek(target).unwrap_or_else(|e| panic!("{e}")), target);
+        assert_eq!(
+            t.session().digest(),
+            digests[target as usize],
+            "seek {target}"
+        );
+    }
+
+    // Cheap copies (1 ms), the third of them slowed to 5 s: keyframes still come every split
+    // after it (a split of four times that one copy would leave none for the rest of the run).
+    COPY_COST.store(1, Ordering::Relaxed);
+    let rebuilt = maze.clone();
+    let mut t = Timeline::new(Box::new(move || Ok(build(&rebuilt))), options, Some(probe))
+        .unwrap_or_else(|e| panic!("{e}"));
+    t.set_clock(clock);
+    SLOWED.store(COPIES.load(Ordering::Relaxed) + 2, Ordering::Relaxed);
+    t.step_n(end);
+    let cycles = t.keyframe_cycles();
+    assert!(
+        cycles.len() > 100 && cycles.last().is_some_and(|&c| c > end - 50),
+        "keyframes after the slowed copy: {cycles:?}"
+    );
+    for target in [1999, 10, 1234] {
         assert_eq!(t.seek(target).unwrap_or_else(|e| panic!("{e}")), target);
         assert_eq!(
             t.session().digest(),
