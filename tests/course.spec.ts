@@ -5,7 +5,7 @@ import { mkdtempSync, readFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { expect, test } from "@playwright/test";
-import { assertNoErrors, boot, cycle } from "./helpers";
+import { assertNoErrors, boot, cycle, labPixels, near, redrawn } from "./helpers";
 
 /** The native CLI (built on first use, as the timeline test does). */
 function ratolab(args: string[]): string {
@@ -84,6 +84,37 @@ test("mode 2: the pathfinder's own map is scored live and downloads as `ratolab 
   const score = /mapping score:(-?[0-9.e+]+)/.exec((await live.textContent()) ?? "")![1]!;
   // The issue's target: at least 95 % of the perfect map's score.
   expect(Number(score)).toBeGreaterThanOrEqual(0.95 * 3110);
+
+  // The agent's map with its mismatches marked: at shift (0, 0) every non-space character is
+  // compared, so raw = 10 · marked − 15 · wrong.
+  const detail = (await live.textContent()) ?? "";
+  const counts = /best shift 0 rows, 0 columns \(raw (-?\d+)\); (\d+) characters marked/.exec(detail);
+  expect(counts, detail).not.toBeNull();
+  const wrong = (10 * Number(counts![2]) - Number(counts![1])) / 15;
+  await expect(page.getByTestId("course-agent-map-toggle")).toBeVisible();
+  await expect(page.getByTestId("course-agent-map").locator("mark")).toHaveCount(wrong);
+  // On the view, the reference is a faint layer: a reachable gap between two cells, away from
+  // the robot, shows its tint over the bare floor, and the floor once the layer is off.
+  const reference = (await page.getByTestId("course-reference").textContent()) ?? "";
+  const robot = await page.evaluate(() => window.__rato!.summary().robots[0]!.true_pose);
+  // rmi-2425 C2 starts in cell (1, 5): the map's centre (column 27, row 13) is the lab point (3, 11).
+  let gap = null as [number, number] | null;
+  reference.split("\n").forEach((row, r) => {
+    [...row].forEach((ch, c) => {
+      const [x, y] = [3 + c - 27, 11 + 13 - r];
+      if (ch === "X" && (c - 27) % 2 !== 0 && (r - 13) % 2 === 0 && Math.hypot(x - robot.x, y - robot.y) > 3) gap ??= [x, y + 0.3];
+    });
+  });
+  expect(gap).not.toBeNull();
+  for (const layer of ["occupancy", "trail", "agent-map"]) await redrawn(page, () => page.getByTestId(`layer-${layer}`).uncheck());
+  const [floor, tint] = await page.evaluate(() => [window.__rato!.palette("floor"), window.__rato!.palette("course_reference_free")]);
+  const a = tint![3]!;
+  const over = [0, 1, 2].map((i) => Math.floor((tint![i]! * a + floor![i]! * (255 - a) + 127) / 255));
+  const [on] = await labPixels(page, [gap!]);
+  expect(near(on!, over), `reference tint at ${gap}: ${on} vs ${over}`).toBe(true);
+  await redrawn(page, () => page.getByTestId("layer-reference").uncheck());
+  const [off] = await labPixels(page, [gap!]);
+  expect(near(off!, floor!), `floor at ${gap}: ${off} vs ${floor}`).toBe(true);
 
   const [download] = await Promise.all([page.waitForEvent("download"), page.getByTestId("course-agent-download").click()]);
   expect(download.suggestedFilename()).toBe("agent-map.out");

@@ -31,8 +31,13 @@ impl Layers {
     pub const DRAWING: u32 = 1 << 11;
     /// The exploration frontier as a heat layer (derived from the occupancy map: [`crate::frontier`]).
     pub const FRONTIER: u32 = 1 << 12;
+    /// The course challenge's reference map (scoring modes 2 and 3), a faint layer.
+    pub const COURSE_REFERENCE: u32 = 1 << 13;
+    /// The agent's own course map laid on the reference, its mismatches marked (mode 2), or
+    /// its path file (mode 3).
+    pub const COURSE_AGENT: u32 = 1 << 14;
     /// Every layer.
-    pub const ALL: u32 = (1 << 13) - 1;
+    pub const ALL: u32 = (1 << 15) - 1;
 
     /// Whether every bit of `flag` is set.
     pub fn has(self, flag: u32) -> bool {
@@ -40,7 +45,7 @@ impl Layers {
     }
 
     /// The layer names and bits in display order, for UIs.
-    pub const NAMES: [(&'static str, u32); 13] = [
+    pub const NAMES: [(&'static str, u32); 15] = [
         ("walls", Self::WALLS),
         ("occupancy", Self::OCCUPANCY),
         ("frontier", Self::FRONTIER),
@@ -54,6 +59,8 @@ impl Layers {
         ("ir", Self::IR_CONES),
         ("estimate", Self::ESTIMATE),
         ("drawing", Self::DRAWING),
+        ("reference", Self::COURSE_REFERENCE),
+        ("agent-map", Self::COURSE_AGENT),
     ];
 }
 

@@ -9,6 +9,7 @@
 //! Depends on `rato-types` and `wgpu` only; must not depend on sim, agent or session.
 #![warn(missing_docs)]
 
+pub mod course;
 pub mod frontier;
 pub mod gpu;
 pub mod layers;

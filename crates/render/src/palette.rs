@@ -121,9 +121,19 @@ pub const USER_DRAWING: Rgba = Rgba::rgb(0xd6, 0x33, 0x84);
 /// The estimated robot (ghost outline).
 pub const GHOST: Rgba = Rgba::rgb(0x11, 0x11, 0x11).with_alpha(200);
 
+/// The course challenge's reference map: its walls, start and target rings (a faint slate
+/// blue).
+pub const COURSE_REFERENCE: Rgba = Rgba::rgb(0x4c, 0x6e, 0xf5).with_alpha(110);
+/// The reference map's reachable characters (the same hue, lighter and fainter).
+pub const COURSE_REFERENCE_FREE: Rgba = Rgba::rgb(0x91, 0xa7, 0xff).with_alpha(60);
+/// The agent's own course map or path file (indigo ink).
+pub const COURSE_AGENT: Rgba = Rgba::rgb(0x1a, 0x14, 0x40);
+/// A character of the agent's map that differs from the reference (vivid red, boxed).
+pub const COURSE_MISMATCH: Rgba = Rgba::rgb(0xff, 0x00, 0x4d);
+
 /// The legend: every colour the view draws, with its label, in display order (the web page
 /// builds its legend, and the editor its colours, from this table).
-pub const LEGEND: [(&str, Rgba); 23] = [
+pub const LEGEND: [(&str, Rgba); 27] = [
     ("floor", FLOOR),
     ("wall", WALL),
     ("start", START),
@@ -147,6 +157,10 @@ pub const LEGEND: [(&str, Rgba); 23] = [
     ("IR cone", IR_CONE),
     ("collision", COLLISION),
     ("user drawing", USER_DRAWING),
+    ("reference map: wall", COURSE_REFERENCE),
+    ("reference map: reachable", COURSE_REFERENCE_FREE),
+    ("agent's map / path", COURSE_AGENT),
+    ("agent's map: mismatch", COURSE_MISMATCH),
 ];
 
 #[cfg(test)]

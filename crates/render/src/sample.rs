@@ -95,5 +95,6 @@ pub fn frame() -> Frame {
         ],
         goal: Some(Point::new(11.0, 3.0)),
         drawing: Vec::new(),
+        course: None,
     }
 }

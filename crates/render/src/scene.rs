@@ -1,6 +1,6 @@
 //! Scene building: a [`Frame`] becomes a [`Mesh`] (CPU only, unit-tested). Drawing order, bottom
 //! to top: floor (the clear colour, or the map's most common cell colour) and the margin around
-//! the lab, occupancy map, targets, starts, walls, border, trail, paths, user drawing, beacons, robots
+//! the lab, occupancy map, targets, starts, walls, border, course maps, trail, paths, user drawing, beacons, robots
 //! (IR cones, ghost of the estimate, body, heading, collision flash).
 
 use rato_types::{
@@ -69,6 +69,9 @@ pub fn build(frame: &Frame, layers: Layers, viewport: Viewport) -> Mesh {
     ];
     for i in 0..4 {
         m.segment(corners[i], corners[(i + 1) % 4], px(2.0), palette::BORDER);
+    }
+    if let Some(course) = &frame.course {
+        crate::course::draw(&mut m, course, layers, px(1.0));
     }
     if layers.has(Layers::TRAIL) {
         for r in &frame.robots {

@@ -334,3 +334,57 @@ fn frontier_heat_marks_free_cells_next_to_unknown_ones() {
     // One column of frontier cells: 28 more rectangles (2 triangles each).
     assert_eq!(on.triangle_count(), off.triangle_count() + 2 * 28);
 }
+
+#[test]
+fn course_layers_draw_the_reference_and_mark_the_agents_mismatches() {
+    use rato_types::{CourseChar, CourseView};
+    let mut f = sample::frame();
+    let ch = |x: f64, y: f64, ch: u8, mismatch: bool| CourseChar {
+        at: Point::new(x, y),
+        ch,
+        mismatch,
+    };
+    f.course = Some(CourseView {
+        reference: vec![ch(13.0, 5.0, b'|', false), ch(12.0, 5.0, b'X', false)],
+        agent: vec![ch(13.0, 5.0, b'|', false), ch(12.0, 1.0, b'-', true)],
+        path: Vec::new(),
+    });
+    let all = build(&f, Layers::default(), vp());
+    assert_eq!(
+        all.topmost_at(Point::new(13.0, 5.0)),
+        Some(palette::COURSE_AGENT),
+        "the agent's wall on the reference's"
+    );
+    assert_eq!(
+        all.topmost_at(Point::new(12.0, 1.0)),
+        Some(palette::COURSE_MISMATCH)
+    );
+    assert_eq!(
+        all.topmost_at(Point::new(12.0 + 0.5, 1.0 + 0.3)),
+        Some(palette::COURSE_MISMATCH),
+        "the mismatch's box"
+    );
+    let reference_only = build(&f, Layers(Layers::ALL & !Layers::COURSE_AGENT), vp());
+    assert_eq!(
+        reference_only.topmost_at(Point::new(13.0, 5.8)),
+        Some(palette::COURSE_REFERENCE)
+    );
+    assert_eq!(
+        reference_only.topmost_at(Point::new(12.2, 5.2)),
+        Some(palette::COURSE_REFERENCE_FREE)
+    );
+    assert_ne!(
+        reference_only.topmost_at(Point::new(12.0, 1.0)),
+        Some(palette::COURSE_MISMATCH)
+    );
+    let none = build(
+        &f,
+        Layers(Layers::ALL & !Layers::COURSE_AGENT & !Layers::COURSE_REFERENCE),
+        vp(),
+    );
+    f.course = None;
+    assert_eq!(
+        none.triangle_count(),
+        build(&f, Layers::default(), vp()).triangle_count()
+    );
+}

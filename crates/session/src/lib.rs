@@ -15,6 +15,7 @@
 
 pub mod agents;
 pub mod checkpoint;
+mod course;
 pub mod digest;
 pub mod event;
 pub mod external;

@@ -60,6 +60,7 @@ impl Session {
             paths,
             goal,
             drawing: self.drawing(),
+            course: self.course_view(),
         }
     }
 

@@ -30,6 +30,34 @@ pub struct Frame {
     /// What user agents drew (lab frame), robot 1's shapes first.
     #[serde(default)]
     pub drawing: Vec<DrawShape>,
+    /// The course challenge of robot 1 (scoring modes 2 and 3): the reference map and the
+    /// agent's own map or path, as the scorer aligns them.
+    #[serde(default)]
+    pub course: Option<CourseView>,
+}
+
+/// One character of a course map (`mapping.out` / `planning.out` / an agent's map), placed
+/// in the lab: a character is one lab unit square (a maze cell of 2 units is two characters).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct CourseChar {
+    /// The centre of the character's square, lab frame.
+    pub at: Point,
+    /// The character (`X`, `|`, `-`, `I` or a target digit).
+    pub ch: u8,
+    /// An agent's character that differs from the reference at the scorer's best shift.
+    pub mismatch: bool,
+}
+
+/// Robot 1's course challenge as drawn: the reference the simulator built at Time 0 and the
+/// agent's own map (mode 2) laid on it at the mapping scorer's best shift, or its path (mode 3).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct CourseView {
+    /// The reference's non-space characters.
+    pub reference: Vec<CourseChar>,
+    /// The agent's map's non-space characters (mode 2), each marked when it mismatches.
+    pub agent: Vec<CourseChar>,
+    /// The agent's path file's points (mode 3), lab frame, from the start back to it.
+    pub path: Vec<Point>,
 }
 
 /// One robot as drawn.

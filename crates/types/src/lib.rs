@@ -27,7 +27,7 @@ pub use actions::Actions;
 pub use agent::{Agent, CourseOutput, RobotSpec};
 pub use debug::{AgentDebug, AgentStatus, CellState, OccupancyView};
 pub use draw::{DrawCommand, DrawShape};
-pub use frame::{Frame, PathKind, PathView, RobotView};
+pub use frame::{CourseChar, CourseView, Frame, PathKind, PathView, RobotView};
 pub use geometry::{Point, Pose};
 pub use lab::{Beacon, Grid, GridPosition, Lab, Target, Wall};
 pub use measures::{BeaconReading, Buttons, Leds, Measures, Message, ScoreReading};

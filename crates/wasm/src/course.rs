@@ -1,21 +1,8 @@
 //! The course challenges' offline scorers for the browser ("Upload my map / path"): thin
 //! wrappers of `rato_sim::course`, the same code `ratolab score` runs.
 
-use rato_session::Session;
 use rato_sim::course::{score_mapping, score_planning, PlanningRules};
 use wasm_bindgen::prelude::*;
-
-/// Robot 1's agent's own course file so far ([`rato_types::Agent::course_output`]): its
-/// `mapping.out` in scoring mode 2, its path file in mode 3; `None` in other modes or when the
-/// agent takes no part (the page's "Download" and live score use it).
-pub fn agent_output(session: &Session) -> Option<String> {
-    let out = session.agent(0)?.course_output()?;
-    match session.simulator().params().scoring_mode {
-        2 => out.map,
-        3 => out.path,
-        _ => None,
-    }
-}
 
 /// A score for the page: the awk's line, the number and the details.
 #[derive(serde::Serialize)]

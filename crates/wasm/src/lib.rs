@@ -119,6 +119,7 @@ pub fn palette_color(name: &str) -> Result<Vec<u8>, JsError> {
         "target_rim" => p::TARGET_RIM,
         "robot" => p::ROBOT,
         "map_unknown" => p::MAP_UNKNOWN,
+        "course_reference_free" => p::COURSE_REFERENCE_FREE,
         _ => return Err(JsError::new(&format!("unknown palette colour '{name}'"))),
     };
     Ok(c.0.to_vec())

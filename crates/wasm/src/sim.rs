@@ -505,11 +505,11 @@ impl Sim {
     }
 
     /// Robot 1's agent's own map (mode 2) or path file (mode 3) so far, read off its belief
-    /// ([`crate::course::agent_output`]); `undefined` in other modes or for an agent that
+    /// (`Session::agent_course_output`); `undefined` in other modes or for an agent that
     /// takes no part in the course challenges.
     #[wasm_bindgen(js_name = agentCourseOutput)]
     pub fn agent_course_output(&self) -> Option<String> {
-        crate::course::agent_output(self.timeline.session())
+        self.timeline.session().agent_course_output()
     }
 
     /// The current cycle (of a ghost race: the latest of its runs, which end at their own

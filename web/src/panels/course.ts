@@ -3,7 +3,8 @@
 // in the page by the same scorer as `ratolab score` (located errors go to the banner); for a
 // map, the uploaded characters that differ from the reference at the best shift are marked.
 // The agent's own map / path file (the pathfinder hands one in, read off its belief) is scored
-// live with the same scorer and can be downloaded.
+// live with the same scorer and can be downloaded; its map is shown with the same marks (the
+// view draws it too, on the reference: the renderer's course layers).
 import { scoreMapping, scorePlanning, type CourseScore } from "../sim/client";
 import { byId, h, setText } from "../ui/dom";
 
@@ -28,6 +29,8 @@ export class CoursePanel {
   private readonly download = byId<HTMLButtonElement>("course-download");
   private readonly agentDownload = byId<HTMLButtonElement>("course-agent-download");
   private readonly agentScore = byId("course-agent-score");
+  private readonly agentMapToggle = byId("course-agent-map-toggle");
+  private readonly agentMap = byId("course-agent-map");
   private reference: string | null = null;
   private agentOutput: string | null = null;
   /** The perfect map's score (mapping), for the live score's "of". */
@@ -107,6 +110,7 @@ export class CoursePanel {
 
   /** The agent's file so far, scored as `ratolab score` scores it (a live score). */
   private scoreAgent(): void {
+    this.agentMapToggle.hidden = true;
     if (this.agentOutput === null || this.reference === null) {
       setText(this.agentScore, "");
       return;
@@ -117,6 +121,10 @@ export class CoursePanel {
         : scoreMapping(this.reference, this.agentFileName(), this.agentOutput);
       const of = this.best !== null ? ` (the perfect map scores ${this.best})` : "";
       setText(this.agentScore, `Agent's ${isPlanning(this.reference) ? "path" : "map"}: ${s.line}${of} — ${s.detail}`);
+      if (s.shift !== null) {
+        this.agentMap.replaceChildren(...this.marked(this.agentOutput, s.shift));
+        this.agentMapToggle.hidden = false;
+      }
     } catch (e) {
       setText(this.agentScore, `Agent's file: ${e instanceof Error ? e.message : String(e)}`);
     }
@@ -138,11 +146,11 @@ export class CoursePanel {
     }
     setText(this.score, `${s.line} — ${s.detail}`);
     this.mismatch.hidden = s.shift === null;
-    if (s.shift !== null) this.markMismatches(text, s.shift);
+    if (s.shift !== null) this.mismatch.replaceChildren(...this.marked(text, s.shift));
   }
 
-  /** The uploaded map with every non-space character that differs at the best shift marked. */
-  private markMismatches(text: string, [di, dj]: [number, number]): void {
+  /** A map with every non-space character that differs from the reference at the best shift marked. */
+  private marked(text: string, [di, dj]: [number, number]): (Node | string)[] {
     const ref = this.reference!.split("\n");
     const rows = text.replace(/\n$/, "").split("\n");
     const nodes: (Node | string)[] = [];
@@ -159,6 +167,6 @@ export class CoursePanel {
       }
       nodes.push(`${run}\n`);
     });
-    this.mismatch.replaceChildren(...nodes);
+    return nodes;
   }
 }
