@@ -196,20 +196,33 @@ test("a share link carries the run; bad replay files are reported and the run st
   expect(errors, errors.join("\n")).toEqual([]);
 });
 
-/** The run the jump figures are measured on (CI: unreachable-target; `TIMELINE_PERF_MAZE=gallery:taiwan2011f` for the longest built-in run, 10 917 cycles). */
+/**
+ * The run the jump figures are measured on (CI: unreachable-target; `TIMELINE_PERF_MAZE=gallery:taiwan2011f`
+ * for the longest built-in run, 10 917 cycles, or a maze file's path, opened as Open… does),
+ * the agent (`TIMELINE_PERF_AGENT`, default swift) and the number of jumps
+ * (`TIMELINE_PERF_JUMPS`, default 40; each is followed by one cycle back).
+ */
 const PERF_MAZE = process.env.TIMELINE_PERF_MAZE ?? "unreachable-target";
+const PERF_AGENT = process.env.TIMELINE_PERF_AGENT ?? "swift";
+const PERF_JUMPS = Number(process.env.TIMELINE_PERF_JUMPS ?? 40);
+const PERF_FILE = PERF_MAZE.includes("/");
 
 test("jumps on a long built-in run: latency and keyframe memory (logged)", async ({ page }, info) => {
-  test.setTimeout(600_000);
-  const b = await boot(page, `/?maze=${PERF_MAZE}&seed=1&agent=swift&noise=1`);
+  test.setTimeout(PERF_FILE ? 3_600_000 : 600_000);
+  const b = await boot(page, `/?${PERF_FILE ? "" : `maze=${PERF_MAZE}&`}seed=1&agent=${PERF_AGENT}&noise=1`);
+  if (PERF_FILE) {
+    const name = PERF_MAZE.split("/").pop()!;
+    await page.getByTestId("file-open").setInputFiles({ name, mimeType: "text/plain", buffer: readFileSync(PERF_MAZE) });
+    await expect(page.getByTestId("maze-select")).toHaveValue(`file:${name}`);
+  }
   await page.getByTestId("speed").selectOption("max");
   await page.getByTestId("play").click();
-  await expect(page.getByTestId("mode")).toHaveText("Finished", { timeout: 300_000 });
+  await expect(page.getByTestId("mode")).toHaveText("Finished", { timeout: PERF_FILE ? 3_000_000 : 300_000 });
   const end = await state(page);
   expect(end.cycle).toBeGreaterThan(3500);
   // Jumps to pseudo-random cycles, each timed from the input event to the snapshot that shows it,
   // each followed by one cycle back (←).
-  const times = await page.evaluate(async (horizon) => {
+  const times = await page.evaluate(async ([horizon, jumps]) => {
     const range = document.querySelector<HTMLInputElement>('[data-testid="timeline"]')!;
     const out: number[] = [];
     const worker: number[] = [];
@@ -252,7 +265,7 @@ test("jumps on a long built-in run: latency and keyframe memory (logged)", async
       panels.push(after.panelMs - before.panelMs);
     };
     let x = 12345;
-    for (let i = 0; i < 40; i++) {
+    for (let i = 0; i < jumps; i++) {
       x = (x * 1103515245 + 12345) % 2147483648;
       let target = x % (horizon + 1);
       if (target === window.__rato!.cycle()) target = (target + 1) % (horizon + 1);
@@ -260,7 +273,7 @@ test("jumps on a long built-in run: latency and keyframe memory (logged)", async
       if (target > 0) await jump(target - 1, back, backWorker);
     }
     return { out, worker, drawn, back, backWorker, snapshot, draw, panels, toWorker, toPage, toPoll };
-  }, end.cycle);
+  }, [end.cycle, PERF_JUMPS] as const);
   const stat = (xs: number[]) => {
     const s = [...xs].sort((a, b) => a - b);
     return { median: s[Math.floor(s.length / 2)]!, max: s[s.length - 1]! };
@@ -275,6 +288,7 @@ test("jumps on a long built-in run: latency and keyframe memory (logged)", async
   const figures = {
     project: info.project.name,
     maze: PERF_MAZE,
+    agent: PERF_AGENT,
     cycles: end.cycle,
     jumps: times.out.length,
     shownMs: shown,
@@ -292,7 +306,7 @@ test("jumps on a long built-in run: latency and keyframe memory (logged)", async
   };
   console.log(`[${info.project.name}] timeline jumps on ${PERF_MAZE} (${end.cycle} cycles): ${JSON.stringify(figures)}`);
   mkdirSync("test-results/perf", { recursive: true });
-  writeFileSync(`test-results/perf/timeline-${PERF_MAZE.replace(/\W+/g, "_")}-${info.project.name}.json`, JSON.stringify(figures, null, 2));
+  writeFileSync(`test-results/perf/timeline-${PERF_MAZE.split("/").pop()!.replace(/\W+/g, "_")}-${PERF_AGENT}-${info.project.name}.json`, JSON.stringify(figures, null, 2));
   expect(k.bytes).toBeLessThanOrEqual(64 * 1024 * 1024);
   expect(max).toBeLessThan(5000); // a sanity bound; the figure itself is machine-dependent
   assertNoErrors(b);

@@ -151,9 +151,11 @@ fn run() -> Result<(), String> {
     );
     let unit = if clock { "ms" } else { "cycles" };
     println!(
-        "kept           {} keyframes, {:.1} MB (budget {budget_mb} MB, {near_mb} MB of it near the shown cycle), widest gap {} cycles, dearest gap {:.1} {unit} to re-simulate",
+        "kept           {} keyframes, {:.1} MB = {} bytes (budget {budget_mb} MB = {} bytes, {near_mb} MB of it near the shown cycle), widest gap {} cycles, dearest gap {:.1} {unit} to re-simulate",
         t.keyframe_count(),
         mb(t.keyframe_bytes()),
+        t.keyframe_bytes(),
+        budget_mb * 1024 * 1024,
         t.interval(),
         t.max_gap_cost()
     );

@@ -30,7 +30,8 @@
 //! the re-simulations themselves: a jump whose re-simulation costs more than a split also
 //! copies the state at about one and two splits of cost before its target, so the next jumps
 //! around it (←, dragging, Shift+←) re-simulate at most about one split. The oldest near
-//! keyframes are dropped first; none are taken while a keyframe is larger than their share.
+//! keyframes are dropped first; none are taken while a keyframe is larger than their share,
+//! and the share then goes to the spread keyframes.
 //!
 //! An agent that cannot be copied ([`rato_types::Agent::snapshot`] `None`, found at cycle 0)
 //! gets no keyframes: a jump back rebuilds the run (keeping its shortest path) and
@@ -402,11 +403,7 @@ impl Timeline {
         let from = self.session.time();
         let mut stops = Vec::new();
         // (Not when a keyframe is larger than their share: it would be dropped at once.)
-        let fits = self
-            .keyframes
-            .last()
-            .is_none_or(|k| k.bytes <= self.options.near_bytes);
-        if self.snapshots && self.options.near_bytes > 0 && fits {
+        if self.snapshots && self.options.near_bytes > 0 && self.near_fits() {
             let split = self.split_near();
             if let Some(one) = self.costs.back_from(target, split, from + 1) {
                 if let Some(two) = self.costs.back_from(one, split, from + 1) {
@@ -478,7 +475,7 @@ impl Timeline {
             }
             self.copy_ms.push((c() - t0).max(0.0));
         }
-        if k.bytes > self.spread_cap() {
+        if k.bytes > self.spread_cap_with(Some(k.bytes)) {
             // One keyframe never fits: stop taking them (jumps re-simulate from cycle 0).
             self.split = f64::INFINITY;
             return;
@@ -498,11 +495,31 @@ impl Timeline {
             .map_or(0.0, |ms| COPY_SHARE * ms)
     }
 
-    /// The bytes the spread keyframes may hold: the budget less the near share and cycle 0's.
+    /// Whether a keyframe fits in the near share (the newest spread keyframe's size): else no
+    /// near keyframes are taken (one would be dropped at once) and the share goes to the spread
+    /// ones (a fixed-grid agent's 21 MB keyframes: two spread keyframes under 64 MB, not one).
+    fn near_fits(&self) -> bool {
+        self.keyframes
+            .last()
+            .is_none_or(|k| k.bytes <= self.options.near_bytes)
+    }
+
+    /// The bytes the spread keyframes may hold: the budget less cycle 0's and the near share
+    /// (while near keyframes fit in it).
     fn spread_cap(&self) -> usize {
+        self.spread_cap_with(self.keyframes.last().map(|k| k.bytes))
+    }
+
+    /// [`Timeline::spread_cap`] with a newest spread keyframe of `newest` bytes.
+    fn spread_cap_with(&self, newest: Option<usize>) -> usize {
+        let near = if newest.is_none_or(|b| b <= self.options.near_bytes) {
+            self.options.near_bytes.min(self.options.budget_bytes)
+        } else {
+            0
+        };
         self.options
             .budget_bytes
-            .saturating_sub(self.options.near_bytes.min(self.options.budget_bytes))
+            .saturating_sub(near)
             .saturating_sub(self.origin.as_ref().map_or(0, |k| k.bytes))
     }
 
@@ -539,6 +556,9 @@ impl Timeline {
             .is_some_and(|k| k.bytes > self.options.budget_bytes)
         {
             self.origin = None; // cycle 0 is then rebuilt
+        }
+        if !self.near_fits() {
+            self.near.clear(); // their share is the spread keyframes' now
         }
         let cap = self.spread_cap();
         while bytes(&self.keyframes) > cap && !self.keyframes.is_empty() {

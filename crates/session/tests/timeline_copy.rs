@@ -149,4 +149,30 @@ fn keyframes_cost_at_most_a_quarter_of_the_stepping() {
             "seek {target}"
         );
     }
+
+    // Keyframes (1000 bytes each here) larger than the near share: none are taken near the
+    // shown cycle, and the share goes to the spread keyframes (four of 1000 under 5000 with
+    // cycle 0's, not three).
+    let options = TimelineOptions {
+        split_ms: 8.0,
+        budget_bytes: 5000,
+        near_bytes: 500,
+        ..TimelineOptions::default()
+    };
+    let rebuilt = maze.clone();
+    let mut t = Timeline::new(Box::new(move || Ok(build(&rebuilt))), options, Some(probe))
+        .unwrap_or_else(|e| panic!("{e}"));
+    t.set_clock(clock);
+    t.step_n(end);
+    for target in [1500, 700, 1999, 3] {
+        assert_eq!(t.seek(target).unwrap_or_else(|e| panic!("{e}")), target);
+        assert_eq!(
+            t.session().digest(),
+            digests[target as usize],
+            "seek {target}"
+        );
+    }
+    assert_eq!(t.near_count(), 0);
+    assert_eq!(t.keyframe_cycles().len(), 4, "{:?}", t.keyframe_cycles());
+    assert!(t.keyframe_bytes() <= 5000, "{} bytes", t.keyframe_bytes());
 }
