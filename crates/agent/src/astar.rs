@@ -88,6 +88,9 @@ fn search(
     if start >= n || goal >= n || w == 0 {
         return None;
     }
+    if clearance > 0 && goal_confined(grid, start, goal, mode, clearance, relax, s) {
+        return None;
+    }
     let (gx, gy) = ((goal % w) as isize, (goal / w) as isize);
     let h = |x: isize, y: isize| {
         ((x - gx).unsigned_abs() + (y - gy).unsigned_abs()) as u32 * costs.step
@@ -133,6 +136,56 @@ fn search(
         }
     }
     None
+}
+
+/// Cells [`goal_confined`] visits at most before it leaves the answer to the search.
+const POCKET_BUDGET: usize = 4096;
+
+/// Whether a search from `start` surely fails because `goal` lies in a small pocket of cells
+/// passable with `clearance` (a start cell in a dead end too narrow for it). A failing search
+/// floods everything it can reach from `start` before it gives up — tens of thousands of cells
+/// in an open field, for nothing — while a flood from the goal side ends within a few hundred.
+///
+/// Exact, never a false alarm: on a path the search would find, every cell but the goal more
+/// than `relax` moves from `start` passed the clearance test (the relaxed cells lie within
+/// `relax` moves of `start`, their successor within `relax + 1`). So a breadth-first flood from
+/// `goal` over cells passable with `clearance` meets a cell within `relax + 1` (Manhattan) of
+/// `start` whenever such a path exists. Stops at [`POCKET_BUDGET`] cells, answering false.
+fn goal_confined(
+    grid: &OccupancyGrid,
+    start: usize,
+    goal: usize,
+    mode: Traverse,
+    clearance: usize,
+    relax: u32,
+    s: &mut SearchScratch,
+) -> bool {
+    let w = grid.width();
+    let (sx, sy) = ((start % w) as isize, (start / w) as isize);
+    let near_start = |i: usize| {
+        let (x, y) = ((i % w) as isize, (i / w) as isize);
+        (x - sx).unsigned_abs() + (y - sy).unsigned_abs() <= relax as usize + 1
+    };
+    s.begin(grid.width() * grid.height());
+    s.push_fifo(goal, 0, goal);
+    let mut visited = 0;
+    while let Some(i) = s.pop_fifo() {
+        visited += 1;
+        if near_start(i) || visited > POCKET_BUDGET {
+            return false;
+        }
+        let (x, y) = ((i % w) as isize, (i / w) as isize);
+        for (dx, dy) in NEIGHBOURS {
+            let (nx, ny) = (x + dx, y + dy);
+            let Some(j) = s.unseen(grid, nx, ny) else {
+                continue;
+            };
+            if passable(grid, nx, ny, mode, clearance) {
+                s.push_fifo(j, 0, i);
+            }
+        }
+    }
+    true
 }
 
 /// Tries each clearance in order; the first path found wins.

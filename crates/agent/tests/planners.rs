@@ -1,12 +1,13 @@
 //! Scenario tables for the flood fill and A* (maze, start, goal, expected length), and property
 //! tests: A* length equals BFS length on random grids; no plan crosses a WALL cell; `swift`'s
 //! one-search test is optimal against brute force and its incremental reuse is exact; a search
-//! window cuts only what lies outside it.
+//! window cuts only what lies outside it; with a clearance, A* (and its early "goal in a
+//! pocket" refusal) finds a path exactly when a brute-force search under the same rule does.
 
 use proptest::prelude::*;
 use rato_agent::astar::{astar, astar_prefer_known};
 use rato_agent::flood_fill::{nearest_unknown, nearest_unknown_in, Preference};
-use rato_agent::search::moves;
+use rato_agent::search::{moves, passable};
 use rato_agent::{OccupancyGrid, SearchScratch, Traverse};
 use rato_types::{CellState, Point};
 
@@ -159,6 +160,41 @@ fn bfs(g: &OccupancyGrid, a: usize, b: usize, mode: Traverse) -> Option<usize> {
     None
 }
 
+/// Brute force for A* with a clearance: breadth first, a cell entered from a parent fewer than
+/// `relax` moves from `a` needs no clearance, every other one (but `b`) needs `r`.
+fn bfs_clear(
+    g: &OccupancyGrid,
+    a: usize,
+    b: usize,
+    mode: Traverse,
+    r: usize,
+    relax: usize,
+) -> Option<usize> {
+    let (w, h) = (g.width() as isize, g.height() as isize);
+    let mut dist = vec![usize::MAX; g.width() * g.height()];
+    let mut q = std::collections::VecDeque::from([a]);
+    dist[a] = 0;
+    while let Some(i) = q.pop_front() {
+        if i == b {
+            return Some(dist[i]);
+        }
+        let (x, y) = ((i % g.width()) as isize, (i / g.width()) as isize);
+        for (dx, dy) in [(1, 0), (-1, 0), (0, -1), (0, 1)] {
+            let (nx, ny) = (x + dx, y + dy);
+            if nx < 0 || ny < 0 || nx >= w || ny >= h {
+                continue;
+            }
+            let j = (ny * w + nx) as usize;
+            let rr = if dist[i] < relax { 0 } else { r };
+            if dist[j] == usize::MAX && (j == b || passable(g, nx, ny, mode, rr)) {
+                dist[j] = dist[i] + 1;
+                q.push_back(j);
+            }
+        }
+    }
+    None
+}
+
 fn random_grid() -> impl Strategy<Value = (usize, usize, Vec<u8>)> {
     (2usize..24, 2usize..24)
         .prop_flat_map(|(w, h)| (Just(w), Just(h), prop::collection::vec(0u8..10, w * h)))
@@ -205,6 +241,19 @@ proptest! {
                 }
             }
         }
+    }
+
+    #[test]
+    fn astar_with_a_clearance_finds_a_path_exactly_when_brute_force_does(
+        (w, h, cells) in random_grid(), a in 0usize..576, b in 0usize..576,
+        optimistic in any::<bool>(), r in 1usize..3, relax in 0u32..4
+    ) {
+        let g = build(w, h, &cells);
+        let (a, b) = (a % (w * h), b % (w * h));
+        let mode = if optimistic { Traverse::Optimistic } else { Traverse::Known };
+        let mut s = SearchScratch::default();
+        let got = astar(&g, a, b, mode, r, relax, &mut s).map(|p| moves(&p));
+        prop_assert_eq!(got, bfs_clear(&g, a, b, mode, r, relax as usize));
     }
 
     #[test]

@@ -2,17 +2,22 @@
 //! mazes — one run at a time on one thread, so the timings are the agent's alone.
 //!
 //! `cargo run --release -p rato-session --example think -- MANIFEST.json… [--agent NAME]…
-//! [--seeds N] [--first-seed S] [--noise maze|default|double] [--per-run] [--by-state]`
+//! [--seeds N] [--first-seed S] [--noise maze|default|double] [--per-run] [--by-state]
+//! [--return-split] [--worst N] [--set CONFIG.PATH=JSON]…`
 //!
 //! Each agent's `step` is timed with a wrapper (the clock is read here, never inside the agent
 //! or the session). Prints, per agent: success, runs without collision, median and 90th
 //! percentile return ratio, median cycles to FINISHED, and the per-cycle thinking time (median,
 //! 99.9th percentile, maximum, µs) over every cycle of every run. `--by-state` adds, per agent
 //! state, the cycles spent in it and their thinking time (median, 99.9th percentile, maximum,
-//! total).
+//! total). `--worst N` prints each run's N dearest cycles (`cycle:µs`). `--return-split` splits each return ratio into the driven distance over the bound's
+//! and the time over the driven distance at top speed (and, per run, the planned return's length
+//! over the bound's). `--set control.pursuit.lookahead=1.0`
+//! changes a field of the profiles' configuration (its JSON form, as in a `.ratorun`).
 
 use std::sync::{Arc, Mutex};
 
+use rato_agent::{AgentConfig, PathfinderAgent};
 use rato_session::{agents, Session, SessionOptions};
 use rato_sim::format;
 use rato_types::{Actions, Agent, AgentDebug, AgentStatus, Measures, RobotSpec, SimParams};
@@ -55,11 +60,28 @@ fn quantile(v: &mut [f64], q: f64) -> f64 {
     v[i]
 }
 
+/// Profile `name` with every `--set a.b.c=JSON` applied to its configuration's JSON form.
+fn with_sets(name: &str, sets: &[(String, serde_json::Value)]) -> AgentConfig {
+    let mut v = serde_json::to_value(AgentConfig::profile(name).expect("profile")).expect("json");
+    for (path, x) in sets {
+        let mut at = &mut v;
+        for key in path.split('.') {
+            at = at
+                .get_mut(key)
+                .unwrap_or_else(|| panic!("no field {key} in {path}"));
+        }
+        *at = x.clone();
+    }
+    serde_json::from_value(v).expect("configuration")
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let (mut manifests, mut names) = (Vec::new(), Vec::new());
     let (mut seeds, mut first, mut noise, mut per_run) = (5u64, 1u64, "default".to_string(), false);
-    let mut by_state = false;
+    let (mut by_state, mut split) = (false, false);
+    let mut sets: Vec<(String, serde_json::Value)> = Vec::new();
+    let mut worst_n = 0usize;
     let mut it = args.iter();
     while let Some(a) = it.next() {
         let mut value = || it.next().expect("option value").clone();
@@ -70,6 +92,13 @@ fn main() {
             "--noise" => noise = value(),
             "--per-run" => per_run = true,
             "--by-state" => by_state = true,
+            "--return-split" => split = true,
+            "--worst" => worst_n = value().parse().expect("--worst N"),
+            "--set" => {
+                let v = value();
+                let (k, x) = v.split_once('=').expect("--set PATH=JSON");
+                sets.push((k.to_string(), serde_json::from_str(x).expect("JSON value")));
+            }
             f => manifests.push(f.to_string()),
         }
     }
@@ -120,11 +149,16 @@ fn main() {
     }
     for agent in &names {
         let (mut ratios, mut finish, mut micros) = (Vec::new(), Vec::new(), Vec::new());
+        let mut splits: Vec<(f64, f64)> = Vec::new();
         let mut states: std::collections::BTreeMap<String, Vec<f64>> = Default::default();
         let (mut runs, mut ok, mut clean, mut worst) = (0, 0, 0, (0.0f64, String::new()));
         for (name, maze) in &mazes {
             for seed in first..first + seeds {
-                let inner = agents::by_name(agent).expect("agent");
+                let inner: Box<dyn Agent> = if sets.is_empty() {
+                    agents::by_name(agent).expect("agent")
+                } else {
+                    Box::new(PathfinderAgent::new(with_sets(agent, &sets)))
+                };
                 let times = Arc::new(Mutex::new(Vec::new()));
                 let timed = Timed {
                     inner,
@@ -137,8 +171,49 @@ fn main() {
                     SessionOptions::default(),
                 )
                 .expect("session");
-                s.run_to_end();
+                // The true position each cycle, for `--return-split`.
+                let id = s.simulator().robot_ids()[0];
+                let mut trail = Vec::new();
+                while !s.is_over() {
+                    s.step();
+                    if split {
+                        let p = s.simulator().robot(id).pose;
+                        let planned = s.agent_debug(0).map_or(0.0, |d| {
+                            d.return_path
+                                .windows(2)
+                                .map(|w| w[0].distance(w[1]))
+                                .sum::<f64>()
+                        });
+                        trail.push((s.time(), p.x, p.y, planned));
+                    }
+                }
                 let st = s.run_stats().remove(0);
+                if let (true, Some(a), Some(b), Some(lb)) = (
+                    split,
+                    st.return_start_cycle,
+                    st.finish_cycle,
+                    st.return_distance_lower_bound,
+                ) {
+                    let leg: Vec<_> = trail.iter().filter(|t| t.0 >= a && t.0 <= b).collect();
+                    let step =
+                        |w: &[&(u32, f64, f64, f64)]| (w[1].1 - w[0].1).hypot(w[1].2 - w[0].2);
+                    let driven: f64 = leg.windows(2).map(step).sum();
+                    let slow = leg.windows(2).filter(|w| step(w) < 0.075).count();
+                    let cycles = f64::from(b - a);
+                    let planned = leg.iter().find(|t| t.3 > 0.0).map_or(0.0, |t| t.3);
+                    splits.push((driven / lb, cycles * 0.15 / driven.max(1e-9)));
+                    if per_run {
+                        println!(
+                            "  split {name} s{seed}: ratio {:.3} = path {:.3} × speed {:.3}; planned/bound {:.3}; cycles {} slow(<0.075) {}",
+                            st.return_ratio().unwrap_or(0.0),
+                            driven / lb,
+                            cycles * 0.15 / driven.max(1e-9),
+                            planned / lb,
+                            b - a,
+                            slow
+                        );
+                    }
+                }
                 runs += 1;
                 ok += usize::from(st.success);
                 clean += usize::from(st.collisions == 0);
@@ -151,6 +226,16 @@ fn main() {
                 let m = times.lock().expect("timings");
                 if std::env::var_os("THINK_FIRST").is_some() {
                     println!("first cycles µs: {:?}", &m[..m.len().min(6)]);
+                }
+                if worst_n > 0 {
+                    let mut v: Vec<(usize, f32)> = m.iter().copied().enumerate().collect();
+                    v.sort_by(|a, b| b.1.total_cmp(&a.1));
+                    let worst: Vec<String> = v
+                        .iter()
+                        .take(worst_n)
+                        .map(|(k, x)| format!("{k}:{x:.0}"))
+                        .collect();
+                    println!("  worst cycles {name} s{seed}: {}", worst.join(" "));
                 }
                 let (arg, run_max) = m
                     .iter()
@@ -216,6 +301,17 @@ fn main() {
                 quantile(v, 0.999),
                 quantile(v, 1.0),
                 total / 1000.0
+            );
+        }
+        if split {
+            let mut p: Vec<f64> = splits.iter().map(|x| x.0).collect();
+            let mut v: Vec<f64> = splits.iter().map(|x| x.1).collect();
+            println!(
+                "  return split: driven/bound median {:.3} p90 {:.3}; cycles×0.15/driven median {:.3} p90 {:.3}",
+                quantile(&mut p.clone(), 0.5),
+                quantile(&mut p, 0.9),
+                quantile(&mut v.clone(), 0.5),
+                quantile(&mut v, 0.9)
             );
         }
         let pct = |n: usize| 100.0 * n as f64 / runs.max(1) as f64;
