@@ -98,6 +98,29 @@ test("Step runs exactly one cycle (button and → key)", async ({ page }) => {
   assertNoErrors(b);
 });
 
+test("the lab's static parts are built once per run and view: stepping reuses them, walls, zoom and a new maze rebuild them", async ({ page }) => {
+  const b = await boot(page, "/?maze=default&seed=1");
+  const builds = () => page.evaluate(() => window.__rato!.staticBuilds());
+  const b0 = await builds();
+  expect(b0).toBeGreaterThanOrEqual(1);
+  for (let i = 0; i < 3; i++) await redrawn(page, () => page.getByTestId("step-n").click());
+  expect(await builds(), "frames of one run and view").toBe(b0);
+  await redrawn(page, () => page.getByTestId("layer-walls").click());
+  expect(await builds(), "walls off").toBe(b0 + 1);
+  await redrawn(page, () => page.getByTestId("layer-occupancy").click());
+  expect(await builds(), "a live layer off").toBe(b0 + 1);
+  await redrawn(page, () => page.getByTestId("zoom-in").click());
+  expect(await builds(), "zoomed").toBe(b0 + 2);
+  // A new maze is fitted (another aspect ratio, zoom back to 1): built at least once more.
+  await redrawn(page, () => page.getByTestId("maze-select").selectOption("far-target"));
+  await expect.poll(builds, { message: "another maze" }).toBeGreaterThanOrEqual(b0 + 3);
+  await page.waitForTimeout(300);
+  const b1 = await builds();
+  for (let i = 0; i < 2; i++) await redrawn(page, () => page.getByTestId("step-n").click());
+  expect(await builds(), "frames of the new run").toBe(b1);
+  assertNoErrors(b);
+});
+
 test("the default maze at top speed reaches FINISHED with success", async ({ page }, info) => {
   const b = await boot(page, "/?maze=default&seed=1&speed=max&autoplay=1");
   await expect(page.getByTestId("mode")).toHaveText("Finished", { timeout: 60_000 });

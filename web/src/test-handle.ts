@@ -52,6 +52,8 @@ export interface TestHandle {
   lastTiming(): { sent: number; received: number; posted: number; heard: number };
   /** Device px per lab unit in the last drawn frame (zoom included). */
   viewScale(): number;
+  /** How many times the renderer built and uploaded the lab's static parts (walls, targets, starts). */
+  staticBuilds(): number;
   /** The WASM build the page loaded (`webgpu` or `webgl`: one per graphics backend). */
   build(): string;
 }
@@ -114,6 +116,7 @@ export function testHandle(app: Readable): TestHandle {
       heard: sim.heardAt,
     }),
     viewScale: () => renderer.viewScale()?.[1] ?? 0,
+    staticBuilds: () => renderer.staticBuilds(),
     build: () => app.build,
   };
 }

@@ -2,6 +2,7 @@
 //! triangles with alpha blending, and (natively) an offscreen render with read-back for tests.
 
 use crate::mesh::{Mesh, Vertex};
+use crate::palette::Rgba;
 
 const SHADER: &str = r#"
 struct VOut {
@@ -86,6 +87,8 @@ pub async fn init(
 pub struct Painter {
     pipeline: wgpu::RenderPipeline,
     buffer: wgpu::Buffer,
+    /// The fresh parts' vertices of a frame, gathered for one upload.
+    upload: Vec<u8>,
     srgb_target: bool,
 }
 
@@ -137,19 +140,44 @@ impl Painter {
         Self {
             pipeline,
             buffer,
+            upload: Vec::new(),
             srgb_target,
         }
     }
 
     /// Clears `view` to the mesh's clear colour and draws `mesh` on it.
     pub fn draw(&mut self, gpu: &Gpu, view: &wgpu::TextureView, mesh: &Mesh) {
-        let clear = mesh.clear_color();
-        let bytes = mesh.bytes();
-        if bytes.len() as u64 > self.buffer.size() {
-            self.buffer = vertex_buffer(&gpu.device, (bytes.len() as u64).next_power_of_two());
+        self.draw_parts(gpu, view, mesh.clear_color(), &[Part::Fresh(mesh)]);
+    }
+
+    /// Clears `view` to `clear` and draws `parts` in order, bottom to top: the fresh meshes'
+    /// vertices are uploaded together (one write), the kept ones are drawn from their own
+    /// buffers as uploaded earlier.
+    pub fn draw_parts(
+        &mut self,
+        gpu: &Gpu,
+        view: &wgpu::TextureView,
+        clear: Rgba,
+        parts: &[Part<'_>],
+    ) {
+        let fresh: usize = parts
+            .iter()
+            .map(|p| match p {
+                Part::Fresh(m) => m.bytes().len(),
+                Part::Kept(_) => 0,
+            })
+            .sum();
+        if fresh as u64 > self.buffer.size() {
+            self.buffer = vertex_buffer(&gpu.device, (fresh as u64).next_power_of_two());
         }
-        if !bytes.is_empty() {
-            gpu.queue.write_buffer(&self.buffer, 0, bytes);
+        self.upload.clear();
+        for p in parts {
+            if let Part::Fresh(m) = p {
+                self.upload.extend_from_slice(m.bytes());
+            }
+        }
+        if !self.upload.is_empty() {
+            gpu.queue.write_buffer(&self.buffer, 0, &self.upload);
         }
         let [r, g, b, a] = if self.srgb_target {
             clear.to_linear_f64()
@@ -174,14 +202,64 @@ impl Painter {
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
-            let n = mesh.vertex_count() as u32;
-            if n > 0 {
-                pass.set_pipeline(&self.pipeline);
-                pass.set_vertex_buffer(0, self.buffer.slice(..bytes.len() as u64));
-                pass.draw(0..n, 0..1);
+            pass.set_pipeline(&self.pipeline);
+            let mut offset = 0u64;
+            for p in parts {
+                match p {
+                    Part::Fresh(m) => {
+                        let len = m.bytes().len() as u64;
+                        if len > 0 {
+                            pass.set_vertex_buffer(0, self.buffer.slice(offset..offset + len));
+                            pass.draw(0..m.vertex_count() as u32, 0..1);
+                        }
+                        offset += len;
+                    }
+                    Part::Kept(k) => {
+                        if let Some(buf) = &k.buffer {
+                            pass.set_vertex_buffer(0, buf.slice(..));
+                            pass.draw(0..k.vertices, 0..1);
+                        }
+                    }
+                }
             }
         }
         gpu.queue.submit([enc.finish()]);
+    }
+}
+
+/// One part of a drawing: a mesh built for this frame, or one uploaded earlier and kept.
+#[derive(Clone, Copy)]
+pub enum Part<'a> {
+    /// Uploaded with this frame.
+    Fresh(&'a Mesh),
+    /// Drawn from its own vertex buffer.
+    Kept(&'a KeptMesh),
+}
+
+/// A mesh uploaded once to a vertex buffer of its own, to be drawn in many frames.
+pub struct KeptMesh {
+    buffer: Option<wgpu::Buffer>,
+    vertices: u32,
+}
+
+impl KeptMesh {
+    /// Uploads `mesh`'s vertices (an empty mesh gets no buffer).
+    pub fn upload(gpu: &Gpu, mesh: &Mesh) -> Self {
+        let bytes = mesh.bytes();
+        let buffer = (!bytes.is_empty()).then(|| {
+            let b = vertex_buffer(&gpu.device, bytes.len() as u64);
+            gpu.queue.write_buffer(&b, 0, bytes);
+            b
+        });
+        Self {
+            buffer,
+            vertices: mesh.vertex_count() as u32,
+        }
+    }
+
+    /// The number of vertices (three per triangle).
+    pub fn vertex_count(&self) -> u32 {
+        self.vertices
     }
 }
 

@@ -62,6 +62,14 @@ impl Mesh {
         }
     }
 
+    /// Appends `other`'s triangles (built for the same view) over this mesh's; the clear colour
+    /// stays this mesh's.
+    pub fn append(&mut self, other: &Mesh) {
+        self.bytes.extend_from_slice(&other.bytes);
+        self.clip.extend_from_slice(&other.clip);
+        self.colors.extend_from_slice(&other.colors);
+    }
+
     /// The colour the target is cleared to before the triangles are drawn.
     pub fn clear_color(&self) -> Rgba {
         self.clear

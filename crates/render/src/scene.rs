@@ -24,106 +24,164 @@ pub const GHOST_MIN_OFFSET: f64 = 0.02;
 pub const GHOST_MIN_HEADING: f64 = 0.01;
 
 /// Builds the mesh of `frame` for `viewport` with `layers` shown. Never changes the frame.
+///
+/// It is the [`Parts`] of the frame appended bottom to top; a renderer that keeps the static
+/// parts between frames ([`crate::cache::StaticCache`]) draws exactly the same triangles.
 pub fn build(frame: &Frame, layers: Layers, viewport: Viewport) -> Mesh {
-    let view = LabView::fit(viewport, frame.lab.width, frame.lab.height);
-    let (w, h) = (frame.lab.width.max(0.0), frame.lab.height.max(0.0));
-    let px = |css: f64| view.units_for_css_px(css);
-    // The lab's most common under-colour is the clear colour, and the margin around the lab is
-    // drawn instead: every full-canvas layer costs a software rasterizer a few ms a frame.
-    let map = frame
-        .occupancy
-        .as_ref()
-        .filter(|occ| layers.has(Layers::OCCUPANCY) && covers_lab(occ, w, h))
-        .map(|occ| (occ, dominant_state(occ)));
-    let under = map.map_or(palette::FLOOR, |(_, state)| cell_color(state));
-    let mut m = Mesh::new(view, under);
-    margins(&mut m, w, h, palette::BACKGROUND);
-    match map {
-        Some((occ, state)) => occupancy(&mut m, occ, w, h, Some(state)),
-        // A map that leaves part of the lab uncovered is drawn cell by cell on the floor.
-        None => match &frame.occupancy {
-            Some(occ) if layers.has(Layers::OCCUPANCY) => occupancy(&mut m, occ, w, h, None),
-            _ => {}
-        },
-    }
-    if layers.has(Layers::FRONTIER) {
-        frontier_heat(&mut m, frame, w, h);
-    }
-    for t in &frame.lab.targets {
-        m.disc(t.center, t.radius, palette::TARGET);
-        m.ring(t.center, t.radius, px(1.5), palette::TARGET_RIM);
-    }
-    for s in &frame.starts {
-        start_marker(&mut m, *s, px(1.5));
-    }
-    if layers.has(Layers::WALLS) {
-        for wall in &frame.lab.walls {
-            wall_shape(&mut m, wall);
+    let fixed = StaticParts::build(frame, layers, viewport);
+    let live = LiveParts::build(frame, layers, viewport);
+    let mut m = live.under;
+    m.append(&fixed.lab);
+    m.append(&live.plans);
+    m.append(&fixed.beacons);
+    m.append(&live.robots);
+    m
+}
+
+/// The parts of a frame that stay the same for a whole run (the lab and its starts), for one
+/// viewport and walls setting: what a renderer may build and upload once.
+#[derive(Debug, Clone)]
+pub struct StaticParts {
+    /// Targets, start markers, walls (when shown) and the border: over the map, under the paths.
+    pub lab: Mesh,
+    /// The beacons: over the paths and the user drawing, under the robots.
+    pub beacons: Mesh,
+}
+
+impl StaticParts {
+    /// The static parts of `frame` (only its `lab` and `starts` are read).
+    pub fn build(frame: &Frame, layers: Layers, viewport: Viewport) -> Self {
+        let view = LabView::fit(viewport, frame.lab.width, frame.lab.height);
+        let (w, h) = (frame.lab.width.max(0.0), frame.lab.height.max(0.0));
+        let px = |css: f64| view.units_for_css_px(css);
+        let mut m = Mesh::new(view, palette::FLOOR);
+        for t in &frame.lab.targets {
+            m.disc(t.center, t.radius, palette::TARGET);
+            m.ring(t.center, t.radius, px(1.5), palette::TARGET_RIM);
         }
-    }
-    let corners = [
-        Point::new(0.0, 0.0),
-        Point::new(w, 0.0),
-        Point::new(w, h),
-        Point::new(0.0, h),
-    ];
-    for i in 0..4 {
-        m.segment(corners[i], corners[(i + 1) % 4], px(2.0), palette::BORDER);
-    }
-    if let Some(course) = &frame.course {
-        crate::course::draw(&mut m, course, layers, px(1.0));
-    }
-    if layers.has(Layers::TRAIL) {
-        for r in &frame.robots {
-            let trail = decimate(&r.trail, px(TRAIL_STEP_CSS_PX));
-            m.polyline(
-                &simplify(&trail, px(SIMPLIFY_CSS_PX)),
-                px(2.0),
-                palette::TRAIL,
-            );
+        for s in &frame.starts {
+            start_marker(&mut m, *s, px(1.5));
         }
-    }
-    // Bottom to top, widest first, so paths that overlap show as nested bands; the shortest
-    // path is dashed on top of them all.
-    for kind in [
-        PathKind::Unknown,
-        PathKind::Known,
-        PathKind::Return,
-        PathKind::Exploration,
-        PathKind::Shortest,
-    ] {
-        let style = path_style(kind);
-        if !layers.has(style.bit) {
-            continue;
-        }
-        for p in frame.paths.iter().filter(|p| p.kind == kind) {
-            let pts = simplify(&p.points, px(SIMPLIFY_CSS_PX));
-            match style.dash_css_px {
-                Some(d) => m.dashed(
-                    &pts,
-                    px(style.width_css_px),
-                    px(d),
-                    px(d * 0.8),
-                    style.color,
-                ),
-                None => m.polyline(&pts, px(style.width_css_px), style.color),
+        if layers.has(Layers::WALLS) {
+            for wall in &frame.lab.walls {
+                wall_shape(&mut m, wall);
             }
         }
+        let corners = [
+            Point::new(0.0, 0.0),
+            Point::new(w, 0.0),
+            Point::new(w, h),
+            Point::new(0.0, h),
+        ];
+        for i in 0..4 {
+            m.segment(corners[i], corners[(i + 1) % 4], px(2.0), palette::BORDER);
+        }
+        let mut beacons = Mesh::new(view, palette::FLOOR);
+        for b in &frame.lab.beacons {
+            beacons.disc(b.position, 0.25, palette::BEACON);
+            beacons.ring(b.position, 0.4, px(1.5), palette::BEACON);
+        }
+        Self { lab: m, beacons }
     }
-    if let Some(g) = frame.goal.filter(|_| layers.has(Layers::GOAL)) {
-        goal_marker(&mut m, g, px(1.0));
+}
+
+/// The parts of a frame that change from cycle to cycle.
+#[derive(Debug, Clone)]
+pub struct LiveParts {
+    /// The margin around the lab, the occupancy map and the frontier heat; its clear colour is
+    /// the frame's (the floor, or the map's most common cell colour).
+    pub under: Mesh,
+    /// The course maps (reference, the agent's), trails, paths, the goal marker and the user
+    /// drawing.
+    pub plans: Mesh,
+    /// The robots (IR cones, estimate, body, heading, collision flash).
+    pub robots: Mesh,
+}
+
+impl LiveParts {
+    /// The changing parts of `frame`.
+    pub fn build(frame: &Frame, layers: Layers, viewport: Viewport) -> Self {
+        let view = LabView::fit(viewport, frame.lab.width, frame.lab.height);
+        let (w, h) = (frame.lab.width.max(0.0), frame.lab.height.max(0.0));
+        let px = |css: f64| view.units_for_css_px(css);
+        // The lab's most common under-colour is the clear colour, and the margin around the lab is
+        // drawn instead: every full-canvas layer costs a software rasterizer a few ms a frame.
+        let map = frame
+            .occupancy
+            .as_ref()
+            .filter(|occ| layers.has(Layers::OCCUPANCY) && covers_lab(occ, w, h))
+            .map(|occ| (occ, dominant_state(occ)));
+        let under = map.map_or(palette::FLOOR, |(_, state)| cell_color(state));
+        let mut m = Mesh::new(view, under);
+        margins(&mut m, w, h, palette::BACKGROUND);
+        match map {
+            Some((occ, state)) => occupancy(&mut m, occ, w, h, Some(state)),
+            // A map that leaves part of the lab uncovered is drawn cell by cell on the floor.
+            None => match &frame.occupancy {
+                Some(occ) if layers.has(Layers::OCCUPANCY) => occupancy(&mut m, occ, w, h, None),
+                _ => {}
+            },
+        }
+        if layers.has(Layers::FRONTIER) {
+            frontier_heat(&mut m, frame, w, h);
+        }
+        let mut p = Mesh::new(view, under);
+        if let Some(course) = &frame.course {
+            crate::course::draw(&mut p, course, layers, px(1.0));
+        }
+        if layers.has(Layers::TRAIL) {
+            for r in &frame.robots {
+                let trail = decimate(&r.trail, px(TRAIL_STEP_CSS_PX));
+                p.polyline(
+                    &simplify(&trail, px(SIMPLIFY_CSS_PX)),
+                    px(2.0),
+                    palette::TRAIL,
+                );
+            }
+        }
+        // Bottom to top, widest first, so paths that overlap show as nested bands; the shortest
+        // path is dashed on top of them all.
+        for kind in [
+            PathKind::Unknown,
+            PathKind::Known,
+            PathKind::Return,
+            PathKind::Exploration,
+            PathKind::Shortest,
+        ] {
+            let style = path_style(kind);
+            if !layers.has(style.bit) {
+                continue;
+            }
+            for path in frame.paths.iter().filter(|path| path.kind == kind) {
+                let pts = simplify(&path.points, px(SIMPLIFY_CSS_PX));
+                match style.dash_css_px {
+                    Some(d) => p.dashed(
+                        &pts,
+                        px(style.width_css_px),
+                        px(d),
+                        px(d * 0.8),
+                        style.color,
+                    ),
+                    None => p.polyline(&pts, px(style.width_css_px), style.color),
+                }
+            }
+        }
+        if let Some(g) = frame.goal.filter(|_| layers.has(Layers::GOAL)) {
+            goal_marker(&mut p, g, px(1.0));
+        }
+        if layers.has(Layers::DRAWING) {
+            drawing(&mut p, &frame.drawing, px(2.5));
+        }
+        let mut robots = Mesh::new(view, under);
+        for (i, r) in frame.robots.iter().enumerate() {
+            robot(&mut robots, r, i == 0, layers, px(1.0));
+        }
+        Self {
+            under: m,
+            plans: p,
+            robots,
+        }
     }
-    if layers.has(Layers::DRAWING) {
-        drawing(&mut m, &frame.drawing, px(2.5));
-    }
-    for b in &frame.lab.beacons {
-        m.disc(b.position, 0.25, palette::BEACON);
-        m.ring(b.position, 0.4, px(1.5), palette::BEACON);
-    }
-    for (i, r) in frame.robots.iter().enumerate() {
-        robot(&mut m, r, i == 0, layers, px(1.0));
-    }
-    m
 }
 
 /// Trail points closer than this (CSS pixels) to the last kept one are not drawn.

@@ -1,8 +1,9 @@
 //! Drawing to a presentable surface (a browser canvas, or a window natively): configure, resize,
 //! draw a mesh, present.
 
-use crate::gpu::{Gpu, Painter};
+use crate::gpu::{Gpu, Painter, Part};
 use crate::mesh::Mesh;
+use crate::palette::Rgba;
 
 /// A configured surface with its painter.
 pub struct SurfaceTarget {
@@ -56,6 +57,17 @@ impl SurfaceTarget {
     /// Draws `mesh` (over its clear colour) and presents it. A skipped frame (timeout, occluded, outdated)
     /// is not an error: the surface is reconfigured and the next call draws.
     pub fn draw(&mut self, gpu: &Gpu, mesh: &Mesh) -> Result<bool, String> {
+        self.draw_parts(gpu, mesh.clear_color(), &[Part::Fresh(mesh)])
+    }
+
+    /// Draws `parts` bottom to top over `clear` ([`Painter::draw_parts`]) and presents them; a
+    /// skipped frame as in [`SurfaceTarget::draw`].
+    pub fn draw_parts(
+        &mut self,
+        gpu: &Gpu,
+        clear: Rgba,
+        parts: &[Part<'_>],
+    ) -> Result<bool, String> {
         let tex = match self.surface.get_current_texture() {
             wgpu::CurrentSurfaceTexture::Success(t) => t,
             wgpu::CurrentSurfaceTexture::Suboptimal(t) => {
@@ -75,7 +87,7 @@ impl SurfaceTarget {
             }
         };
         let view = tex.texture.create_view(&Default::default());
-        self.painter.draw(gpu, &view, mesh);
+        self.painter.draw_parts(gpu, &view, clear, parts);
         gpu.queue.present(tex);
         Ok(true)
     }

@@ -1,6 +1,9 @@
 //! The canvas handle: a `rato-render` surface on an HTML canvas, WebGPU or WebGL2.
 
-use rato_render::{scene, wgpu, Gpu, LabView, Layers, SurfaceTarget, Viewport};
+use rato_render::scene::LiveParts;
+use rato_render::{
+    wgpu, Gpu, KeptMesh, LabView, Layers, Part, StaticCache, SurfaceTarget, Viewport,
+};
 use wasm_bindgen::prelude::*;
 
 /// An opaque renderer bound to one canvas.
@@ -15,6 +18,9 @@ pub struct Renderer {
     /// Zoom factor and the lab point at the centre (NaN: the lab's centre).
     zoom: (f64, f64, f64),
     view: Option<LabView>,
+    /// The lab's static parts (walls, targets, starts, border; beacons), uploaded once per run,
+    /// viewport and walls setting.
+    statics: StaticCache<[KeptMesh; 2]>,
 }
 
 #[wasm_bindgen]
@@ -63,6 +69,7 @@ impl Renderer {
             pixel_ratio: 1.0,
             zoom: (1.0, f64::NAN, f64::NAN),
             view: None,
+            statics: StaticCache::new(),
         })
     }
 
@@ -103,15 +110,36 @@ impl Renderer {
         let (w, h) = self.target.size();
         let frame: rato_types::Frame = postcard::from_bytes(frame)
             .map_err(|e| JsError::new(&format!("bad frame snapshot: {e}")))?;
-        let mesh = scene::build(
-            &frame,
-            Layers(layers),
-            Viewport::new(w, h, self.pixel_ratio).zoomed(self.zoom.0, (self.zoom.1, self.zoom.2)),
-        );
-        self.view = Some(*mesh.view());
+        let viewport =
+            Viewport::new(w, h, self.pixel_ratio).zoomed(self.zoom.0, (self.zoom.1, self.zoom.2));
+        let layers = Layers(layers);
+        let gpu = &self.gpu;
+        let [lab, beacons] = self.statics.get(&frame, layers, viewport, |s| {
+            [
+                KeptMesh::upload(gpu, &s.lab),
+                KeptMesh::upload(gpu, &s.beacons),
+            ]
+        });
+        let live = LiveParts::build(&frame, layers, viewport);
+        self.view = Some(*live.under.view());
+        // Bottom to top as `scene::build` appends them.
+        let parts = [
+            Part::Fresh(&live.under),
+            Part::Kept(lab),
+            Part::Fresh(&live.plans),
+            Part::Kept(beacons),
+            Part::Fresh(&live.robots),
+        ];
         self.target
-            .draw(&self.gpu, &mesh)
+            .draw_parts(&self.gpu, live.under.clear_color(), &parts)
             .map_err(|e| JsError::new(&e))
+    }
+
+    /// How many times the lab's static parts were built and uploaded (once per run, viewport
+    /// and walls setting; for tests).
+    #[wasm_bindgen(js_name = staticBuilds)]
+    pub fn static_builds(&self) -> f64 {
+        self.statics.builds() as f64
     }
 
     /// CSS-pixel position `[x, y]` (from the canvas' top-left) of lab point (`x`, `y`) in the

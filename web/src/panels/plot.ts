@@ -25,6 +25,8 @@ export class Plot {
   private size = { w: 0, h: 0 };
   /** The legend's height (measured when the box resizes: it wraps on narrow screens). */
   private legendH = LEGEND_H;
+  /** The axes' colour: the page's --fg, read again only when the theme changes. */
+  private readonly fg = themeColour("--fg", "#1d1f27");
 
   constructor(box: HTMLElement) {
     const axis = (label: string, scale: string, side: 1 | 2 | 3): uPlot.Axis => ({
@@ -35,7 +37,7 @@ export class Plot {
       labelFont: "12px system-ui, sans-serif",
       font: "12px system-ui, sans-serif",
       size: 42,
-      stroke: () => getComputedStyle(document.documentElement).getPropertyValue("--fg").trim() || "#1d1f27",
+      stroke: () => this.fg.value,
       grid: { stroke: "rgba(128,128,128,0.22)", width: 1 },
       ticks: { stroke: "rgba(128,128,128,0.4)", width: 1 },
     });
@@ -132,6 +134,24 @@ function withCpuCanvas<T>(make: () => T): T {
   } finally {
     proto.getContext = original;
   }
+}
+
+/**
+ * A CSS custom property of the root, cached: read on first use and after each theme change (the
+ * root's `data-theme`, the system's colour scheme). Reading it at every draw would make the
+ * browser recompute the page's style right after the panels' writes, every frame.
+ */
+function themeColour(name: string, fallback: string): { readonly value: string } {
+  let cached: string | null = null;
+  const forget = () => (cached = null);
+  new MutationObserver(forget).observe(document.documentElement, { attributes: true, attributeFilter: ["data-theme", "class", "style"] });
+  window.matchMedia?.("(prefers-color-scheme: dark)").addEventListener?.("change", forget);
+  return {
+    get value() {
+      cached ??= getComputedStyle(document.documentElement).getPropertyValue(name).trim() || fallback;
+      return cached;
+    },
+  };
 }
 
 /** The smallest of 1, 2, 2.5, 5 × 10^k at or above `v`. */

@@ -18,6 +18,8 @@ export class Readout {
   private readonly result = byId("result");
   private readonly progress = new Progress();
   private shownStates = "";
+  /** The state highlighted in the list. */
+  private shownState = "";
   private shownMode = -1;
   /** The latest outcome (the live region announces it). */
   last: Outcome = { kind: "", text: "" };
@@ -47,26 +49,31 @@ export class Readout {
     setText(this.collisions, String(r.collisions));
     const stopped = s.over && !r.finished;
     setText(this.state, stopped ? `${r.state} (stopped)` : r.state);
-    this.state.title = STATE_HELP[r.state] ?? "";
+    const help = STATE_HELP[r.state] ?? "";
+    if (this.state.title !== help) this.state.title = help;
     setText(this.simState, simStateText(s, r));
     const led = (on: boolean, name: string) => `${on ? "●" : "○"} ${name}`;
     setText(this.leds, [led(r.leds.visiting, "visiting"), led(r.leds.returning, "returning"), led(r.leds.end, "end")].join("  "));
     const key = r.states.join(",");
-    if (key !== this.shownStates) {
+    const listChanged = key !== this.shownStates;
+    if (listChanged) {
       this.shownStates = key;
       this.states.replaceChildren(
         ...r.states.map((n, i) => h("li", { "data-state": n, title: STATE_HELP[n] ?? "" }, h("span", { class: "num" }, `${i + 1}`), ` ${n}`)),
       );
     }
-    for (const li of Array.from(this.states.children)) {
-      const on = (li as HTMLElement).dataset.state === r.state;
-      li.classList.toggle("current", on);
-      if (on) li.setAttribute("aria-current", "step");
-      else li.removeAttribute("aria-current");
+    if (listChanged || r.state !== this.shownState) {
+      this.shownState = r.state;
+      for (const li of Array.from(this.states.children)) {
+        const on = (li as HTMLElement).dataset.state === r.state;
+        li.classList.toggle("current", on);
+        if (on) li.setAttribute("aria-current", "step");
+        else li.removeAttribute("aria-current");
+      }
     }
     const o = outcome(s, s.over && this.progress.stuck());
     this.last = o;
     setText(this.result, o.text);
-    this.result.dataset.outcome = o.kind;
+    if (this.result.dataset.outcome !== o.kind) this.result.dataset.outcome = o.kind;
   }
 }

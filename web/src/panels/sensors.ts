@@ -13,6 +13,8 @@ export class Sensors {
   private readonly pose = byId("pose");
   private readonly bars: HTMLElement[] = [];
   private readonly values: HTMLElement[] = [];
+  /** Each bar's transform as last set. */
+  private readonly shown: string[] = [];
   private readonly compass = h("span");
   private readonly ground = h("span");
   private readonly bumper = h("span");
@@ -44,7 +46,12 @@ export class Sensors {
       const val = this.values[i];
       if (!bar || !val) return;
       const x = v == null ? 0 : Math.min(1, v / IR_FULL);
-      bar.style.width = `${(x * 100).toFixed(1)}%`;
+      // A transform, not a width: the bar changes without a layout of the panel.
+      const t = `scaleX(${x.toFixed(3)})`;
+      if (this.shown[i] !== t) {
+        this.shown[i] = t;
+        bar.style.transform = t;
+      }
       setText(val, fmt(v, 1));
     });
     setText(this.compass, fmt(r.compass, 0));

@@ -379,6 +379,13 @@ export class SimHandle {
 }
 
 /** A renderer bound to a canvas (wraps rato_wasm::Renderer). */
+/**
+ * The WebGL2 context the renderer gets (made here first: wgpu then takes the canvas' existing
+ * context). wgpu draws into its own texture and blits it to the canvas, so the canvas needs no
+ * depth or stencil buffer, and an opaque one is cheaper to composite.
+ */
+const WEBGL_CONTEXT: WebGLContextAttributes = { alpha: false, depth: false, stencil: false, antialias: false, preserveDrawingBuffer: false };
+
 export class RendererHandle {
   private constructor(
     private readonly inner: Pkg.Renderer,
@@ -403,6 +410,7 @@ export class RendererHandle {
       }
       try {
         const pkg = backend === build ? wasm : (await compile(backend)).pkg;
+        if (backend === "webgl") current.getContext("webgl2", WEBGL_CONTEXT);
         const inner = await pkg.Renderer.create(current, backend);
         return new RendererHandle(inner, current);
       } catch (e) {
@@ -427,6 +435,10 @@ export class RendererHandle {
   /** Draws a frame snapshot (`SimHandle.frameBytes`); false when the browser skipped it. */
   draw(frame: Uint8Array, layers: number): boolean {
     return this.inner.draw(frame, layers);
+  }
+  /** How many times the lab's static parts were built and uploaded (once per run and view). */
+  staticBuilds(): number {
+    return this.inner.staticBuilds();
   }
   /** Magnifies the view `zoom` times around lab point (x, y) (NaN: the lab's centre). */
   setZoom(zoom: number, x: number, y: number): void {

@@ -4,7 +4,7 @@
 // worker and the next snapshot moves the bar.
 import type { Snapshot, TimelineEvent } from "../sim/protocol";
 import { byId, h, observeCssSize, setText } from "../ui/dom";
-import { describe, KINDS, LANES, layout } from "./markers";
+import { column, describe, kindOf, KINDS, LANES } from "./markers";
 
 export class TimelineBar {
   private readonly range = byId<HTMLInputElement>("timeline");
@@ -12,8 +12,16 @@ export class TimelineBar {
   private readonly label = byId("timeline-label");
   private readonly info = byId("timeline-info");
   private width = 0;
-  /** What the markers were last laid out for: events count, horizon, width. */
-  private drawnKey = "";
+  /** The markers as laid out: the horizon and width of the layout, the events placed (and the last one, to notice a replaced run), the markers by lane and column. */
+  private laid: {
+    span: number;
+    width: number;
+    count: number;
+    last: TimelineEvent | undefined;
+    at: Map<string, { events: TimelineEvent[]; el: HTMLElement }>;
+  } | null = null;
+  /** The `--tl-k` scale last set. */
+  private shownScale = "";
   /** While the user drags, the bar follows the pointer, not the snapshots. */
   private dragging = false;
 
@@ -31,7 +39,6 @@ export class TimelineBar {
     });
     observeCssSize(this.markers, (w) => {
       this.width = Math.round(w);
-      this.drawnKey = "";
     });
     const legend = byId("timeline-legend");
     legend.replaceChildren(
@@ -44,7 +51,8 @@ export class TimelineBar {
     const max = String(s.horizon);
     if (this.range.max !== max) this.range.max = max;
     if (!this.dragging && this.range.value !== String(s.cycle)) this.range.value = String(s.cycle);
-    this.range.setAttribute("aria-valuetext", `cycle ${s.cycle} of ${s.horizon}`);
+    const valueText = `cycle ${s.cycle} of ${s.horizon}`;
+    if (this.range.getAttribute("aria-valuetext") !== valueText) this.range.setAttribute("aria-valuetext", valueText);
     setText(this.label, `cycle ${s.cycle} / ${s.horizon}`);
     const k = s.keyframes;
     const mb = (b: number) => (b / (1024 * 1024)).toFixed(1);
@@ -54,32 +62,66 @@ export class TimelineBar {
         ? `${k.count} keyframes (${mb(k.bytes)} MB), at most ${k.interval} cycles or ${Math.round(k.gapMs)} ms of re-simulation apart`
         : "this agent cannot be copied: jumps back re-simulate from cycle 0",
     );
-    const key = `${events.length}:${s.horizon}:${this.width}`;
-    if (key !== this.drawnKey) {
-      this.drawnKey = key;
-      this.drawMarkers(events, s.horizon);
-    }
+    this.placeMarkers(events, s.horizon);
   }
 
-  private drawMarkers(events: readonly TimelineEvent[], horizon: number): void {
+  /**
+   * Keeps the markers in step with the events, cheaply while a run grows: markers are laid out
+   * against the horizon of their last full layout and scaled to the current one by one CSS
+   * variable (`--tl-k`); new events only add markers (or join one in their column). A full
+   * layout happens when the run changes (events replaced), the bar's width changes, or the
+   * horizon has doubled (the columns would have become too fine) or shrunk.
+   */
+  private placeMarkers(events: readonly TimelineEvent[], horizon: number): void {
+    const span = Math.max(1, horizon);
+    const l = this.laid;
+    const replaced = !l || events.length < l.count || (l.count > 0 && events[l.count - 1] !== l.last);
+    if (replaced || l.width !== this.width || span < l.span || span > 2 * l.span) {
+      this.laid = { span, width: this.width, count: 0, last: undefined, at: new Map() };
+      this.markers.replaceChildren();
+    }
+    const laid = this.laid!;
+    const added: HTMLElement[] = [];
     const laneHeight = 100 / LANES;
-    const nodes = layout(events, horizon, this.width).map((m) => {
-      const first = m.events[0]!;
-      const more = m.events.length > 1 ? `\n… ${m.events.length} events here` : "";
-      const title = m.events.slice(0, 6).map(describe).join("\n") + more;
-      const b = h("button", {
+    for (let i = laid.count; i < events.length; i++) {
+      const e = events[i]!;
+      const kind = kindOf(e);
+      if (!kind) continue;
+      const x = column(e.cycle, laid.span, laid.width);
+      const key = `${kind.lane}:${x}`;
+      const got = laid.at.get(key);
+      if (got) {
+        got.events.push(e);
+        got.el.title = title(got.events);
+        continue;
+      }
+      const el = h("button", {
         type: "button",
         class: "tl-marker",
         "data-testid": "timeline-marker",
-        "data-kind": m.kind.name,
-        "data-cycle": String(first.cycle),
-        title,
-        "aria-label": describe(first),
-        style: `left:${m.x}px;top:${m.kind.lane * laneHeight}%;height:${laneHeight}%;background:${m.kind.colour}`,
+        "data-kind": kind.name,
+        "data-cycle": String(e.cycle),
+        title: title([e]),
+        "aria-label": describe(e),
+        style: `left:calc(${x}px * var(--tl-k, 1));top:${kind.lane * laneHeight}%;height:${laneHeight}%;background:${kind.colour}`,
       });
-      b.tabIndex = -1;
-      return b;
-    });
-    this.markers.replaceChildren(...nodes);
+      el.tabIndex = -1;
+      laid.at.set(key, { events: [e], el });
+      added.push(el);
+    }
+    laid.count = events.length;
+    laid.last = events[events.length - 1];
+    if (added.length > 0) this.markers.append(...added);
+    const k = (laid.span / span).toFixed(5);
+    if (k !== this.shownScale) {
+      this.shownScale = k;
+      this.markers.style.setProperty("--tl-k", k);
+    }
   }
+}
+
+/** A marker's tooltip: its first few events. */
+function title(events: readonly TimelineEvent[]): string {
+  const more = events.length > 1 ? `\n… ${events.length} events here` : "";
+  return events.slice(0, 6).map(describe).join("\n") + more;
 }

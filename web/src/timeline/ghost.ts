@@ -42,6 +42,9 @@ export class GhostOverlay {
   private readonly canvas = byId<HTMLCanvasElement>("ghost-canvas");
   private readonly ctx = this.canvas.getContext("2d");
   private css = { w: 0, h: 0 };
+  /** Whether the canvas holds a drawing (an empty one is left alone: clearing it every frame
+   * would make the browser composite, and with a software GPU read back, a full-size layer). */
+  private inked = false;
   pinned: { cycle: number; ghost: Ghost } | null = null;
   compared: Ghost | null = null;
   /** A ghost race's other runs (lanes 2…), each in its lane's colour. */
@@ -55,6 +58,8 @@ export class GhostOverlay {
   draw(toCss: ToCss): void {
     const ctx = this.ctx;
     if (!ctx) return;
+    const empty = !this.pinned && !this.compared && this.racers.every((g) => !g);
+    if (empty && !this.inked) return;
     const dpr = window.devicePixelRatio || 1;
     const w = Math.max(1, Math.round(this.css.w * dpr));
     const hgt = Math.max(1, Math.round(this.css.h * dpr));
@@ -64,7 +69,8 @@ export class GhostOverlay {
     }
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.clearRect(0, 0, w, hgt);
-    if (!this.pinned && !this.compared && this.racers.length === 0) return;
+    this.inked = !empty;
+    if (empty) return;
     // The view is affine in lab coordinates: three points give the whole mapping.
     const o = toCss(0, 0);
     const ex = toCss(1, 0);

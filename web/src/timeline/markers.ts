@@ -72,6 +72,11 @@ export interface Marker {
   events: TimelineEvent[];
 }
 
+/** The pixel column of `cycle` on a bar `width` px wide over cycles 0…`span`. */
+export function column(cycle: number, span: number, width: number): number {
+  return Math.round((Math.max(0, cycle) / Math.max(1, span)) * Math.max(1, width - 1));
+}
+
 /** Groups marked events by lane and pixel column of a bar `width` px wide over cycles 0…`end`. */
 export function layout(events: readonly TimelineEvent[], end: number, width: number): Marker[] {
   const out = new Map<string, Marker>();
@@ -79,7 +84,7 @@ export function layout(events: readonly TimelineEvent[], end: number, width: num
   for (const e of events) {
     const kind = kindOf(e);
     if (!kind) continue;
-    const x = Math.round((Math.min(e.cycle, span) / span) * Math.max(1, width - 1));
+    const x = column(Math.min(e.cycle, span), span, width);
     const key = `${kind.lane}:${x}`;
     const m = out.get(key);
     if (m) m.events.push(e);
