@@ -4,15 +4,16 @@
 // The page loads one WASM build (scripts/build-wasm.sh): the WebGPU one where the browser has
 // a WebGPU adapter, else the WebGL2 one, which also holds wgpu-core, wgpu-hal and the naga
 // shader compiler. Issue 13's goal is <= 600 KB gzip for what a browser downloads on first
-// load: met by the WebGPU build (503 KB when this was written); the WebGL2 fallback weighs
-// 1.22 MB. The guards are regression limits a little above that.
+// load: met by the WebGPU build (503 KB when this was written, 522 KB since the simulation
+// crates are compiled at opt-level 3 for speed: Cargo.toml); the WebGL2 fallback weighs
+// 1.22 MB (1.25 MB since). The guards are regression limits a little above that.
 import { readdirSync, readFileSync } from "node:fs";
 import { join } from "node:path";
 import { gzipSync } from "node:zlib";
 
 const GOAL = 600_000;
 /** Bytes, gzipped, per build: the regression guards. */
-const LIMIT = { webgpu: 540_000, webgl: 1_250_000 };
+const LIMIT = { webgpu: 540_000, webgl: 1_280_000 };
 const dir = "web/dist/assets";
 // Chunks loaded only on demand (the agent panel and its editor, the user-agent runtimes in the
 // worker): listed, not counted in what the page ships at start. Pyodide (web/dist/pyodide) is

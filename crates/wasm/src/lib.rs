@@ -15,6 +15,7 @@ pub mod course;
 mod editor;
 pub mod renderer;
 pub mod sim;
+pub mod user_io;
 
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -57,6 +58,12 @@ pub fn start() {
 #[wasm_bindgen(js_name = hasPanicked)]
 pub fn has_panicked() -> bool {
     PANICKED.load(Ordering::SeqCst)
+}
+
+/// This module instance's `WebAssembly.Memory` (the page views [`sim::Sim::user_io`] in it).
+#[wasm_bindgen(js_name = wasmMemory)]
+pub fn wasm_memory() -> JsValue {
+    wasm_bindgen::memory()
 }
 
 /// The agent profiles the session registry knows, the recommended one first.

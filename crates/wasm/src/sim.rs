@@ -11,8 +11,8 @@ use wasm_bindgen::prelude::*;
 /// The agent name of a robot driven by the page (a JavaScript or Python user agent).
 pub const USER_AGENT: &str = "user";
 
-/// Length of [`Sim::user_measures`]' array.
-pub const MEASURES_LEN: usize = 15;
+pub use crate::user_io::MEASURES_LEN;
+use crate::user_io::{status, IO_LEN};
 
 /// An opaque simulation: one maze, one seed, one agent profile or [`USER_AGENT`], on a
 /// timeline (keyframes in this module: any cycle of the run so far can be shown again). A user
@@ -38,18 +38,13 @@ pub struct Sim {
     /// A user agent's run opened from a replay file: its code and the keyframes the page
     /// checks while it re-runs the code (the file's agent cannot run in here).
     replay: Option<(UserCode, Vec<KeyDigest>)>,
+    /// The user agent's exchange buffer (layout: [`crate::user_io`]); boxed, so its address
+    /// stays while the handle lives.
+    io: Box<[f64; IO_LEN]>,
 }
 
 fn js(e: impl std::fmt::Display) -> JsError {
     JsError::new(&e.to_string())
-}
-
-fn flag(b: bool) -> f64 {
-    if b {
-        1.0
-    } else {
-        0.0
-    }
 }
 
 /// The run's timeline: the session (robots 1..N driven by `agents`, each a profile name or
@@ -151,6 +146,7 @@ impl Sim {
             max_cycles: None,
             warnings,
             replay: None,
+            io: Box::new([f64::NAN; IO_LEN]),
         };
         sim.rebuild()?;
         Ok(sim)
@@ -271,6 +267,7 @@ impl Sim {
             max_cycles: run.max_cycles,
             warnings: Vec::new(),
             replay: None,
+            io: Box::new([f64::NAN; IO_LEN]),
         };
         if let Some(user) = run.agent.user {
             // Only the page runs the code: it steps the run and checks these keyframes.
@@ -639,23 +636,50 @@ impl Sim {
     pub fn user_measures(&mut self) -> Option<Float64Array> {
         let (t, i) = self.user_run()?;
         let m = t.session().pending_measures(i)?;
-        let opt = |v: Option<f64>| v.unwrap_or(f64::NAN);
         let mut v = [f64::NAN; MEASURES_LEN];
-        v[0] = f64::from(m.time);
-        for (i, r) in m.ir.iter().enumerate() {
-            v[1 + i] = opt(*r);
-        }
-        v[5] = opt(m.compass);
-        v[6] = opt(m.ground.map(f64::from));
-        v[7] = opt(m.collision.map(flag));
-        v[8] = opt(m.gps.map(|p| p.x));
-        v[9] = opt(m.gps.map(|p| p.y));
-        v[10] = flag(m.buttons.start);
-        v[11] = flag(m.buttons.stop);
-        v[12] = flag(m.leds.visiting);
-        v[13] = flag(m.leds.returning);
-        v[14] = flag(m.leds.end);
+        crate::user_io::encode_measures(m, &mut v);
         Some(Float64Array::from(&v[..]))
+    }
+
+    /// Where the user agent's exchange buffer starts in the module's memory (a byte address;
+    /// [`crate::user_io::IO_LEN`] `f64`s, layout in [`crate::user_io`]). The page views it as a
+    /// `Float64Array` over `wasmMemory().buffer` (a new view when the memory has grown).
+    #[wasm_bindgen(js_name = userIo)]
+    pub fn user_io(&self) -> usize {
+        self.io.as_ptr() as usize
+    }
+
+    /// Writes the Measures robot 1's user agent must answer now into the exchange buffer, if
+    /// any; returns the [`crate::user_io::status`] bits (`PENDING`, `OVER`).
+    #[wasm_bindgen(js_name = userPoll)]
+    pub fn user_poll(&mut self) -> u32 {
+        let mut bits = if self.is_over() { status::OVER } else { 0 };
+        let mut v = [f64::NAN; MEASURES_LEN];
+        let pending = self
+            .user_run()
+            .and_then(|(t, i)| t.session().pending_measures(i))
+            .map(|m| crate::user_io::encode_measures(m, &mut v));
+        if pending.is_some() {
+            self.io[..MEASURES_LEN].copy_from_slice(&v);
+            bits |= status::PENDING;
+        }
+        bits
+    }
+
+    /// One cycle of a run with a user agent: with `answer`, the answer in the exchange buffer
+    /// first (as [`Sim::answer`] without drawing); then a step and [`Sim::user_poll`]. Returns
+    /// the [`crate::user_io::status`] bits (`RAN` when a cycle ran).
+    #[wasm_bindgen(js_name = userStep)]
+    pub fn user_step(&mut self, answer: bool) -> Result<u32, JsError> {
+        if answer {
+            let actions = crate::user_io::decode_actions(&self.io[..]);
+            let (t, i) = self
+                .user_run()
+                .ok_or_else(|| js("this run has no user agent"))?;
+            t.answer(i, actions, Vec::new()).map_err(js)?;
+        }
+        let ran = if self.step(1) == 1 { status::RAN } else { 0 };
+        Ok(ran | self.user_poll())
     }
 
     /// Robot 1's user agent answers: motor powers and LEDs (`undefined`: unchanged), applied

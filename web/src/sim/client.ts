@@ -206,8 +206,20 @@ export function scorePlanning(reference: string, file: string, text: string, rul
   return wasm.scorePlanning(reference, file, text, rules) as CourseScore;
 }
 
+/**
+ * The user agent's exchange buffer (crates/wasm/src/user_io.rs): `[0, 15)` the Measures as
+ * {@link SimHandle.userMeasures} returns them, `[15, 20)` the answer `[left, right, visiting,
+ * returning, end]` (NaN: unchanged, booleans 0 / 1).
+ */
+export const USER_IO = { len: 20, actionsAt: 15 } as const;
+/** The bits {@link SimHandle.userPoll} and {@link SimHandle.userStep} return. */
+export const USER_STATUS = { ran: 1, pending: 2, over: 4 } as const;
+
 /** A simulation handle (wraps rato_wasm::Sim). */
 export class SimHandle {
+  /** {@link SimHandle.userIo}'s view (renewed when the WASM memory has grown). */
+  private io: Float64Array | null = null;
+
   private constructor(
     readonly inner: Pkg.Sim,
     readonly source: MazeSource,
@@ -363,10 +375,33 @@ export class SimHandle {
     return this.inner.userMeasures();
   }
   /**
+   * The user agent's exchange buffer ({@link USER_IO}), a view of the WASM memory: valid until
+   * the next call into the module (which may grow the memory), so take it again after one.
+   */
+  userIo(): Float64Array {
+    // A grown memory detaches the old buffer: the view's length drops to 0.
+    if (this.io === null || this.io.length === 0) {
+      const memory = wasm.wasmMemory() as WebAssembly.Memory;
+      this.io = new Float64Array(memory.buffer, this.inner.userIo(), USER_IO.len);
+    }
+    return this.io;
+  }
+  /** Writes the Measures robot 1's user agent must answer into {@link userIo}, if any; {@link USER_STATUS} bits. */
+  userPoll(): number {
+    return this.inner.userPoll();
+  }
+  /**
+   * With `answer`, robot 1's user agent answers what {@link userIo} holds (no drawing: use
+   * {@link answer}); then one cycle and {@link userPoll}. Returns {@link USER_STATUS} bits.
+   */
+  userStep(answer: boolean): number {
+    return this.inner.userStep(answer);
+  }
+  /**
    * Robot 1's user agent's answer (missing fields: unchanged) and its drawing commands of this
    * cycle (`rato_types::DrawCommand` values); throws the reason of a malformed drawing.
    */
-  answer(a: { left?: number | undefined; right?: number | undefined; visiting?: boolean | undefined; returning?: boolean | undefined; end?: boolean | undefined }, draw: unknown[]): void {
+  answer(a: { left?: number | undefined; right?: number | undefined; visiting?: boolean | undefined; returning?: boolean | undefined; end?: boolean | undefined }, draw: readonly unknown[]): void {
     this.inner.answer(a.left, a.right, a.visiting, a.returning, a.end, draw.length > 0 ? draw : undefined);
   }
   /** The labels user agents drew (lab frame). */

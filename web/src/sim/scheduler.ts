@@ -26,11 +26,14 @@ export class Scheduler {
 
   /**
    * Runs the cycles due after `dtMs` of wall time through `run(n) -> ran`; at "max", one cycle
-   * at a time for `SLICE_MS` of `now`. Returns cycles run (fewer once the run is over).
+   * at a time for `SLICE_MS` of `now`, or, given `runUntil(deadline) -> ran` (a runner that
+   * watches the clock itself: a user agent's loop, which reads it every cycle anyway), the
+   * whole slice in one call. Returns cycles run (fewer once the run is over).
    */
-  tick(dtMs: number, run: (n: number) => number, now: () => number = () => performance.now()): number {
+  tick(dtMs: number, run: (n: number) => number, now: () => number = () => performance.now(), runUntil?: (deadline: number) => number): number {
     if (this.speed === "max") {
       const t0 = now();
+      if (runUntil) return runUntil(t0 + Scheduler.SLICE_MS);
       let total = 0;
       do {
         const ran = run(1);

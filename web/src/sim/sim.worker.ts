@@ -165,7 +165,9 @@ function loop(): void {
     return;
   }
   try {
-    simulate(() => scheduler.tick(dt, (n) => advance(s, n)));
+    const u = user;
+    const until = u ? (deadline: number) => u.stepSync(s, Number.MAX_SAFE_INTEGER, deadline) : undefined;
+    simulate(() => scheduler.tick(dt, (n) => advance(s, n), undefined, until));
   } catch (err) {
     return failed(err, null);
   }

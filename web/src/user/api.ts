@@ -57,7 +57,7 @@ export class UserCodeError extends Error {
   }
 }
 
-/** Decodes `Sim.userMeasures()` (its flat layout is documented in crates/wasm/src/sim.rs). */
+/** Decodes `Sim.userMeasures()` or the exchange buffer `SimHandle.userIo()` (their flat layout: crates/wasm/src/user_io.rs). */
 export function decodeMeasures(v: Float64Array): UserMeasures {
   const num = (x: number | undefined): number | null => (x === undefined || Number.isNaN(x) ? null : x);
   const bool = (x: number | undefined): boolean | null => (x === undefined || Number.isNaN(x) ? null : x !== 0);
@@ -74,6 +74,16 @@ export function decodeMeasures(v: Float64Array): UserMeasures {
     stop: v[11] === 1,
     leds: { visiting: v[12] === 1, returning: v[13] === 1, end: v[14] === 1 },
   };
+}
+
+/** Writes checked Actions into the answer part of the exchange buffer (`SimHandle.userIo`). */
+export function encodeActions(a: UserActions, io: Float64Array, at: number): void {
+  const flag = (b: boolean | undefined) => (b === undefined ? NaN : b ? 1 : 0);
+  io[at] = a.left ?? NaN;
+  io[at + 1] = a.right ?? NaN;
+  io[at + 2] = flag(a.visiting);
+  io[at + 3] = flag(a.returning);
+  io[at + 4] = flag(a.end);
 }
 
 /** Checks what `step` returned; throws a TypeError naming the bad field. */

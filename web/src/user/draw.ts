@@ -14,6 +14,9 @@ type Command =
 /** The default colour (the legend's "user drawing" swatch). */
 const DEFAULT: Rgba = [0xd6, 0x33, 0x84, 255];
 
+/** What {@link DrawRecorder.take} returns for a cycle without drawing. */
+const NOTHING: readonly Command[] = Object.freeze([]);
+
 export class DrawRecorder {
   private pending: Command[] = [];
   private readonly colors = new Map<string, Rgba>();
@@ -40,8 +43,9 @@ export class DrawRecorder {
   };
 
   /** Takes the commands of this cycle (empty when nothing was drawn). */
-  take(): Command[] {
+  take(): readonly Command[] {
     const p = this.pending;
+    if (p.length === 0) return NOTHING; // most cycles: no new array
     this.pending = [];
     return p;
   }

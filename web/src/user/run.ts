@@ -2,8 +2,8 @@
 // pending Measures (Sim.userMeasures) with its Actions (Sim.answer) and drawing (Sim.draw),
 // then the simulator steps. JavaScript agents are synchronous; Python agents answer through a
 // promise (their readSensors() loop is suspended between cycles).
-import { USER_AGENT, type SimHandle } from "../sim/client";
-import { decodeMeasures, UserCodeError, type Language, type UserActions, type UserInfo, type UserMeasures } from "./api";
+import { USER_AGENT, USER_IO, USER_STATUS, type SimHandle } from "../sim/client";
+import { decodeMeasures, encodeActions, UserCodeError, type Language, type UserActions, type UserInfo, type UserMeasures } from "./api";
 import { DrawRecorder } from "./draw";
 import { JS_FILE, JsAgent } from "./js";
 import { loadPython, PY_FILE, PyAgent, type Progress } from "./python";
@@ -56,22 +56,39 @@ export class UserRun {
     return run;
   }
 
-  /** Runs up to `n` cycles of a synchronous (JavaScript) agent; returns how many ran. */
-  stepSync(sim: SimHandle, n: number): number {
+  /**
+   * Runs up to `n` cycles of a synchronous (JavaScript) agent, stopping after the cycle that
+   * passes `deadline` (a `performance.now()` value); returns how many ran. Each cycle is one
+   * call into the module: the Measures and the answer pass through the exchange buffer
+   * (`SimHandle.userIo`); a cycle with drawing answers through `SimHandle.answer`.
+   */
+  stepSync(sim: SimHandle, n: number, deadline = Infinity): number {
     let ran = 0;
-    while (ran < n && !sim.isOver) {
-      const raw = sim.userMeasures();
-      if (!raw) {
+    let status = sim.userPoll();
+    while (ran < n && !(status & USER_STATUS.over)) {
+      if (!(status & USER_STATUS.pending)) {
         // A cycle before the furthest one computed (after a jump back in time): the run
         // replays the agent's logged answers; the agent itself is asked again past them.
-        ran += sim.step(1);
+        status = sim.userStep(false);
+        ran += status & USER_STATUS.ran;
+        if (deadline !== Infinity && performance.now() >= deadline) break;
         continue;
       }
+      const io = sim.userIo();
       const t0 = performance.now();
-      const a = this.agent.step(decodeMeasures(raw), raw) as UserActions;
-      this.checkTime(performance.now() - t0, raw);
-      this.apply(sim, a);
-      ran += sim.step(1);
+      const a = this.agent.step(decodeMeasures(io), io) as UserActions;
+      const t1 = performance.now();
+      this.checkTime(t1 - t0, io);
+      const drawn = this.draw.take();
+      if (drawn.length > 0) this.apply(sim, a, drawn);
+      else encodeActions(a, sim.userIo(), USER_IO.actionsAt);
+      try {
+        status = sim.userStep(drawn.length === 0);
+      } catch (e) {
+        throw this.refused(e);
+      }
+      ran += status & USER_STATUS.ran;
+      if (t1 >= deadline) break; // the clock read after the agent's step serves the slice too
     }
     return ran;
   }
@@ -137,12 +154,17 @@ export class UserRun {
     this.agent.dispose();
   }
 
-  private apply(sim: SimHandle, a: UserActions): void {
+  private apply(sim: SimHandle, a: UserActions, drawn = this.draw.take()): void {
     try {
-      sim.answer(a, this.draw.take());
+      sim.answer(a, drawn);
     } catch (e) {
-      throw new UserCodeError(this.file, null, null, e instanceof Error ? e.message : String(e));
+      throw this.refused(e);
     }
+  }
+
+  /** The agent's error for an answer the run refused (a malformed drawing, a full log). */
+  private refused(e: unknown): UserCodeError {
+    return new UserCodeError(this.file, null, null, e instanceof Error ? e.message : String(e));
   }
 
   private checkTime(ms: number, raw: Float64Array): void {
