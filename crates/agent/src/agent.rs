@@ -31,6 +31,8 @@ pub struct PathfinderAgent {
     pub(crate) drive: Drive,
     /// The course challenge of this run (from the scoring mode given to `start`), if any.
     pub(crate) challenge: Option<Challenge>,
+    /// A course run without a compass: the wall-alignment heading corrector.
+    pub(crate) wall_heading: Option<crate::course::heading::WallHeading>,
 }
 
 impl PathfinderAgent {
@@ -46,6 +48,7 @@ impl PathfinderAgent {
             mode: Mode::Stopped,
             drive: Drive::default(),
             challenge: None,
+            wall_heading: None,
             config,
         }
     }
@@ -100,6 +103,10 @@ impl Agent for PathfinderAgent {
     fn start(&mut self, params: &SimParams) {
         self.belief.sim_time = params.sim_time;
         self.challenge = Challenge::of(&self.config, params.scoring_mode);
+        // Only a course run without a compass integrates its heading (crate::course::heading).
+        let compass_free = self.challenge.is_some() && !params.compass_sensor;
+        self.belief.pose.integrate_heading = compass_free;
+        self.wall_heading = compass_free.then(crate::course::heading::WallHeading::new);
     }
 
     fn step(&mut self, m: &Measures) -> Actions {
@@ -111,6 +118,9 @@ impl Agent for PathfinderAgent {
         };
         if let Some(shift) = self.belief.update(&p, &self.config) {
             self.planner.remap(&shift);
+        }
+        if let Some(h) = self.wall_heading.as_mut() {
+            h.update(&mut self.belief.pose, &p, &self.config);
         }
         self.planner.begin_cycle(&self.belief, &self.config);
 

@@ -17,6 +17,10 @@ pub struct PoseEstimator {
     out_right: f64,
     commanded: Option<(f64, f64)>,
     moving: bool,
+    /// Without a compass, integrate the heading from the motor outputs (ω = outR − outL per
+    /// cycle, as the simulator's kinematics): set only by the course challenges' options
+    /// ([`crate::course::heading`]); off, the heading stays where the compass last put it.
+    pub integrate_heading: bool,
 }
 
 impl Default for PoseEstimator {
@@ -34,6 +38,7 @@ impl PoseEstimator {
             out_right: 0.0,
             commanded: None,
             moving: false,
+            integrate_heading: false,
         }
     }
 
@@ -60,6 +65,11 @@ impl PoseEstimator {
                     let lin = (self.out_left + self.out_right) / 2.0;
                     self.pose.x += lin * libm::cos(self.pose.heading);
                     self.pose.y += lin * libm::sin(self.pose.heading);
+                }
+                // The heading turns on a collision too (spec §3.3).
+                if self.integrate_heading && self.moving {
+                    let h = self.pose.heading + (self.out_right - self.out_left);
+                    self.pose.heading = libm::remainder(h, std::f64::consts::TAU);
                 }
             }
         }

@@ -118,3 +118,59 @@ fn c4_without_gps_the_tour_is_optimal_too() {
     );
     assert_eq!(score, 1.0);
 }
+
+/// Runs `swift` on a preset with `--json` and returns the run's statistics.
+fn run_json(year: &str, lab: &str, grid: &str, params: &str, mode: &str) -> String {
+    let (lab, grid, params) = (
+        course(&format!("{year}/{lab}")),
+        course(&format!("{year}/{grid}")),
+        course(&format!("{year}/{params}")),
+    );
+    let o = ratolab(&[
+        "run",
+        "--lab",
+        &lab,
+        "--grid",
+        &grid,
+        "--params",
+        &params,
+        "--scoring",
+        mode,
+        "--seed",
+        "1",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+/// A number field of a one-line JSON object.
+fn field(json: &str, key: &str) -> f64 {
+    let k = format!("\"{key}\":");
+    let at = json
+        .find(&k)
+        .unwrap_or_else(|| panic!("no {key} in {json}"))
+        + k.len();
+    json[at..]
+        .split([',', '}'])
+        .next()
+        .and_then(|v| v.trim().parse().ok())
+        .unwrap_or_else(|| panic!("{key} is not a number in {json}"))
+}
+
+#[test]
+fn c1_laps_without_a_compass_and_without_a_collision() {
+    // No compass, no GPS: the heading is integrated and kept by wall alignment. The whole
+    // SimTime (5000 cycles) of laps: about 7.8 laps of the 38-cell loop, +10 a cell.
+    let json = run_json(
+        "rmi-2122",
+        "C1-lab.xml",
+        "C1-grid.xml",
+        "C1-config.xml",
+        "1",
+    );
+    assert_eq!(field(&json, "collisions"), 0.0, "{json}");
+    let score = field(&json, "score");
+    assert!(score >= 2800.0, "{json}");
+    assert_eq!(field(&json, "cycles_simulated"), 5000.0);
+}

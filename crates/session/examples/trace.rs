@@ -4,7 +4,8 @@
 //! `EVERY` cycles.
 //!
 //! `cargo run --release -p rato-session --example trace -- LAB [GRID] [--params P]
-//! [--agent NAME] [--seed N] [--every N] [--until CYCLE] [--noise maze|default|none]`; the noise
+//! [--agent NAME] [--seed N] [--every N] [--until CYCLE] [--noise maze|default|none]
+//! [--scoring N]`; the noise
 //! presets are `ratolab run`'s (default `maze`: the parameters as loaded).
 
 use std::process::ExitCode;
@@ -22,6 +23,7 @@ struct Options {
     every: u32,
     until: u32,
     noise: String,
+    scoring: Option<u32>,
 }
 
 fn parse_args() -> Result<Options, String> {
@@ -33,6 +35,7 @@ fn parse_args() -> Result<Options, String> {
         every: 100,
         until: u32::MAX,
         noise: "maze".to_string(),
+        scoring: None,
     };
     let mut it = std::env::args().skip(1);
     while let Some(a) = it.next() {
@@ -45,12 +48,13 @@ fn parse_args() -> Result<Options, String> {
             "--until" => o.until = u32::try_from(number(value()?)?).unwrap_or(u32::MAX),
             "--params" => o.params = Some(value()?),
             "--noise" => o.noise = value()?,
+            "--scoring" => o.scoring = Some(u32::try_from(number(value()?)?).unwrap_or(0)),
             f if f.starts_with("--") => return Err(format!("unknown option {f}")),
             f => o.files.push(f.to_string()),
         }
     }
     if o.files.is_empty() {
-        return Err("usage: trace LAB [GRID] [--params P] [--agent NAME] [--seed N] [--every N] [--until CYCLE] [--noise maze|default|none]".into());
+        return Err("usage: trace LAB [GRID] [--params P] [--agent NAME] [--seed N] [--every N] [--until CYCLE] [--noise maze|default|none] [--scoring N]".into());
     }
     Ok(o)
 }
@@ -98,6 +102,9 @@ fn trace() -> Result<(), String> {
     .map_err(|e| e.to_string())?
     .value;
     apply_noise(&o.noise, &mut maze.params)?;
+    if let Some(mode) = o.scoring {
+        maze.params.scoring_mode = mode;
+    }
     let mut s = Session::from_names(maze, seed, &[agent.as_str()], SessionOptions::default())
         .map_err(|e| e.to_string())?;
     let mut trail = Vec::new();
@@ -168,7 +175,7 @@ fn trace() -> Result<(), String> {
                 }
             }
             println!(
-                "{:5} {:22} true ({:6.2},{:6.2},{:5.0}°) est ({:6.2},{:6.2}) err {:.2}  [{reason}]",
+                "{:5} {:22} true ({:6.2},{:6.2},{:5.0}°) est ({:6.2},{:6.2},{:5.1}°) err {:.2} score {} coll {}  [{reason}]",
                 s.time(),
                 state,
                 pose.x,
@@ -176,7 +183,10 @@ fn trace() -> Result<(), String> {
                 pose.heading.to_degrees(),
                 e.x,
                 e.y,
-                ((e.x - pose.x).powi(2) + (e.y - pose.y).powi(2)).sqrt()
+                e.heading.to_degrees(),
+                ((e.x - pose.x).powi(2) + (e.y - pose.y).powi(2)).sqrt(),
+                r.score,
+                r.collisions
             );
         }
     }

@@ -6,12 +6,15 @@
 //!   (where the 2016 agent would end in TARGET_UNREACHABLE);
 //! - then C2 hands in its map and stops (FINISHED, EndLed on); C3/C4 computes the shortest
 //!   closed tour through the targets on its map, drives home over known cells and then the
-//!   tour through the cell centres, and stops at the start.
+//!   tour through the cell centres, and stops at the start;
+//! - C1 drives laps of the control loop from the start ([`crate::course::laps`]), with no
+//!   exploration first, until the simulator's time is up (never the EndLed: it would throw
+//!   the laps' credit away).
 
 use rato_types::Point;
 
 use super::{exploring, Cmd, Ctx, Mode, STOP};
-use crate::course::{self, tour::cell_path, Challenge, CourseRun};
+use crate::course::{self, laps::Aim, tour::cell_path, Challenge, CourseRun};
 
 /// Cycles allowed per maze cell of a leg to a cell not driven over yet, plus a slack.
 const LEG_CYCLES_PER_CELL: u32 = 30;
@@ -20,7 +23,11 @@ const LEG_SLACK: u32 = 60;
 
 /// The first state of a course run.
 pub(crate) fn first_mode(challenge: Challenge, c: &crate::config::AgentConfig) -> Mode {
-    Mode::CourseExploring(Box::new(CourseRun::new(challenge, c)))
+    let run = Box::new(CourseRun::new(challenge, c));
+    match challenge {
+        Challenge::Control => Mode::CourseTour(run),
+        Challenge::Mapping | Challenge::Planning => Mode::CourseExploring(run),
+    }
 }
 
 /// Exploring every reachable cell (EXPLORING_OBJECTIVE's machinery).
@@ -66,7 +73,7 @@ fn explored(cx: &mut Ctx, mut run: Box<CourseRun>) -> (Mode, Cmd) {
     run.map = Some(course::current_map(None, &cx.b.grid, cx.c));
     cx.d.waypoints.clear();
     match run.challenge {
-        Challenge::Mapping => {
+        Challenge::Mapping | Challenge::Control => {
             cx.replanned("map complete: handing it in");
             cx.leds.end = Some(true);
             (cx.enter(Mode::CourseDone(run)), STOP)
@@ -159,6 +166,9 @@ fn corners(cells: &[(i64, i64)], square: f64) -> Vec<Point> {
 /// start.
 pub(super) fn touring(cx: &mut Ctx, mut run: Box<CourseRun>) -> (Mode, Cmd) {
     let square = cx.c.mapping.square_size;
+    if run.challenge == Challenge::Control {
+        return lap(cx, run);
+    }
     run.passed(cx.robot(), square);
     let mut visiting = false;
     if cx.p.ground >= 0 {
@@ -183,6 +193,44 @@ pub(super) fn touring(cx: &mut Ctx, mut run: Box<CourseRun>) -> (Mode, Cmd) {
         return (cx.enter(Mode::CourseDone(run)), STOP);
     }
     (Mode::CourseTour(run), cx.follow())
+}
+
+/// Motor powers under this on both wheels are standing still.
+const STILL: f64 = 0.005;
+/// Cycles standing still before a waypoint before the lap takes its last move back.
+const STALL_CYCLES: u32 = 12;
+/// Fastest turn in place while looking at an unknown side (motor power).
+const LOOK_SPIN: f64 = 0.08;
+
+/// C1: the next step of the lap ([`crate::course::laps`]).
+fn lap(cx: &mut Ctx, mut run: Box<CourseRun>) -> (Mode, Cmd) {
+    let square = cx.c.mapping.square_size;
+    let aim = run.lap.advance(
+        &cx.b.grid,
+        square,
+        cx.b.pose.pose,
+        cx.p.distance[crate::sensing::FRONT],
+    );
+    let cmd = match aim {
+        Aim::Drive(goal) => {
+            cx.d.waypoints = vec![goal];
+            let cmd = cx.follow();
+            let still = cmd.0.abs() < STILL && cmd.1.abs() < STILL && !cx.d.waypoints.is_empty();
+            run.lap.stall = if still { run.lap.stall + 1 } else { 0 };
+            if run.lap.stall > STALL_CYCLES {
+                run.lap.undo();
+                cx.replanned("lap: the way on is blocked; back to the cell before");
+            }
+            cmd
+        }
+        Aim::Look(heading) => {
+            cx.d.waypoints.clear();
+            let e = libm::remainder(heading - cx.b.pose.pose.heading, std::f64::consts::TAU);
+            let spin = (0.5 * e).clamp(-LOOK_SPIN, LOOK_SPIN);
+            (-spin, spin)
+        }
+    };
+    (Mode::CourseTour(run), cmd)
 }
 
 #[cfg(test)]

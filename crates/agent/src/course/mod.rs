@@ -3,9 +3,14 @@
 //! reachable is left unknown and hands in its own map ([`map`]); in scoring mode 3 (C3/C4
 //! planning) it also notes the cell of every target its ground sensor reports, then computes
 //! the shortest closed tour from the start through all of them on its own map ([`tour`]),
-//! drives it and hands in the path file. The behaviour states are in
+//! drives it and hands in the path file. In scoring mode 1 (C1 control) it drives laps of
+//! the simulator's control loop — the right-hand rule from the start, first move east —
+//! deciding each next cell on its own map ([`laps`]). Without a compass (C1, C5) the heading
+//! is integrated and kept by wall alignment ([`heading`]). The behaviour states are in
 //! `behaviour::course`; everything here is pure and built from the agent's belief only.
 
+pub mod heading;
+pub mod laps;
 pub mod map;
 pub mod tour;
 
@@ -23,6 +28,8 @@ pub use tour::{shortest_tour, Tour};
 /// Which challenge the agent takes part in, from the simulator's scoring mode.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Challenge {
+    /// C1, scoring mode 1: laps of the control loop, no collision.
+    Control,
     /// C2, scoring mode 2: map every reachable cell.
     Mapping,
     /// C3 / C4, scoring mode 3: find the targets and the shortest closed tour through them.
@@ -36,6 +43,7 @@ impl Challenge {
             return None;
         }
         match scoring_mode {
+            1 => Some(Challenge::Control),
             2 => Some(Challenge::Mapping),
             3 => Some(Challenge::Planning),
             _ => None,
@@ -64,6 +72,8 @@ pub struct CourseRun {
     pub map: Option<AgentMap>,
     /// The tour, once computed (planning).
     pub tour: Option<Tour>,
+    /// The lap being driven (control).
+    pub lap: laps::Lap,
 }
 
 impl CourseRun {
@@ -80,6 +90,7 @@ impl CourseRun {
             leg: None,
             map: None,
             tour: None,
+            lap: laps::Lap::default(),
         }
     }
 
@@ -162,6 +173,8 @@ pub fn output(
 ) -> CourseOutput {
     let square = c.mapping.square_size;
     match challenge {
+        // C1 is scored in the simulator: nothing to hand in.
+        Challenge::Control => CourseOutput::default(),
         Challenge::Mapping => CourseOutput {
             map: Some(current_map(run, grid, c).text()),
             path: None,
