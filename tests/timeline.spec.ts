@@ -220,6 +220,9 @@ test("jumps on a long built-in run: latency and keyframe memory (logged)", async
   await expect(page.getByTestId("mode")).toHaveText("Finished", { timeout: PERF_FILE ? 3_000_000 : 300_000 });
   const end = await state(page);
   expect(end.cycle).toBeGreaterThan(3500);
+  // The worker re-places the keyframes once the run is over (in slices between requests).
+  const unrefined = await page.evaluate(() => window.__rato!.keyframes());
+  await page.waitForFunction(() => window.__rato!.keyframes().refined, null, { timeout: PERF_FILE ? 1_800_000 : 300_000 });
   // Jumps to pseudo-random cycles, each timed from the input event to the snapshot that shows it,
   // each followed by one cycle back (←).
   const times = await page.evaluate(async ([horizon, jumps]) => {
@@ -303,6 +306,8 @@ test("jumps on a long built-in run: latency and keyframe memory (logged)", async
     toPageMs: stat(times.toPage),
     toCommitMs: stat(times.toPoll),
     keyframes: k,
+    /** The dearest gap as the run was first computed (before the idle re-placement). */
+    unrefinedGapMs: unrefined.gapMs,
   };
   console.log(`[${info.project.name}] timeline jumps on ${PERF_MAZE} (${end.cycle} cycles): ${JSON.stringify(figures)}`);
   mkdirSync("test-results/perf", { recursive: true });

@@ -5,7 +5,8 @@
 //!
 //! `cargo run --release -p rato-session --example timeline -- LAB [GRID [PARAMS]] [--agent NAME]
 //! [--seed N] [--interval N] [--split-ms X] [--budget-mb M] [--near-mb M] [--no-clock]
-//! [--jumps N] [--max-cycles N]` (`--no-clock`: keyframes by cycles, as without a clock).
+//! [--jumps N] [--max-cycles N] [--refine]` (`--no-clock`: keyframes by cycles, as without a
+//! clock; `--refine`: re-place the keyframes after the run, as the worker does while idle).
 //! (LAB: Lab XML or micromouse text, e.g. `../shared/micromouse/halfsize/japan2010hef.txt`).
 
 use std::alloc::System;
@@ -59,6 +60,7 @@ fn run() -> Result<(), String> {
         200u32,
     );
     let mut max_cycles = None;
+    let mut refine = false;
     let (mut split_ms, mut near_mb, mut clock) =
         (TimelineOptions::default().split_ms, 8usize, true);
     let mut it = std::env::args().skip(1);
@@ -76,6 +78,7 @@ fn run() -> Result<(), String> {
                 split_ms = v.parse().map_err(|e| format!("{a} {v}: {e}"))?;
             }
             "--no-clock" => clock = false,
+            "--refine" => refine = true,
             "--jumps" => jumps = num(value()?)? as u32,
             "--max-cycles" => max_cycles = Some(num(value()?)? as u32),
             f if f.starts_with("--") => return Err(format!("unknown option {f}")),
@@ -134,6 +137,19 @@ fn run() -> Result<(), String> {
         last = now;
     }
     let run_ms = t0.elapsed().as_secs_f64() * 1e3;
+    if refine {
+        // As the worker does while the page is idle: slices of 8 ms until there is no more.
+        let (r0, gap0) = (Instant::now(), t.max_gap_cost());
+        let mut slices = 0;
+        while t.refine(8.0).map_err(|e| e.to_string())? {
+            slices += 1;
+        }
+        println!(
+            "refined        dearest gap {gap0:.1} -> {:.1} in {slices} slices, {:.0} ms",
+            t.max_gap_cost(),
+            r0.elapsed().as_secs_f64() * 1e3
+        );
+    }
     let end = t.horizon();
     let first = sizes.first().copied().unwrap_or(0);
     sizes.sort_unstable();

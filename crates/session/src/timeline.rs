@@ -188,7 +188,27 @@ pub struct Timeline {
     horizon: u32,
     events: Vec<Event>,
     recorder: Recorder,
+    /// A re-placement of the keyframes in progress ([`Timeline::refine`]).
+    refiner: Option<Refiner>,
+    /// The horizon the keyframes were last re-placed for.
+    balanced: Option<u32>,
 }
+
+/// A session of its own stepping from cycle 0 through the cycles where the keyframes go.
+struct Refiner {
+    session: Session,
+    /// Ascending.
+    cuts: Vec<u32>,
+    /// The next of `cuts` to reach.
+    next: usize,
+}
+
+/// [`Timeline::refine`] re-places the keyframes only when that makes the dearest gap smaller
+/// than this share of it.
+const REFINE_GAIN: f64 = 0.9;
+
+/// Runs longer than this are not re-placed (the bisection looks at every cycle's cost).
+const MAX_REFINE_CYCLES: u32 = 200_000;
 
 impl Timeline {
     /// A timeline over `session` (at cycle 0, built by `rebuild`); `probe` returns the live
@@ -218,6 +238,8 @@ impl Timeline {
             snapshots: true,
             events,
             recorder,
+            refiner: None,
+            balanced: None,
         };
         if options.budget_bytes > 0 {
             t.origin = t.checkpoint();
@@ -348,6 +370,7 @@ impl Timeline {
         self.costs.push(cost);
         self.since += cost;
         self.horizon = t;
+        self.refiner = None; // the gaps changed: the next refinement looks again
         self.events.extend(events);
         self.recorder.observe(&self.session);
         if self.since >= self.split.max(self.copy_floor()) {
@@ -420,6 +443,149 @@ impl Timeline {
         Ok(self.session.time())
     }
 
+    /// Re-places the spread keyframes while the page is idle, for at most about `slice` of
+    /// cost (ms with a clock, else cycles) a call; returns whether there is more to do.
+    /// Keyframes are taken as the run is first computed, where its cost had reached a split
+    /// then, and merged under the budget: the gaps they leave range over one to two merged
+    /// costs, and the dearest bounds a jump. This computes where the same number of keyframes
+    /// would make the dearest gap least (the run's cost profile cut greedily under a bound
+    /// found by bisection), then steps a session of its own (the shown one is not touched)
+    /// from cycle 0 and takes a keyframe at each of those cycles, dropping the old ones it
+    /// passes (and, while over the budget, the cheapest merge, as when stepping). Only where
+    /// keyframes are, never a result, changes; done once per horizon, and only when it makes
+    /// the dearest gap at least [`REFINE_GAIN`] smaller.
+    pub fn refine(&mut self, slice: f64) -> Result<bool, SessionError> {
+        if !self.snapshots || self.options.budget_bytes == 0 || self.keyframes.len() < 3 {
+            self.refiner = None;
+            self.balanced = Some(self.horizon); // nothing to re-place
+            return Ok(false);
+        }
+        if self.refiner.is_none() {
+            if self.balanced == Some(self.horizon) {
+                return Ok(false);
+            }
+            self.balanced = Some(self.horizon);
+            let Some(cuts) = self.balanced_cuts() else {
+                return Ok(false);
+            };
+            let mut session = (self.rebuild)()?;
+            session.shortest = self.session.shortest.clone();
+            session.take_events();
+            if let Some(k) = &self.origin {
+                if session.restore(&k.checkpoint).is_err() {
+                    return Ok(false);
+                }
+            }
+            self.refiner = Some(Refiner {
+                session,
+                cuts,
+                next: 0,
+            });
+        }
+        let (clock, t0) = (self.clock, self.clock.map(|c| c()));
+        let mut spent = 0.0;
+        loop {
+            let Some(r) = self.refiner.as_mut() else {
+                return Ok(false);
+            };
+            let Some(&cut) = r.cuts.get(r.next) else {
+                self.refiner = None;
+                return Ok(false);
+            };
+            while r.session.time() < cut && !r.session.is_over() && spent < slice {
+                r.session.step();
+                spent = match (clock, t0) {
+                    (Some(c), Some(t0)) => c() - t0,
+                    _ => spent + 1.0,
+                };
+            }
+            r.session.take_events();
+            if r.session.time() != cut {
+                if r.session.time() < cut && !r.session.is_over() {
+                    return Ok(true); // the slice is spent
+                }
+                self.refiner = None;
+                return Ok(false);
+            }
+            r.next += 1;
+            let placed = &r.cuts[..r.next];
+            let Some(k) = copy(&r.session, self.probe) else {
+                self.refiner = None;
+                return Ok(false);
+            };
+            // The old keyframes up to here are superseded by the new ones.
+            self.keyframes
+                .retain(|x| x.time() > cut || placed.binary_search(&x.time()).is_ok());
+            if !self.keyframes.iter().any(|x| x.time() == cut) {
+                let at = self.keyframes.partition_point(|x| x.time() < cut);
+                self.keyframes.insert(at, k);
+            }
+            self.recost();
+            self.thin_after(cut);
+            if spent >= slice {
+                return Ok(true);
+            }
+        }
+    }
+
+    /// Whether the keyframes were re-placed ([`Timeline::refine`] has nothing more to do) for
+    /// the furthest cycle.
+    pub fn refined(&self) -> bool {
+        self.balanced == Some(self.horizon) && self.refiner.is_none()
+    }
+
+    /// The cycles where the spread keyframes held would make the dearest gap least, if that
+    /// is at least [`REFINE_GAIN`] smaller than now.
+    fn balanced_cuts(&self) -> Option<Vec<u32>> {
+        let end = self.horizon;
+        if end > MAX_REFINE_CYCLES {
+            return None;
+        }
+        let step: Vec<f64> = (1..=end).map(|c| self.costs.between(c - 1, c)).collect();
+        // Greedy: the longest gaps under `bound`, each at least one cycle.
+        let cut = |bound: f64| {
+            let (mut cuts, mut acc) = (Vec::new(), 0.0);
+            let mut start = 0u32;
+            for (i, &x) in step.iter().enumerate() {
+                let c = i as u32; // the step from cycle c to c + 1
+                if acc + x > bound && c > start {
+                    cuts.push(c);
+                    start = c;
+                    acc = 0.0;
+                }
+                acc += x;
+            }
+            cuts
+        };
+        let n = self.keyframes.len();
+        let now = self.max_gap_cost();
+        let (mut lo, mut hi) = (0.0, now);
+        if cut(hi).len() > n {
+            return None;
+        }
+        for _ in 0..40 {
+            let mid = (lo + hi) / 2.0;
+            if cut(mid).len() <= n {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+        }
+        (hi < REFINE_GAIN * now).then(|| cut(hi))
+    }
+
+    /// Recomputes the spread keyframes' `cost_before` and the cost since the newest one from
+    /// the cost profile (after one was inserted).
+    fn recost(&mut self) {
+        let mut start = 0;
+        for k in &mut self.keyframes {
+            let t = k.time();
+            k.cost_before = self.costs.between(start, t);
+            start = t;
+        }
+        self.since = self.costs.between(start, self.horizon);
+    }
+
     /// The near keyframes' split cost: the first split (one near keyframe per split of cost).
     fn split_near(&self) -> f64 {
         if self.clock.is_some() {
@@ -443,20 +609,15 @@ impl Timeline {
         if !self.snapshots {
             return None;
         }
-        let before = self.probe.map_or(0, |p| p());
-        let Some(checkpoint) = self.session.checkpoint() else {
+        let Some(k) = copy(&self.session, self.probe) else {
             self.snapshots = false;
             self.keyframes.clear();
             self.near.clear();
             self.origin = None;
+            self.refiner = None;
             return None;
         };
-        let bytes = self.probe.map_or(0, |p| p().saturating_sub(before));
-        Some(Keyframe {
-            checkpoint,
-            bytes,
-            cost_before: 0.0,
-        })
+        Some(k)
     }
 
     fn take_keyframe(&mut self) {
@@ -550,6 +711,12 @@ impl Timeline {
     /// While the spread keyframes pass their part of the budget, drops the one whose removal
     /// leaves the cheapest merged gap (see the module docs).
     fn thin(&mut self) {
+        self.thin_after(0);
+    }
+
+    /// [`Timeline::thin`] dropping only keyframes after cycle `after` while there are any (a
+    /// re-placement keeps the new keyframes before its frontier).
+    fn thin_after(&mut self, after: u32) {
         if self
             .origin
             .as_ref()
@@ -564,10 +731,26 @@ impl Timeline {
         while bytes(&self.keyframes) > cap && !self.keyframes.is_empty() {
             // The newest keyframe stays (dropping it would only bring the next one sooner),
             // unless it is the only one.
+            // (A re-placement may drop the newest too: the old keyframes past its frontier go
+            // first, then any but the newest.)
             let k = &self.keyframes;
             let (mut best, mut best_cost) = (0, f64::INFINITY);
-            for i in 0..k.len().saturating_sub(1) {
-                let merged = k[i].cost_before + k[i + 1].cost_before;
+            let after = if k.iter().any(|x| x.time() > after) {
+                after
+            } else {
+                0
+            };
+            let last = if after > 0 {
+                k.len()
+            } else {
+                k.len().saturating_sub(1)
+            };
+            for i in 0..last {
+                if k[i].time() <= after {
+                    continue;
+                }
+                let next = k.get(i + 1).map_or(self.since, |n| n.cost_before);
+                let merged = k[i].cost_before + next;
                 if merged < best_cost {
                     (best, best_cost) = (i, merged);
                 }
@@ -582,6 +765,18 @@ impl Timeline {
             }
         }
     }
+}
+
+/// A checkpoint of `session` and the live bytes it took (as `probe` counts them).
+fn copy(session: &Session, probe: Option<fn() -> usize>) -> Option<Keyframe> {
+    let before = probe.map_or(0, |p| p());
+    let checkpoint = session.checkpoint()?;
+    let bytes = probe.map_or(0, |p| p().saturating_sub(before));
+    Some(Keyframe {
+        checkpoint,
+        bytes,
+        cost_before: 0.0,
+    })
 }
 
 fn bytes(keyframes: &[Keyframe]) -> usize {

@@ -130,6 +130,25 @@ fn exercise(
             "seek {target}"
         );
     }
+    // Re-placing the keyframes (as the idle worker does) leaves the shown run, the trace and
+    // every cycle as they were.
+    let shown = t.session().time();
+    let mut slices = 0;
+    while t.refine(25.0).unwrap_or_else(|e| panic!("{e}")) {
+        slices += 1;
+        assert!(slices < 100_000, "refinement ends");
+    }
+    assert!(t.refined());
+    assert_eq!(observed(t.session()), seen[shown as usize]);
+    assert_eq!(t.events(), &events[..]);
+    for target in [5, end - 2, 150, end] {
+        t.seek(target).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(
+            observed(t.session()),
+            seen[target as usize],
+            "seek {target} after refine"
+        );
+    }
     if options.budget_bytes < usize::MAX && copyable {
         assert!(
             t.keyframe_bytes() <= options.budget_bytes,

@@ -1,7 +1,8 @@
 //! Issue 14 item 2 (jump latency): keyframes are spaced by what re-simulating costs, not by
 //! cycles. An agent whose cycles 300 to 420 cost fifty times the others (as the pathfinder's
 //! planning phases do) gets its keyframes there, so the dearest gap a jump re-simulates is
-//! near the run's cost over the keyframes kept; seeks still land exactly.
+//! near the run's cost over the keyframes kept; seeks still land exactly. Re-placed while
+//! idle (`Timeline::refine`), the dearest gap is about the run's cost over the gaps.
 //!
 //! The clock and the byte probe are a virtual clock and counter (statics): one `#[test]`.
 
@@ -115,6 +116,37 @@ fn keyframes_follow_the_cost_and_seeks_stay_exact() {
             t.session().digest(),
             digests[target as usize],
             "seek {target}"
+        );
+    }
+
+    // Re-placed while idle: the same keyframes where they make the dearest gap least (about
+    // the run's cost over the gaps), under the same budget; seeks as exact.
+    let mut slices = 0;
+    while t.refine(40.0).unwrap_or_else(|e| panic!("{e}")) {
+        slices += 1;
+        assert!(slices < 10_000, "refinement ends");
+    }
+    assert!(slices > 0);
+    let spread = t.keyframe_cycles().len();
+    let refined = t.max_gap_cost();
+    let even = total / (spread + 1) as f64;
+    assert!(
+        refined < worst && refined <= even + 50.0,
+        "dearest gap {worst} -> {refined} ms, even {even} ({:?})",
+        t.keyframe_cycles()
+    );
+    assert_eq!(t.keyframe_count(), 12);
+    assert!(t.keyframe_bytes() <= 12_000);
+    assert!(
+        !t.refine(40.0).unwrap_or_else(|e| panic!("{e}")),
+        "once per horizon"
+    );
+    for target in [350, 10, 899, 301, 300, 421, 0, 600, 351] {
+        assert_eq!(t.seek(target).unwrap_or_else(|e| panic!("{e}")), target);
+        assert_eq!(
+            t.session().digest(),
+            digests[target as usize],
+            "seek {target} (refined)"
         );
     }
 }

@@ -390,6 +390,16 @@ impl Sim {
         Ok(self.cycle())
     }
 
+    /// Re-places the keyframes for about `slice_ms` while the page is idle
+    /// (`rato_session::Timeline::refine`: the dearest gap a jump re-simulates shrinks towards
+    /// the run's cost over the keyframes); true while there is more to do. Single runs only.
+    pub fn refine(&mut self, slice_ms: f64) -> Result<bool, JsError> {
+        if !self.ghosts.is_empty() || !slice_ms.is_finite() {
+            return Ok(false);
+        }
+        self.timeline.refine(slice_ms.max(0.0)).map_err(js)
+    }
+
     /// Sets the keyframe budget in bytes (default 64 MB); 0 keeps none (the worker's
     /// throwaway warm-up run).
     #[wasm_bindgen(js_name = setKeyframeBudget)]
@@ -453,7 +463,8 @@ impl Sim {
 
     /// `[widest gap between keyframes (cycles), keyframes, keyframe bytes, copies (1:
     /// keyframes; 0: jumps back re-simulate from cycle 0), live heap bytes, dearest gap (ms of
-    /// re-simulation), near keyframes]`.
+    /// re-simulation), near keyframes, re-placed (1: the keyframes were re-placed for the
+    /// furthest cycle, `refine`)]`.
     #[wasm_bindgen(js_name = timelineInfo)]
     pub fn timeline_info(&self) -> Vec<f64> {
         let t = &self.timeline;
@@ -465,6 +476,7 @@ impl Sim {
             crate::live_bytes() as f64,
             t.max_gap_cost(),
             t.near_count() as f64,
+            f64::from(u8::from(t.refined())),
         ]
     }
 

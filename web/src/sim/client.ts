@@ -278,6 +278,10 @@ export class SimHandle {
   seek(cycle: number): number {
     return this.inner.seek(Math.max(0, Math.floor(cycle)));
   }
+  /** Re-places the keyframes for about `sliceMs` while idle (`Sim.refine`); true: more to do. */
+  refine(sliceMs: number): boolean {
+    return this.inner.refine(sliceMs);
+  }
   /** Robot 1's pose, trail and planned paths, flattened for the ghost overlay (`Sim.ghost`). */
   ghost(): Float64Array {
     return this.inner.ghost();

@@ -77,6 +77,8 @@ export interface KeyframeInfo {
   near: number;
   /** False: the agent cannot be copied and jumps back re-simulate from cycle 0. */
   copies: boolean;
+  /** The keyframes were re-placed for the horizon while idle (`Sim.refine`). */
+  refined: boolean;
   heapBytes: number;
 }
 
@@ -115,6 +117,8 @@ export type Reply =
   | { type: "reply"; id: number; ok: true; info?: RunInfo; snapshot?: Snapshot; text?: string; ghost?: Float64Array; stats?: CompareStats }
   | { type: "reply"; id: number; ok: false; error: string }
   | { type: "snapshot"; snapshot: Snapshot }
+  /** The keyframes were re-placed while idle: their new figures. */
+  | { type: "keyframes"; keyframes: KeyframeInfo }
   | { type: "panic"; error: string }
   /** The user agent failed while running (its located message); the worker stopped the run. */
   | { type: "user-error"; error: string }

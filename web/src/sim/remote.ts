@@ -269,6 +269,11 @@ export class RemoteSim {
       case "snapshot":
         this.asks -= 1;
         return this.accept(r.snapshot);
+      case "keyframes":
+        // The same snapshot with the re-placed keyframes' figures (drawn once more).
+        if (!this.latest) return;
+        this.latest = { ...this.latest, keyframes: r.keyframes, ran: 0, simMs: 0, events: [], eventsFrom: this.events.length };
+        return this.onSnapshot();
       case "panic":
         return this.die(r.error);
       case "reply": {

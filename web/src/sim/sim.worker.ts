@@ -77,14 +77,49 @@ function stopWarmUp(): void {
   warmUp = null;
 }
 
+/**
+ * While nothing runs, the keyframes are re-placed where they make the dearest jump least
+ * (`Sim.refine`, once per horizon), in slices short enough that a request waits at most one.
+ */
+let refining = false;
+const REFINE_SLICE_MS = 6;
+
+function refineWhenIdle(): void {
+  if (refining || !sim || keyframeInfo(sim).refined) return;
+  refining = true;
+  setTimeout(refineSlice, 0);
+}
+
+function refineSlice(): void {
+  const s = sim;
+  if (!s || running || ticking || user || warmUp) {
+    refining = false; // the next request or the end of the run starts it again
+    return;
+  }
+  let more = false;
+  try {
+    more = s.refine(REFINE_SLICE_MS);
+  } catch (err) {
+    refining = false;
+    return failed(err, null);
+  }
+  if (more) {
+    setTimeout(refineSlice, 0);
+    return;
+  }
+  refining = false;
+  // The timeline's keyframe figures (the dearest gap) without a snapshot.
+  if (keyframeInfo(s).refined) port.postMessage({ type: "keyframes", keyframes: keyframeInfo(s) });
+}
+
 function current(): SimHandle {
   if (!sim) throw new Error("no run yet");
   return sim;
 }
 
 function keyframeInfo(s: SimHandle): KeyframeInfo {
-  const [interval = 0, count = 0, bytes = 0, copies = 0, heapBytes = 0, gapMs = 0, near = 0] = s.timelineInfo();
-  return { interval, count, bytes, copies: copies === 1, heapBytes, gapMs, near };
+  const [interval = 0, count = 0, bytes = 0, copies = 0, heapBytes = 0, gapMs = 0, near = 0, refined = 0] = s.timelineInfo();
+  return { interval, count, bytes, copies: copies === 1, heapBytes, gapMs, near, refined: refined === 1 };
 }
 
 function snapshot(): Snapshot {
@@ -171,8 +206,10 @@ function loop(): void {
   } catch (err) {
     return failed(err, null);
   }
-  if (s.isOver) running = false; // the app sees it in its next snapshot
-  else schedule();
+  if (s.isOver) {
+    running = false; // the app sees it in its next snapshot
+    refineWhenIdle();
+  } else schedule();
 }
 
 /** One tick of a run whose agent answers asynchronously (Python). */
@@ -396,6 +433,7 @@ port.onmessage = (e) => {
   handle(req).then(
     (payload) => {
       if (id !== null) post({ type: "reply", id, ok: true, ...payload });
+      refineWhenIdle();
     },
     (err: unknown) => failed(err, id),
   );
