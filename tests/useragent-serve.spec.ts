@@ -1,11 +1,12 @@
-// The JavaScript agent API against `ratolab serve` (issue 16's mapping test): one scripted agent
+// The user-agent APIs against `ratolab serve` (issue 16's mapping test): one scripted agent
 // (the `reactive` fixture ported to JavaScript, recording what it is given and what it answers)
 // runs twice on the same maze, seed and noise: in the page (the simulation worker's user-agent
 // API) and as a CiberRato robot over UDP against `ratolab serve --lockstep` (a minimal client
 // below: the protocol's `<Measures>` XML read into the API's Measures object, the Actions sent
-// back as `<Actions>`). Every cycle's Measures and Actions must be the same on both sides, and
-// so the runs' outcomes. The served run is capped at CYCLES (`--max-cycles`); the page's trace
-// is compared over the same cycles.
+// back as `<Actions>`). Every cycle's Measures and Actions must be the same on both sides. The
+// Python port (the course client's API) then runs in the page and must answer every cycle as
+// the served run did. The served run is capped at CYCLES (`--max-cycles`); the page's traces
+// are compared over the same cycles.
 import { spawn, type ChildProcess } from "node:child_process";
 import { createSocket } from "node:dgram";
 import { mkdtempSync, readFileSync, writeFileSync } from "node:fs";
@@ -13,7 +14,7 @@ import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { pathToFileURL } from "node:url";
 import { expect, test, type Page } from "@playwright/test";
-import { JS_REACTIVE } from "./agents";
+import { JS_REACTIVE, PY_REACTIVE } from "./agents";
 import { assertNoErrors, boot } from "./helpers";
 
 const APP = `http://127.0.0.1:${process.env.RATO_TEST_PORT ?? 4173}`;
@@ -127,13 +128,39 @@ async function robot(port: number, file: string): Promise<string[]> {
   return g.__trace ?? [];
 }
 
-async function pageTrace(page: Page, cycles: number): Promise<string[]> {
-  const worker = () => page.workers().find((w) => w.url().includes("sim.worker"));
-  await expect.poll(async () => (await worker()?.evaluate(() => (globalThis as { __trace?: string[] }).__trace?.length ?? 0)) ?? 0, { timeout: 60_000 }).toBeGreaterThanOrEqual(cycles);
-  return (await worker()!.evaluate(() => (globalThis as { __trace?: string[] }).__trace!)).slice(0, cycles);
+/**
+ * The same fixture in Python (the course client's API), recording `[time, left, right]` of each
+ * cycle in the worker's `ratoPyTrace` (JSON with JavaScript's number spelling).
+ */
+const PY_AGENT = PY_REACTIVE.replace("from croblink import *", "from croblink import *\nimport js, json\njs.ratoPyTrace = js.Array.new()").replace(
+  "    rob.driveMotors(l, r)",
+  '    rob.driveMotors(l, r)\n    js.ratoPyTrace.push(json.dumps([m.time, l, r], separators=(",", ":")))',
+);
+
+/** The first `cycles` entries of the array `name` the user agent fills in the simulation worker. */
+async function pageTrace(page: Page, name: string, cycles: number): Promise<string[]> {
+  const read = async (): Promise<string[]> => {
+    const worker = page.workers().find((w) => w.url().includes("sim.worker"));
+    return ((await worker?.evaluate((n) => (globalThis as unknown as Record<string, string[] | undefined>)[n] ?? [], name)) ?? []).slice(0, cycles);
+  };
+  await expect.poll(async () => (await read()).length, { timeout: 120_000 }).toBeGreaterThanOrEqual(cycles);
+  return read();
 }
 
-test("the JavaScript API gives an agent the Measures `ratolab serve` sends and takes the Actions it reads: a scripted agent runs the same in both", async ({ page }) => {
+/** Runs `code` as the page's user agent in `language` on the test's maze, seed and noise. */
+async function runInPage(page: Page, language: "javascript" | "python", code: string, reset: boolean): Promise<void> {
+  if (reset) {
+    await page.getByTestId("reset").click();
+    await page.waitForFunction(() => window.__rato!.cycle() === 0);
+  }
+  await page.getByTestId("agent-language").selectOption(language);
+  await page.getByTestId("agent-code").locator(".cm-content").click();
+  await page.keyboard.press("ControlOrMeta+A");
+  await page.keyboard.insertText(code);
+  await page.getByTestId("agent-run").click();
+}
+
+test("the JavaScript and Python APIs give an agent the Measures `ratolab serve` sends and take the Actions it reads: a scripted agent runs the same in the page and served", async ({ page }) => {
   test.setTimeout(600_000); // `cargo run` may have to build the CLI first
   const dir = mkdtempSync(join(tmpdir(), "rato-serve-"));
   const file = join(dir, "agent.mjs");
@@ -153,11 +180,8 @@ test("the JavaScript API gives an agent the Measures `ratolab serve` sends and t
   const b = boot(page, `/?maze=default&seed=${SEED}&noise=1&speed=max`);
   await b;
   await page.getByTestId("agent-panel").click();
-  await page.getByTestId("agent-code").locator(".cm-content").click();
-  await page.keyboard.press("ControlOrMeta+A");
-  await page.keyboard.insertText(AGENT);
-  await page.getByTestId("agent-run").click();
-  const browser = await pageTrace(page, served.length);
+  await runInPage(page, "javascript", AGENT, false);
+  const browser = await pageTrace(page, "__trace", served.length);
 
   expect(served.length, "the served run's cycles (Time 0 included)").toBeGreaterThanOrEqual(CYCLES);
   for (let i = 0; i < served.length; i++) {
@@ -165,9 +189,18 @@ test("the JavaScript API gives an agent the Measures `ratolab serve` sends and t
     if (browser[i] !== served[i]) expect(browser[i], `cycle ${i}: page vs ratolab serve`).toBe(served[i]);
   }
   // Not trivial: the robot moved, turned and saw walls.
-  const ms = served.map((s) => (JSON.parse(s) as { m: { ir: (number | null)[]; compass: number | null } }).m);
-  expect(new Set(ms.map((m) => m.compass)).size).toBeGreaterThan(10);
-  expect(Math.max(...ms.map((m) => m.ir[0] ?? 0))).toBeGreaterThan(1);
-  console.log(`ratolab serve: ${served.length} exchanges equal; served outcome ${JSON.stringify(stats)}`);
+  const exchanges = served.map((s) => JSON.parse(s) as { m: { time: number; ir: (number | null)[]; compass: number | null }; a: { left: number; right: number } });
+  expect(new Set(exchanges.map((e) => e.m.compass)).size).toBeGreaterThan(10);
+  expect(Math.max(...exchanges.map((e) => e.m.ir[0] ?? 0))).toBeGreaterThan(1);
+
+  // The Python API: the same fixture answers each cycle as the served JavaScript one did (its
+  // Measures are the course client's; any difference in them changes the noisy run's answers).
+  await runInPage(page, "python", PY_AGENT, true);
+  const python = await pageTrace(page, "ratoPyTrace", served.length);
+  exchanges.forEach((e, i) => {
+    const want = JSON.stringify([e.m.time, e.a.left, e.a.right]);
+    if (python[i] !== want) expect(python[i], `cycle ${i}: the Python API in the page vs ratolab serve`).toBe(want);
+  });
+  console.log(`ratolab serve: ${served.length} exchanges equal (JavaScript: Measures and Actions; Python: Actions); served outcome ${JSON.stringify(stats)}`);
   assertNoErrors(await b);
 });
