@@ -31,6 +31,13 @@ const median = (xs) => {
   const m = s.length >> 1;
   return s.length % 2 ? s[m] : (s[m - 1] + s[m]) / 2;
 };
+/** The median boot marks (ms since navigation), when the results have them. */
+const bootLine = (rs) => {
+  const names = Object.keys(rs.find((r) => r.boot)?.boot ?? {});
+  if (names.length === 0) return "";
+  const at = (n) => median(rs.map((r) => r.boot?.[n]).filter((v) => typeof v === "number"));
+  return ` (boot: ${names.map((n) => `${n} ${Math.round(at(n))}`).join(", ")})`;
+};
 const fmt = (cps, fps) => `${Math.round(cps)} cycles/s @ ${fps.toFixed(1)} fps${cps >= CPS && fps >= FPS ? " (meets)" : ""}`;
 console.log(`perf-report: medians over repeats; targets >= ${CPS} cycles/s at >= ${FPS} fps, first frame <= ${FIRST_MS} ms`);
 for (const [key, rs] of [...groups].sort()) {
@@ -42,7 +49,7 @@ for (const [key, rs] of [...groups].sort()) {
   console.log(
     `${key} (${rs.length} repeats): sustained ${sus} [drawn fps ${range(rs.map((r) => r.sustained.fps))}; ` +
       `displayed ${shown("sustained")} fps]; cold ${cold} [displayed ${shown("cold")} fps]; ` +
-      `first frame ${Math.round(median(rs.map((r) => r.firstFrameMs)))} ms; per drawn frame (sustained) ` +
+      `first frame ${Math.round(median(rs.map((r) => r.firstFrameMs)))} ms${bootLine(rs)}; per drawn frame (sustained) ` +
       `worker sim ${perFrame("simMs")} ms, snapshots ${perFrame("snapMs")} ms, draw ${perFrame("drawMs")} ms, panels ${perFrame("panelMs")} ms`,
   );
 }

@@ -28,6 +28,8 @@ const RUNS = [
   { maze: "unreachable-target", agent: "", minCycles: 3500 },
   { maze: "far-target", agent: "reactive", minCycles: 5000 },
 ];
+/** The app's boot marks (`rato:NAME`), in order. */
+const BOOT_MARKS = ["wasm-ready", "run-built", "renderer-ready", "app-built", "first-frame"];
 /** Runs after the cold one, summed into the sustained figure (~0.5–1 s each). */
 const WARM_RUNS = 4;
 
@@ -86,6 +88,9 @@ for (const { maze, agent, minCycles } of RUNS) {
   test(`top speed on ${name}: logs cycles/s and fps, cold and sustained`, async ({ page, browser }, info) => {
     await browser.startTracing(page, { categories: ["viz", "blink.user_timing"] });
     const b = await boot(page, `/?maze=${maze}&seed=1&speed=max&autoplay=1${agent ? `&agent=${agent}` : ""}`);
+    // The boot phases (ms since navigation): the module compiled, the run built in the worker,
+    // the renderer bound, the app built, the first frame drawn.
+    const phases = await page.evaluate((names) => Object.fromEntries(names.map((n) => [n, performance.getEntriesByName(`rato:${n}`)[0]?.startTime ?? null])), BOOT_MARKS);
     const cold = await runToEnd(page);
     const warm: RunTotals[] = [];
     for (let i = 0; i < WARM_RUNS; i++) {
@@ -115,6 +120,7 @@ for (const { maze, agent, minCycles } of RUNS) {
     const build = await page.evaluate(() => window.__rato!.build());
     const tag = `[${info.project.name}, ${build} build] ${name}`;
     const disp = (f: number | undefined) => `; displayed ${(f ?? 0).toFixed(1)} fps`;
+    console.log(`${tag} boot (ms since navigation): ${BOOT_MARKS.map((n) => `${n} ${Math.round(phases[n] ?? NaN)}`).join(", ")}; first drawn frame ${Math.round(b.firstFrameMs)}`);
     console.log(`${tag} cold: ${describe(cold)}${disp(shown[0])}`);
     warm.forEach((r, i) => console.log(`${tag} run ${i + 2}: ${describe(r)}${disp(shown[i + 1])}`));
     console.log(
@@ -127,6 +133,7 @@ for (const { maze, agent, minCycles } of RUNS) {
       build,
       repeat: info.repeatEachIndex,
       firstFrameMs: b.firstFrameMs,
+      boot: phases,
       cold: { ...cold, ...rates(cold), displayedFps: shown[0] },
       sustained: { ...sum, ...rates(sum), displayedFps: shownSustained },
       runs: warm.map((r, i) => ({ ...r, ...rates(r), displayedFps: shown[i + 1] })),

@@ -200,14 +200,18 @@ export class App implements EditorHost {
     let refused: string | null = null;
     const fallback = findMaze("default") ?? catalogue[0]!;
     const [sim, renderer] = await Promise.all([
-      remote.start(module, source, config).catch((e: unknown) => {
-        if (!initial) throw e;
-        refused = `'${initial.name}' cannot be opened: ${e instanceof Error ? e.message : String(e)}`;
-        return remote.start(module, fallback, config);
-      }),
-      RendererHandle.create(byId<HTMLCanvasElement>("canvas"), p.backend),
+      remote
+        .start(module, source, config)
+        .catch((e: unknown) => {
+          if (!initial) throw e;
+          refused = `'${initial.name}' cannot be opened: ${e instanceof Error ? e.message : String(e)}`;
+          return remote.start(module, fallback, config);
+        })
+        .finally(() => performance.mark("rato:run-built")),
+      RendererHandle.create(byId<HTMLCanvasElement>("canvas"), p.backend).finally(() => performance.mark("rato:renderer-ready")),
     ]);
     const app = new App(sim, renderer, module.build);
+    performance.mark("rato:app-built");
     if (refused) app.banner.show(refused);
     if (!initial && p.maze && !findMaze(p.maze) && !isDeferred(p.maze)) app.banner.show(`unknown maze '${p.maze}': showing '${source.name}'`);
     app.fitView();

@@ -15,6 +15,9 @@ async function boot(): Promise<void> {
   try {
     const remote = new RemoteSim(); // the worker's script loads while the module compiles
     const module = await load(readParams().backend);
+    // Boot phases as user-timing marks (with rato:run-built, rato:renderer-ready, rato:app-built
+    // and rato:first-frame), for profilers and the perf report.
+    performance.mark("rato:wasm-ready");
     // A shared link (#maze=…), a library maze (?maze=my:NAME) or an opened file kept in this
     // browser (?maze=file:NAME) is the first run's maze; read before anything rewrites the URL.
     const start = startSource(new URLSearchParams(location.search).get("maze"));

@@ -3,7 +3,9 @@
 
 use crate::gpu::{Gpu, Painter, Part};
 use crate::mesh::Mesh;
-use crate::palette::Rgba;
+use crate::palette::{self, Rgba};
+use crate::view::{LabView, Viewport};
+use rato_types::Point;
 
 /// A configured surface with its painter.
 pub struct SurfaceTarget {
@@ -58,6 +60,23 @@ impl SurfaceTarget {
     /// is not an error: the surface is reconfigured and the next call draws.
     pub fn draw(&mut self, gpu: &Gpu, mesh: &Mesh) -> Result<bool, String> {
         self.draw_parts(gpu, mesh.clear_color(), &[Part::Fresh(mesh)])
+    }
+
+    /// Draws and presents one frame of the background colour with a single triangle in it, so
+    /// the browser compiles the pipeline's shaders now (it compiles them at their first use)
+    /// rather than in the first real frame: a renderer made while the run is being built in
+    /// parallel takes that cost off the first frame's path.
+    pub fn warm_up(&mut self, gpu: &Gpu) -> Result<bool, String> {
+        let (w, h) = self.size();
+        let view = LabView::fit(Viewport::new(w, h, 1.0), 1.0, 1.0);
+        let mut m = Mesh::new(view, palette::BACKGROUND);
+        m.triangle(
+            Point::new(0.25, 0.25),
+            Point::new(0.75, 0.25),
+            Point::new(0.5, 0.75),
+            palette::BACKGROUND,
+        );
+        self.draw(gpu, &m)
     }
 
     /// Draws `parts` bottom to top over `clear` ([`Painter::draw_parts`]) and presents them; a

@@ -54,7 +54,11 @@ impl Renderer {
             .on_uncaptured_error(std::sync::Arc::new(|e: wgpu::Error| {
                 web_sys::console::error_1(&format!("wgpu: {e}").into());
             }));
-        let target = SurfaceTarget::new(&gpu, surface, w, h)
+        let mut target = SurfaceTarget::new(&gpu, surface, w, h)
+            .map_err(|e| JsError::new(&format!("{backend}: {e}")))?;
+        // Shaders are compiled at their first use: now, while the run is built in the worker.
+        target
+            .warm_up(&gpu)
             .map_err(|e| JsError::new(&format!("{backend}: {e}")))?;
         let name = match gpu.info.backend {
             wgpu::Backend::BrowserWebGpu => "WebGPU",

@@ -37,8 +37,16 @@ export function moduleUrl(build: Build): URL {
 
 let adapter: Promise<boolean> | null = null;
 
-/** Whether the browser offers a WebGPU adapter (asked once). */
+/**
+ * Whether the browser offers a WebGPU adapter (asked once). When the page's inline script chose
+ * the build itself (no `?backend=`), its answer is used: it picked WebGPU only if an adapter was
+ * given, and asking again costs a round trip to the GPU process (hundreds of ms on a software
+ * GPU) on the way to the first frame.
+ */
 export function webgpuAdapterAvailable(): Promise<boolean> {
+  const early = typeof window !== "undefined" ? window.__ratoBuild : undefined;
+  const asked = typeof location !== "undefined" ? new URLSearchParams(location.search).get("backend") : null;
+  if (early && asked !== "webgpu" && asked !== "webgl") adapter ??= early.then((b) => b === "webgpu");
   adapter ??= (async () => {
     const gpu = (navigator as Navigator & { gpu?: { requestAdapter(): Promise<unknown> } }).gpu;
     if (!gpu) return false;
