@@ -92,6 +92,43 @@ impl PathfinderAgent {
     }
 }
 
+/// Cycles the grinding back-off reverses.
+const BACKOFF_CYCLES: u32 = 8;
+/// Cycles after a back-off began before another may begin.
+const BACKOFF_COOLDOWN: u32 = 40;
+
+impl PathfinderAgent {
+    /// The grinding back-off of the return legs (profile `swift`): a robot with a contact
+    /// every 2–3 cycles (the contact guard's count within its window) is pressed against a
+    /// wall end it keeps turning or driving into; the one-cycle reverse reflex only bounces it
+    /// back onto it. So it reverses for [`BACKOFF_CYCLES`] (stopping if the back sensor sees a
+    /// wall as near), and the leg's stuck guard then plans from there. Begins only on a return
+    /// leg (`leg`): in the exploring states it was measured worse (an open field's explorer
+    /// backed into 10× the contacts).
+    fn grinding_backoff(&mut self, p: &crate::sensing::Percept, leg: bool) -> Option<(f64, f64)> {
+        let (window, count) = self.config.guards.contact_guard?;
+        let (left, began) = &mut self.drive.backoff;
+        if *left == 0
+            && leg
+            && p.contacts_within(window) >= count
+            && began.is_none_or(|t| p.time >= t + BACKOFF_COOLDOWN)
+        {
+            *left = BACKOFF_CYCLES;
+            *began = Some(p.time);
+        }
+        if *left == 0 {
+            return None;
+        }
+        *left -= 1;
+        let c = &self.config.control;
+        if p.nearest[BACK].is_some_and(|d| d <= c.reverse_distance + 0.1) {
+            *left = 0;
+            return Some((0.0, 0.0));
+        }
+        Some((c.reverse_power, c.reverse_power))
+    }
+}
+
 impl Agent for PathfinderAgent {
     fn spec(&self) -> RobotSpec {
         RobotSpec {
@@ -141,6 +178,13 @@ impl Agent for PathfinderAgent {
         if moving && mode.probe().is_none() {
             let c = &self.config;
             if let Some(rev) = reverse_reflex(p.nearest[FRONT], p.nearest[BACK], p.bumped, c) {
+                (l, r) = rev;
+            }
+            let leg = matches!(
+                mode.state(),
+                AgentState::ReturnToObjective | AgentState::ReturnToStart
+            );
+            if let Some(rev) = self.grinding_backoff(&p, leg) {
                 (l, r) = rev;
             }
         }

@@ -4,9 +4,11 @@
 //! `EVERY` cycles.
 //!
 //! `cargo run --release -p rato-session --example trace -- LAB [GRID] [--params P]
-//! [--agent NAME] [--seed N] [--every N] [--until CYCLE] [--noise maze|default|none]
-//! [--scoring N]`; the noise
-//! presets are `ratolab run`'s (default `maze`: the parameters as loaded).
+//! [--agent NAME] [--seed N] [--every N] [--until CYCLE] [--noise maze|default|double|none]
+//! [--scoring N]`; the noise presets are `ratolab run`'s (default `maze`: the parameters as
+//! loaded) and `double` (every noise source at twice CiberRato's default, as the think
+//! example's). At the end it lists the false walls of the agent's map (lattice sides it reads
+//! WALL where the lab has none).
 
 use std::process::ExitCode;
 
@@ -54,7 +56,7 @@ fn parse_args() -> Result<Options, String> {
         }
     }
     if o.files.is_empty() {
-        return Err("usage: trace LAB [GRID] [--params P] [--agent NAME] [--seed N] [--every N] [--until CYCLE] [--noise maze|default|none] [--scoring N]".into());
+        return Err("usage: trace LAB [GRID] [--params P] [--agent NAME] [--seed N] [--every N] [--until CYCLE] [--noise maze|default|double|none] [--scoring N]".into());
     }
     Ok(o)
 }
@@ -66,10 +68,71 @@ fn apply_noise(preset: &str, params: &mut SimParams) -> Result<(), String> {
         "maze" => return Ok(()),
         "default" => SimParams::default(),
         "none" => SimParams::noiseless(),
-        other => return Err(format!("--noise {other}: expected maze, default or none")),
+        "double" => {
+            let d = SimParams::default();
+            SimParams {
+                compass_noise_deg: 2.0 * d.compass_noise_deg,
+                obstacle_noise: 2.0 * d.obstacle_noise,
+                motors_noise_percent: 2.0 * d.motors_noise_percent,
+                ..d
+            }
+        }
+        other => {
+            return Err(format!(
+                "--noise {other}: expected maze, default, double or none"
+            ))
+        }
     };
     *params = params.clone().with_noise_of(&reference);
     Ok(())
+}
+
+/// Prints every side of the 2-unit maze lattice (lab frame) the agent's map reads WALL at its
+/// midpoint where the lab has no wall: the false walls that can cut a loop-free maze in two.
+fn false_walls(f: &rato_types::Frame) {
+    let Some(o) = &f.occupancy else { return };
+    let state = |x: f64, y: f64| {
+        let (i, j) = (
+            (x - o.origin.x) / o.cell_size,
+            (y - o.origin.y) / o.cell_size,
+        );
+        if i < 0.0 || j < 0.0 || i as usize >= o.width || j as usize >= o.height {
+            return CellState::Unknown;
+        }
+        o.cells[j as usize * o.width + i as usize]
+    };
+    // Convex walls, corners counter-clockwise: inside (or within 0.05) of every edge.
+    let solid = |x: f64, y: f64| {
+        f.lab.walls.iter().any(|w| {
+            w.corners.len() >= 3
+                && (0..w.corners.len()).all(|k| {
+                    let (a, b) = (w.corners[k], w.corners[(k + 1) % w.corners.len()]);
+                    let len = ((b.x - a.x).powi(2) + (b.y - a.y).powi(2)).sqrt().max(1e-9);
+                    ((b.x - a.x) * (y - a.y) - (b.y - a.y) * (x - a.x)) / len >= -0.05
+                })
+        })
+    };
+    let (w, h) = (f.lab.width, f.lab.height);
+    let mut found = Vec::new();
+    for vertical in [true, false] {
+        let (nx, ny) = ((w / 2.0) as i64, (h / 2.0) as i64);
+        for a in 1..(if vertical { nx } else { ny }) {
+            for b in 0..(if vertical { ny } else { nx }) {
+                let (x, y) = if vertical {
+                    (2.0 * a as f64, 2.0 * b as f64 + 1.0)
+                } else {
+                    (2.0 * b as f64 + 1.0, 2.0 * a as f64)
+                };
+                if state(x, y) == CellState::Wall && !solid(x, y) {
+                    found.push(format!("({x:.0},{y:.0})"));
+                }
+            }
+        }
+    }
+    println!(
+        "false walls (open lattice sides the map reads WALL): {}",
+        found.join(" ")
+    );
 }
 
 fn main() -> ExitCode {
@@ -209,6 +272,7 @@ fn trace() -> Result<(), String> {
         stats.collisions
     );
     let f = s.frame();
+    false_walls(&f);
     let (w, h) = (f.lab.width, f.lab.height);
     // 4 characters per lab unit across, 2 per unit up.
     let (cx, cy) = (4.0, 2.0);

@@ -19,6 +19,9 @@ pub struct Drive {
     pub bump_streak: u32,
     /// Cycle of the last contact replan of a pursuit leg.
     pub contact_replan: u32,
+    /// The grinding back-off ([`crate::config::GuardConfig::contact_guard`]): cycles of
+    /// reversing left, and the cycle the last one began.
+    pub backoff: (u32, Option<u32>),
 }
 
 impl Ctx<'_> {

@@ -20,8 +20,9 @@ use crate::controller::rotate_toward;
 use crate::path::snap;
 use crate::search::Traverse;
 
-/// Second looks per run.
-pub const MAX_LOOKS: usize = 8;
+/// Second looks per run (8 left 2 of 126 doubled-noise runs in a false TARGET_UNREACHABLE
+/// that 24 solve; `crates/agent/BENCH.md`, round 5).
+pub const MAX_LOOKS: usize = 24;
 /// Cycles of standing still facing the segment.
 const HOLD_CYCLES: u32 = 12;
 /// Cycles a look may take in all (drive, turn, hold) before it is abandoned.
