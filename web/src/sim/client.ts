@@ -421,9 +421,10 @@ export class SimHandle {
 /**
  * The WebGL2 context the renderer gets (made here first: wgpu then takes the canvas' existing
  * context). wgpu draws into its own texture and blits it to the canvas, so the canvas needs no
- * depth or stencil buffer, and an opaque one is cheaper to composite.
+ * depth or stencil buffer. (Not `alpha: false`: measured in headless Chromium with SwiftShader,
+ * it cost the GPU process about 30 instead of 19 ms of CPU a drawn frame.)
  */
-const WEBGL_CONTEXT: WebGLContextAttributes = { alpha: false, depth: false, stencil: false, antialias: false, preserveDrawingBuffer: false };
+const WEBGL_CONTEXT: WebGLContextAttributes = { depth: false, stencil: false, antialias: false, preserveDrawingBuffer: false };
 
 export class RendererHandle {
   private constructor(
