@@ -69,6 +69,7 @@ impl Belief {
     /// One cycle's update: the pose filter over the cycles the Measures stands for, then the
     /// map (paper §VI) and the ground coverage.
     pub fn update(&mut self, p: &Percept, c: &AgentConfig) -> Option<GridShift> {
+        self.grid.refresh_near();
         self.pose.update_over(p.cycles, p.bumped, p.compass);
         let shift = self.make_room(c);
         let distances = if self.turning_fast(c) {

@@ -13,7 +13,12 @@ use rato_types::{CellState, OccupancyView, Point};
 pub const WEAK_WALL: u32 = 12;
 
 /// A fine occupancy grid (0.25-unit cells by default).
-#[derive(Debug, Clone, PartialEq)]
+///
+/// A clone (an agent snapshot: time travel keeps dozens) leaves out the kept wall counts
+/// ([`Self::wall_near`], a third of the grid's bytes): they follow from the states, so the
+/// clone answers clearance tests by looking (the same answers) until
+/// [`Self::refresh_near`] rebuilds them, once, in a few passes over the grid.
+#[derive(Debug)]
 pub struct OccupancyGrid {
     width: usize,
     height: usize,
@@ -32,6 +37,42 @@ pub struct OccupancyGrid {
     wall_near: [Vec<u16>; NEAR_RADII],
     /// How many times a WALL cell stopped being WALL.
     wall_removals: u64,
+}
+
+impl Clone for OccupancyGrid {
+    fn clone(&self) -> Self {
+        Self {
+            width: self.width,
+            height: self.height,
+            cell_size: self.cell_size,
+            origin: self.origin,
+            wall_margin: self.wall_margin,
+            wall: self.wall.clone(),
+            ground: self.ground.clone(),
+            visited: self.visited.clone(),
+            state: self.state.clone(),
+            revision: self.revision,
+            bbox: self.bbox,
+            wall_near: Default::default(),
+            wall_removals: self.wall_removals,
+        }
+    }
+}
+
+/// Two grids are equal when what they observed is: the kept wall counts follow from it.
+impl PartialEq for OccupancyGrid {
+    fn eq(&self, o: &Self) -> bool {
+        (
+            self.width,
+            self.height,
+            self.cell_size,
+            self.origin,
+            self.wall_margin,
+        ) == (o.width, o.height, o.cell_size, o.origin, o.wall_margin)
+            && (self.wall == o.wall && self.ground == o.ground && self.visited == o.visited)
+            && (self.state == o.state && self.revision == o.revision && self.bbox == o.bbox)
+            && self.wall_removals == o.wall_removals
+    }
 }
 
 /// How flat indices moved when the grid grew ([`OccupancyGrid::grow`]).
@@ -154,6 +195,9 @@ impl OccupancyGrid {
             }
             _ => return,
         };
+        if self.near_stale() {
+            return;
+        }
         let (w, h) = (self.width as isize, self.height as isize);
         let (x, y) = ((idx % self.width) as isize, (idx / self.width) as isize);
         let r_max = NEAR_RADII as isize;
@@ -192,7 +236,7 @@ impl OccupancyGrid {
     /// Whether any WALL lies in the (2r+1)² square around (`x`, `y`), counting outside the grid
     /// as WALL; `None` when `r` is not one of the kept radii (1..=[`NEAR_RADII`]).
     pub fn wall_within(&self, x: isize, y: isize, r: usize) -> Option<bool> {
-        if r == 0 || r > NEAR_RADII {
+        if r == 0 || r > NEAR_RADII || self.near_stale() {
             return None;
         }
         let ri = r as isize;
@@ -377,12 +421,15 @@ impl OccupancyGrid {
             new_width: nw,
         };
         let n = nw * nh;
+        let stale = self.near_stale();
         self.wall = shift.relayout(&self.wall, n, 0);
         self.ground = shift.relayout(&self.ground, n, 0);
         self.visited = shift.relayout(&self.visited, n, 0);
         self.state = shift.relayout(&self.state, n, CellState::Unknown);
-        for near in &mut self.wall_near {
-            *near = shift.relayout(near, n, 0);
+        if !stale {
+            for near in &mut self.wall_near {
+                *near = shift.relayout(near, n, 0);
+            }
         }
         self.width = nw;
         self.height = nh;
@@ -393,6 +440,9 @@ impl OccupancyGrid {
         self.bbox = self
             .bbox
             .map(|(x0, y0, x1, y1)| (x0 + left, y0 + bottom, x1 + left, y1 + bottom));
+        if stale {
+            return shift;
+        }
         // The new cells' wall counts: walls of the old grid within reach of its border.
         let r = NEAR_RADII as isize;
         let (ox0, oy0) = (left as isize, bottom as isize);
@@ -406,6 +456,56 @@ impl OccupancyGrid {
             }
         }
         shift
+    }
+
+    /// Whether the kept wall counts are missing (a clone's, before [`Self::refresh_near`]).
+    fn near_stale(&self) -> bool {
+        self.wall_near[0].len() != self.state.len()
+    }
+
+    /// Rebuilds the kept wall counts of a clone (nothing to do otherwise): per radius, a
+    /// sliding sum of WALL cells along each row, then one along each column of those sums —
+    /// cells outside the grid count as none, as [`Self::track_wall`] keeps them.
+    pub fn refresh_near(&mut self) {
+        if !self.near_stale() {
+            return;
+        }
+        let (w, h, n) = (self.width, self.height, self.state.len());
+        let walls: Vec<u16> = self
+            .state
+            .iter()
+            .map(|&s| u16::from(s == CellState::Wall))
+            .collect();
+        let mut rows = vec![0u16; n];
+        for r in 1..=NEAR_RADII {
+            for y in 0..h {
+                let line = &walls[y * w..(y + 1) * w];
+                let mut sum: u16 = line[..r.min(w)].iter().sum();
+                for x in 0..w {
+                    if x + r < w {
+                        sum += line[x + r];
+                    }
+                    rows[y * w + x] = sum;
+                    if x >= r {
+                        sum -= line[x - r];
+                    }
+                }
+            }
+            let mut near = vec![0u16; n];
+            for x in 0..w {
+                let mut sum: u16 = (0..r.min(h)).map(|y| rows[y * w + x]).sum();
+                for y in 0..h {
+                    if y + r < h {
+                        sum += rows[(y + r) * w + x];
+                    }
+                    near[y * w + x] = sum;
+                    if y >= r {
+                        sum -= rows[(y - r) * w + x];
+                    }
+                }
+            }
+            self.wall_near[r - 1] = near;
+        }
     }
 
     /// Recomputes [`Self::wall_near`] of cell (`x`, `y`) from the states round it.

@@ -257,6 +257,30 @@ proptest! {
     }
 
     #[test]
+    fn a_cloned_grid_rebuilds_the_kept_wall_counts_exactly(
+        (w, h, cells) in random_grid(), flips in prop::collection::vec((0usize..576, 0u8..10), 0..20)
+    ) {
+        let mut g = build(w, h, &cells);
+        let mut c = g.clone();
+        // Changes after the clone: the original keeps its counts up to date, the clone has none.
+        for &(i, v) in &flips {
+            let s = if v < 4 { CellState::Wall } else { CellState::Ground };
+            g.set_state(i % (w * h), s);
+            c.set_state(i % (w * h), s);
+        }
+        prop_assert_eq!(c.wall_within(1, 1, 1), None);
+        c.refresh_near();
+        for y in 0..h as isize {
+            for x in 0..w as isize {
+                for r in 1..=3 {
+                    prop_assert_eq!(c.wall_within(x, y, r), g.wall_within(x, y, r));
+                    prop_assert!(g.wall_within(x, y, r).is_some());
+                }
+            }
+        }
+    }
+
+    #[test]
     fn flood_fill_reaches_an_unknown_cell_without_crossing_walls(
         (w, h, cells) in random_grid(), a in 0usize..576, r in 0usize..2
     ) {
