@@ -160,10 +160,9 @@ fn goal_confined(
     relax: u32,
     s: &mut SearchScratch,
 ) -> bool {
-    let w = grid.width();
-    let (sx, sy) = ((start % w) as isize, (start / w) as isize);
+    let (sx, sy) = grid.xy(start);
     let near_start = |i: usize| {
-        let (x, y) = ((i % w) as isize, (i / w) as isize);
+        let (x, y) = grid.xy(i);
         (x - sx).unsigned_abs() + (y - sy).unsigned_abs() <= relax as usize + 1
     };
     s.begin(grid.width() * grid.height());
@@ -174,7 +173,7 @@ fn goal_confined(
         if near_start(i) || visited > POCKET_BUDGET {
             return false;
         }
-        let (x, y) = ((i % w) as isize, (i / w) as isize);
+        let (x, y) = grid.xy(i);
         for (dx, dy) in NEIGHBOURS {
             let (nx, ny) = (x + dx, y + dy);
             let Some(j) = s.unseen(grid, nx, ny) else {

@@ -21,20 +21,11 @@ fn course(rel: &str) -> String {
         .to_string()
 }
 
-/// Runs `swift` on the preset with `--course-out` and returns the score it printed, the
-/// reference's own score (the maximum) and the files' directory.
-fn run(year: &str, lab: &str, grid: &str, params: &str, mode: &str) -> (f64, f64, PathBuf) {
-    let dir = std::env::temp_dir().join(format!(
-        "ratolab-course-agent-{}-{year}-{lab}",
-        std::process::id()
-    ));
-    let (lab, grid, params) = (
-        course(&format!("{year}/{lab}")),
-        course(&format!("{year}/{grid}")),
-        course(&format!("{year}/{params}")),
-    );
-    let dir_s = dir.display().to_string();
-    let o = ratolab(&[
+/// `ratolab run` on a course preset's lab, grid and parameters (files of `year`) in scoring
+/// `mode`, seed 1, with `extra` options.
+fn run_preset(year: &str, files: [&str; 3], mode: &str, extra: &[&str]) -> std::process::Output {
+    let [lab, grid, params] = files.map(|f| course(&format!("{year}/{f}")));
+    let mut args = vec![
         "run",
         "--lab",
         &lab,
@@ -46,9 +37,20 @@ fn run(year: &str, lab: &str, grid: &str, params: &str, mode: &str) -> (f64, f64
         mode,
         "--seed",
         "1",
-        "--course-out",
-        &dir_s,
-    ]);
+    ];
+    args.extend_from_slice(extra);
+    ratolab(&args)
+}
+
+/// Runs `swift` on the preset with `--course-out` and returns the score it printed, the
+/// reference's own score (the maximum) and the files' directory.
+fn run(year: &str, lab: &str, grid: &str, params: &str, mode: &str) -> (f64, f64, PathBuf) {
+    let dir = std::env::temp_dir().join(format!(
+        "ratolab-course-agent-{}-{year}-{lab}",
+        std::process::id()
+    ));
+    let dir_s = dir.display().to_string();
+    let o = run_preset(year, [lab, grid, params], mode, &["--course-out", &dir_s]);
     let err = String::from_utf8_lossy(&o.stderr).into_owned();
     assert!(o.status.success(), "{err}");
     let number = |text: &str, key: &str| -> f64 {
@@ -70,6 +72,10 @@ fn run(year: &str, lab: &str, grid: &str, params: &str, mode: &str) -> (f64, f64
     let score = number(&err, key);
     let max = if mode == "2" {
         let r = dir.join(reference).display().to_string();
+        let (lab, grid) = (
+            course(&format!("{year}/{lab}")),
+            course(&format!("{year}/{grid}")),
+        );
         let o = ratolab(&["score", "mapping", "--lab", &lab, "--grid", &grid, &r]);
         number(&String::from_utf8_lossy(&o.stdout), key)
     } else {
@@ -121,25 +127,7 @@ fn c4_without_gps_the_tour_is_optimal_too() {
 
 /// Runs `swift` on a preset with `--json` and returns the run's statistics.
 fn run_json(year: &str, lab: &str, grid: &str, params: &str, mode: &str) -> String {
-    let (lab, grid, params) = (
-        course(&format!("{year}/{lab}")),
-        course(&format!("{year}/{grid}")),
-        course(&format!("{year}/{params}")),
-    );
-    let o = ratolab(&[
-        "run",
-        "--lab",
-        &lab,
-        "--grid",
-        &grid,
-        "--params",
-        &params,
-        "--scoring",
-        mode,
-        "--seed",
-        "1",
-        "--json",
-    ]);
+    let o = run_preset(year, [lab, grid, params], mode, &["--json"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     String::from_utf8_lossy(&o.stdout).into_owned()
 }

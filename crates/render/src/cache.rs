@@ -100,13 +100,7 @@ mod tests {
 
     /// The frame drawn from kept static parts, appended in the renderer's order.
     fn composed(fixed: &StaticParts, frame: &Frame, layers: Layers, viewport: Viewport) -> Mesh {
-        let live = LiveParts::build(frame, layers, viewport);
-        let mut m = live.under;
-        m.append(&fixed.lab);
-        m.append(&live.plans);
-        m.append(&fixed.beacons);
-        m.append(&live.robots);
-        m
+        crate::scene::compose(fixed, LiveParts::build(frame, layers, viewport))
     }
 
     /// A later frame of the same run: the robot moved, the map and the paths changed.

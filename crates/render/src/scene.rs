@@ -29,7 +29,11 @@ pub const GHOST_MIN_HEADING: f64 = 0.01;
 /// parts between frames ([`crate::cache::StaticCache`]) draws exactly the same triangles.
 pub fn build(frame: &Frame, layers: Layers, viewport: Viewport) -> Mesh {
     let fixed = StaticParts::build(frame, layers, viewport);
-    let live = LiveParts::build(frame, layers, viewport);
+    compose(&fixed, LiveParts::build(frame, layers, viewport))
+}
+
+/// The static and live parts appended bottom to top, in the renderer's drawing order.
+pub(crate) fn compose(fixed: &StaticParts, live: LiveParts) -> Mesh {
     let mut m = live.under;
     m.append(&fixed.lab);
     m.append(&live.plans);

@@ -101,16 +101,13 @@ fn false_walls(f: &rato_types::Frame) {
         }
         o.cells[j as usize * o.width + i as usize]
     };
-    // Convex walls, corners counter-clockwise: inside (or within 0.05) of every edge.
+    // Within 0.05 of a wall (the validator's distance: 0 inside its polygon).
     let solid = |x: f64, y: f64| {
-        f.lab.walls.iter().any(|w| {
-            w.corners.len() >= 3
-                && (0..w.corners.len()).all(|k| {
-                    let (a, b) = (w.corners[k], w.corners[(k + 1) % w.corners.len()]);
-                    let len = ((b.x - a.x).powi(2) + (b.y - a.y).powi(2)).sqrt().max(1e-9);
-                    ((b.x - a.x) * (y - a.y) - (b.y - a.y) * (x - a.x)) / len >= -0.05
-                })
-        })
+        let p = rato_types::Point::new(x, y);
+        f.lab
+            .walls
+            .iter()
+            .any(|w| rato_sim::validate::clearance::wall_distance(w, p) < 0.05)
     };
     let (w, h) = (f.lab.width, f.lab.height);
     let mut found = Vec::new();
